@@ -1,0 +1,112 @@
+#include "engine/bond_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace dssi {
+
+bool BondList::bonded(std::uint32_t a, std::uint32_t b) const {
+  if (p_offset.empty() || a + 1 >= p_offset.size()) return false;
+  const auto first = p_partner.begin() + p_offset[a], last = p_partner.begin() + p_offset[a + 1];
+  return std::binary_search(first, last, b);
+}
+
+void BondList::add(std::uint32_t a, std::uint32_t b, double gap) {
+  i.push_back(std::min(a, b));
+  j.push_back(std::max(a, b));
+  rest_gap.push_back(gap);
+  tangential.push_back(0);
+  rolling.push_back(0);
+  for (auto* v : {&fj_x, &fj_y, &ti, &tj}) v->push_back(0);
+  broken.push_back(0);
+}
+
+void BondList::index(std::size_t n) {
+  p_offset.assign(n + 1, 0);
+  for (std::size_t b = 0; b < size(); ++b) {
+    ++p_offset[i[b] + 1];
+    ++p_offset[j[b] + 1];
+  }
+  for (std::size_t k = 0; k < n; ++k) p_offset[k + 1] += p_offset[k];
+  p_partner.resize(2 * size());
+  p_entry.resize(2 * size());
+  std::vector<std::uint32_t> fill(p_offset.begin(), p_offset.end() - 1);
+  for (std::size_t b = 0; b < size(); ++b) {
+    const auto e = static_cast<std::uint32_t>(2 * b);
+    std::uint32_t s = fill[i[b]]++;
+    p_partner[s] = j[b];
+    p_entry[s] = e;
+    s = fill[j[b]]++;
+    p_partner[s] = i[b];
+    p_entry[s] = e + 1;
+  }
+  // sort each particle's entries by partner (bond order breaks no ties: a pair has one bond)
+  std::vector<std::uint32_t> perm;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t lo = p_offset[k], hi = p_offset[k + 1];
+    if (hi - lo < 2) continue;
+    perm.resize(hi - lo);
+    std::iota(perm.begin(), perm.end(), lo);
+    std::sort(perm.begin(), perm.end(), [&](auto u, auto v) { return p_partner[u] < p_partner[v]; });
+    std::vector<std::uint32_t> pp(perm.size()), pe(perm.size());
+    for (std::size_t t = 0; t < perm.size(); ++t) {
+      pp[t] = p_partner[perm[t]];
+      pe[t] = p_entry[perm[t]];
+    }
+    std::copy(pp.begin(), pp.end(), p_partner.begin() + lo);
+    std::copy(pe.begin(), pe.end(), p_entry.begin() + lo);
+  }
+}
+
+std::size_t BondList::remove_broken(std::size_t n) {
+  std::size_t kept = 0;
+  for (std::size_t b = 0; b < size(); ++b) {
+    if (broken[b]) continue;
+    i[kept] = i[b];
+    j[kept] = j[b];
+    rest_gap[kept] = rest_gap[b];
+    tangential[kept] = tangential[b];
+    rolling[kept] = rolling[b];
+    broken[kept] = 0;
+    ++kept;
+  }
+  const std::size_t dropped = size() - kept;
+  for (auto* v : {&rest_gap, &tangential, &rolling, &fj_x, &fj_y, &ti, &tj}) v->resize(kept);
+  i.resize(kept);
+  j.resize(kept);
+  broken.resize(kept);
+  index(n);
+  return dropped;
+}
+
+BondList make_bonds(const Particles& p, const PairTable& table, double tolerance, CellGrid& grid) {
+  BondList bonds;
+  const std::size_t n = p.size();
+  double r_max = 0;
+  for (double r : p.radius) r_max = std::max(r, r_max);
+  const double reach = tolerance * r_max;
+  bin_particles(p, 2 * r_max + reach, grid);
+  for (std::uint32_t a = 0; a < n; ++a) {
+    const std::int64_t cx = grid.cx(p.x[a]), cy = grid.cy(p.y[a]);
+    std::vector<std::uint32_t> found;
+    for (std::int64_t y = std::max<std::int64_t>(cy - 1, 0); y <= std::min(cy + 1, grid.ny - 1); ++y)
+      for (std::int64_t x = std::max<std::int64_t>(cx - 1, 0); x <= std::min(cx + 1, grid.nx - 1); ++x) {
+        const auto c = static_cast<std::size_t>(y * grid.nx + x);
+        for (std::uint32_t k = grid.cell_start[c]; k < grid.cell_start[c + 1]; ++k) {
+          const std::uint32_t b = grid.members[k];
+          if (b <= a || !table(p.material[a], p.material[b]).bonded) continue;
+          if (p.fixed[a] && p.fixed[b]) continue;
+          const double gap = std::hypot(p.x[b] - p.x[a], p.y[b] - p.y[a]) - p.radius[a] - p.radius[b];
+          if (gap <= tolerance * std::min(p.radius[a], p.radius[b])) found.push_back(b);
+        }
+      }
+    std::sort(found.begin(), found.end());
+    for (std::uint32_t b : found)
+      bonds.add(a, b, std::hypot(p.x[b] - p.x[a], p.y[b] - p.y[a]) - p.radius[a] - p.radius[b]);
+  }
+  bonds.index(n);
+  return bonds;
+}
+
+}  // namespace dssi

@@ -1,0 +1,105 @@
+#include "engine/contact_list.hpp"
+
+#include <algorithm>
+
+#include "engine/bond_list.hpp"
+
+namespace dssi {
+namespace {
+
+// Calls fn(j) for every j > i within r_i + r_j + skin that may interact with i.
+template <class Fn>
+void for_each_neighbour(const Particles& p, const CellGrid& g, double skin, const BondList* bonds,
+                        std::uint32_t i, Fn&& fn) {
+  const double xi = p.x[i], yi = p.y[i], ri = p.radius[i];
+  const bool fixed_i = p.fixed[i] != 0;
+  const std::int64_t cx = g.cx(xi), cy = g.cy(yi);
+  for (std::int64_t y = std::max<std::int64_t>(cy - 1, 0); y <= std::min(cy + 1, g.ny - 1); ++y) {
+    for (std::int64_t x = std::max<std::int64_t>(cx - 1, 0); x <= std::min(cx + 1, g.nx - 1);
+         ++x) {
+      const auto c = static_cast<std::size_t>(y * g.nx + x);
+      for (std::uint32_t k = g.cell_start[c]; k < g.cell_start[c + 1]; ++k) {
+        const std::uint32_t j = g.members[k];
+        if (j <= i) continue;
+        if (fixed_i && p.fixed[j]) continue;
+        const double dx = p.x[j] - xi, dy = p.y[j] - yi, reach = ri + p.radius[j] + skin;
+        if (dx * dx + dy * dy >= reach * reach) continue;
+        if (bonds && bonds->bonded(i, j)) continue;
+        fn(j);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void rebuild_contact_list(const Particles& p, const ContactListOptions& opt,
+                          const BondList* bonds, CellGrid& grid, ContactList& list) {
+  const std::size_t n = p.size();
+  bin_particles(p, max_diameter(p) + opt.skin, grid);
+
+  // Pass 1: count each particle's pairs; pass 2: fill them, sorted by j.
+  std::vector<std::uint32_t> offset(n + 1, 0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t count = 0;
+    for_each_neighbour(p, grid, opt.skin, bonds, static_cast<std::uint32_t>(i),
+                       [&](std::uint32_t) { ++count; });
+    offset[i + 1] = count;
+  }
+  for (std::size_t i = 0; i < n; ++i) offset[i + 1] += offset[i];
+  const std::size_t m = offset[n];
+  std::vector<std::uint32_t> partner(m);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t* out = partner.data() + offset[i];
+    std::uint32_t k = 0;
+    for_each_neighbour(p, grid, opt.skin, bonds, static_cast<std::uint32_t>(i),
+                       [&](std::uint32_t j) { out[k++] = j; });
+    std::sort(out, out + k);
+  }
+
+  // Carry history over: old and new pairs of i are both sorted by j, so one merge walk per i.
+  std::vector<double> tangential(opt.tangential_history ? m : 0, 0.0);
+  std::vector<double> rolling(opt.rolling_history ? m : 0, 0.0);
+  const bool had_list = list.offset.size() == n + 1;
+  if (had_list && (opt.tangential_history || opt.rolling_history)) {
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      std::uint32_t a = list.offset[i];
+      const std::uint32_t a_end = list.offset[i + 1];
+      for (std::uint32_t b = offset[i]; b < offset[i + 1] && a < a_end; ++b) {
+        while (a < a_end && list.partner[a] < partner[b]) ++a;
+        if (a < a_end && list.partner[a] == partner[b]) {
+          if (opt.tangential_history && !list.tangential.empty()) tangential[b] = list.tangential[a];
+          if (opt.rolling_history && !list.rolling.empty()) rolling[b] = list.rolling[a];
+        }
+      }
+    }
+  }
+
+  // Transposed index for the gather, built serially in ascending pair order.
+  std::vector<std::uint32_t> t_offset(n + 1, 0);
+  for (std::uint32_t j : partner) ++t_offset[j + 1];
+  for (std::size_t i = 0; i < n; ++i) t_offset[i + 1] += t_offset[i];
+  std::vector<std::uint32_t> by_partner(m);
+  {
+    std::vector<std::uint32_t> fill(t_offset.begin(), t_offset.end() - 1);
+    for (std::size_t c = 0; c < m; ++c) by_partner[fill[partner[c]]++] = static_cast<std::uint32_t>(c);
+  }
+
+  list.offset = std::move(offset);
+  list.partner = std::move(partner);
+  list.tangential = std::move(tangential);
+  list.rolling = std::move(rolling);
+  list.by_partner_offset = std::move(t_offset);
+  list.by_partner = std::move(by_partner);
+  list.fj_x.assign(m, 0.0);
+  list.fj_y.assign(m, 0.0);
+  list.tj.assign(m, 0.0);
+  list.x_built = p.x;
+  list.y_built = p.y;
+  ++list.builds;
+}
+
+}  // namespace dssi

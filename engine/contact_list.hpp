@@ -1,0 +1,51 @@
+#pragma once
+// Persistent list of neighbour pairs (i < j) with their contact history.
+//
+// Pairs are all those within r_i + r_j + skin when the list was built; the list stays valid until
+// some particle has moved more than skin / 2 since then (a Verlet list over the paper's cell
+// grid; skin = 0 rebuilds every step, as the paper does). A pair that is not touching carries
+// zero history; history survives exactly as long as the contact does.
+//
+// Layout for a race-free, thread-count-independent force pass:
+//  - pairs are grouped by their first particle i (CSR `offset`), sorted by j within i, so the
+//    thread that owns particle i owns all of its pairs' slots;
+//  - the force on the partner j is written to the pair's slot and gathered later, per particle,
+//    through the transposed index `by_partner` in ascending pair order.
+#include <cstdint>
+#include <vector>
+
+#include "engine/cell_grid.hpp"
+#include "engine/particles.hpp"
+
+namespace dssi {
+
+class BondList;
+
+struct ContactList {
+  std::vector<std::uint32_t> offset;   // size n + 1
+  std::vector<std::uint32_t> partner;  // j of each pair
+  std::vector<double> tangential;      // history xi (empty when the scene has no friction)
+  std::vector<double> rolling;         // EPSD rotation history (empty unless EPSD is used)
+  // per-step outputs of the force pass: force and torque on the partner j
+  std::vector<double> fj_x, fj_y, tj;
+  // transposed index: pairs in which particle j is the partner, ascending
+  std::vector<std::uint32_t> by_partner_offset, by_partner;
+  // positions at the last build, for the skin criterion
+  std::vector<double> x_built, y_built;
+  std::uint64_t builds = 0;
+
+  [[nodiscard]] std::size_t size() const { return partner.size(); }
+};
+
+struct ContactListOptions {
+  double skin = 0;
+  bool tangential_history = false;
+  bool rolling_history = false;
+};
+
+// Rebuilds the pair list from the particles' current positions, carrying over the history of
+// pairs that were in the old list. Pairs of two fixed particles and bonded pairs are left out.
+void rebuild_contact_list(const Particles& p, const ContactListOptions& opt,
+                          const BondList* bonds, CellGrid& grid, ContactList& list);
+
+}  // namespace dssi

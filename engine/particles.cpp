@@ -1,0 +1,38 @@
+#include "engine/particles.hpp"
+
+namespace dssi {
+
+void Particles::reserve(std::size_t n) {
+  for (auto* v : {&x, &y, &theta, &vx, &vy, &omega, &fx, &fy, &torque, &radius, &inv_mass,
+                  &inv_inertia, &mass, &x0, &y0, &inertia})
+    v->reserve(n);
+  material.reserve(n);
+  group.reserve(n);
+  fixed.reserve(n);
+}
+
+std::size_t Particles::add(const ParticleSpec& s) {
+  const bool is_fixed = s.fixed;
+  x.push_back(s.x);
+  y.push_back(s.y);
+  theta.push_back(s.theta);
+  vx.push_back(is_fixed ? 0.0 : s.vx);
+  vy.push_back(is_fixed ? 0.0 : s.vy);
+  omega.push_back(is_fixed ? 0.0 : s.omega);
+  fx.push_back(0.0);
+  fy.push_back(0.0);
+  torque.push_back(0.0);
+  radius.push_back(s.radius);
+  mass.push_back(s.mass);
+  inertia.push_back(s.inertia);
+  inv_mass.push_back(is_fixed ? 0.0 : 1.0 / s.mass);
+  inv_inertia.push_back(is_fixed ? 0.0 : 1.0 / s.inertia);
+  x0.push_back(s.x);
+  y0.push_back(s.y);
+  material.push_back(s.material);
+  group.push_back(s.group);
+  fixed.push_back(is_fixed ? 1 : 0);
+  return x.size() - 1;
+}
+
+}  // namespace dssi

@@ -1,0 +1,60 @@
+#include "engine/stability.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace dssi {
+
+CriticalStep critical_time_step(const Particles& p, const PairTable& table) {
+  const std::size_t nm = table.n;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> m_min(nm, inf), q_max(nm, 0.0), r_max(nm, 0.0);
+  std::vector<bool> present(nm, false);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto a = p.material[i];
+    present[a] = true;
+    if (p.fixed[i]) continue;
+    m_min[a] = std::min(m_min[a], p.mass[i]);
+    q_max[a] = std::max(q_max[a], p.radius[i] * p.radius[i] / p.inertia[i]);
+  }
+  CriticalStep best;
+  best.dt = inf;
+  for (std::size_t a = 0; a < nm; ++a) {
+    if (m_min[a] == inf) continue;  // no free particle of this material
+    for (std::size_t b = 0; b < nm; ++b) {
+      if (!present[b]) continue;
+      const ContactParams& c = table(a, b);
+      const bool tangential = c.mu_t > 0 || c.bonded;
+      double w2 = 6.0 * c.k_n / m_min[a];
+      if (tangential) w2 += 12.0 * c.k_t * q_max[a];
+      if (c.rolling == RollingModel::epsd) w2 += 6.0 * c.k_roll * q_max[a];
+      if (w2 <= 0) continue;
+      // damping ratio of the pair mode of two such particles (m_eff = m / 2): the larger ratio
+      // gives the smaller stable step
+      const double m_eff = 0.5 * m_min[a];
+      double zeta = c.k_n > 0 ? c.c_n / (2 * std::sqrt(c.k_n * m_eff)) : 0.0;
+      if (tangential && c.k_t > 0) zeta = std::max(zeta, c.c_t / (2 * std::sqrt(c.k_t * m_eff)));
+      const double w = std::sqrt(w2);
+      const double dt = 2 * (std::sqrt(1 + zeta * zeta) - zeta) / w;
+      if (dt < best.dt) {
+        best = {dt, w, zeta, static_cast<std::uint16_t>(a), static_cast<std::uint16_t>(b)};
+      }
+    }
+  }
+  return best;
+}
+
+std::optional<std::size_t> first_non_finite(const Particles& p) {
+  const std::size_t n = p.size();
+  std::size_t first = n;
+#pragma omp parallel for schedule(static) reduction(min : first)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double s = p.x[i] + p.y[i] + p.vx[i] + p.vy[i] + p.omega[i] + p.theta[i];
+    if (!std::isfinite(s)) first = std::min(first, i);
+  }
+  if (first == n) return std::nullopt;
+  return first;
+}
+
+}  // namespace dssi

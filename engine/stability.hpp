@@ -1,0 +1,29 @@
+#pragma once
+// Critical time step of the leapfrog scheme and run-time blow-up checks.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "engine/materials.hpp"
+#include "engine/particles.hpp"
+
+namespace dssi {
+
+struct CriticalStep {
+  double dt = 0;           // largest stable dt (infinity when nothing can move or touch)
+  double omega = 0;        // highest contact angular frequency estimated, rad/s
+  double zeta = 0;         // damping ratio used with it
+  std::uint16_t material_a = 0, material_b = 0;  // the limiting pair (a: the moving particle)
+};
+
+// Bound for a particle of the lightest mass of material a packed densely (6 neighbours) against
+// material b: omega^2 = 6 k_n / m + 12 k_t r^2 / I (+ the EPSD rolling spring), the sum of the
+// dense-packing translational and "gear" spin modes (verification note, section 3); damped by
+// omega dt <= 2 (sqrt(1 + zeta^2) - zeta). Exact for a hexagonal packing with k_t = 0 and
+// conservative otherwise. Fixed particles count as infinitely heavy.
+CriticalStep critical_time_step(const Particles& p, const PairTable& table);
+
+// Index of the first particle with a non-finite position or velocity, if any.
+std::optional<std::size_t> first_non_finite(const Particles& p);
+
+}  // namespace dssi

@@ -1,0 +1,77 @@
+#pragma once
+// The simulation state and its time step, a pipeline over the particle arrays:
+//   [search]  rebuild the contact list when some particle moved more than skin / 2
+//   [forces]  contact pass (parallel over particles' own pairs) + bond pass
+//   [update]  gather + gravity + loads + leapfrog kick/drift + prescribed motion
+//   [bonds]   drop bonds that broke in this step (rare; forces a new search)
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include "engine/bond_list.hpp"
+#include "engine/cell_grid.hpp"
+#include "engine/contact/law.hpp"
+#include "engine/contact_list.hpp"
+#include "engine/forces.hpp"
+#include "engine/scene.hpp"
+#include "engine/stability.hpp"
+
+namespace dssi {
+
+// Raised when the scene cannot run as given (for example dt above the critical step).
+struct SceneError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct PhaseTimes {
+  double search = 0, forces = 0, update = 0;  // seconds of wall time
+};
+
+class World {
+ public:
+  // Validates the scene (critical dt), makes the bonds and the first contact list.
+  explicit World(Scene scene);
+
+  void step();
+  void run(std::uint64_t steps);
+
+  [[nodiscard]] const Particles& particles() const { return p_; }
+  [[nodiscard]] Particles& particles() { return p_; }
+  [[nodiscard]] const Scene& scene() const { return scene_; }
+  [[nodiscard]] const PairTable& pairs() const { return table_; }
+  [[nodiscard]] const ContactList& contacts() const { return list_; }
+  [[nodiscard]] const BondList& bonds() const { return bonds_; }
+  [[nodiscard]] const contact::Features& features() const { return features_; }
+  [[nodiscard]] const CriticalStep& critical_step() const { return critical_; }
+  [[nodiscard]] const PhaseTimes& phase_times() const { return times_; }
+  [[nodiscard]] std::uint64_t step_count() const { return step_; }
+  [[nodiscard]] double time() const { return static_cast<double>(step_) * scene_.dt; }
+  [[nodiscard]] double dt() const { return scene_.dt; }
+
+  // For benchmarks: replace the specialised contact kernel by another (same physics).
+  void use_contact_kernel(ContactForceFn fn) { contact_kernel_ = fn; }
+  // Forces a contact-list rebuild at the next step (after the state was edited from outside).
+  void invalidate_contacts() { rebuild_ = true; }
+
+ private:
+  void rebuild_contacts();
+
+  Scene scene_;
+  Particles p_;
+  PairTable table_;
+  contact::Features features_;
+  CriticalStep critical_;
+  ContactListOptions list_options_;
+  CellGrid grid_;
+  ContactList list_;
+  BondList bonds_;
+  ContactForceFn contact_kernel_ = nullptr;
+  std::vector<std::uint32_t> group_sizes_;
+  StepLoads loads_;
+  StepMotion motion_;
+  std::uint64_t step_ = 0;
+  bool rebuild_ = true;
+  PhaseTimes times_;
+};
+
+}  // namespace dssi
