@@ -49,6 +49,12 @@ World::World(Scene scene) : scene_(std::move(scene)) {
   rebuild_contacts();
 }
 
+void World::use_generic_kernel() {
+  contact_kernel_ = generic_contact_kernel();
+  list_options_.tangential_history = list_options_.rolling_history = true;
+  rebuild_contacts();
+}
+
 void World::rebuild_contacts() {
   rebuild_contact_list(p_, list_options_, bonds_.empty() ? nullptr : &bonds_, grid_, list_);
   rebuild_ = false;

@@ -48,8 +48,9 @@ class World {
   [[nodiscard]] double time() const { return static_cast<double>(step_) * scene_.dt; }
   [[nodiscard]] double dt() const { return scene_.dt; }
 
-  // For benchmarks: replace the specialised contact kernel by another (same physics).
-  void use_contact_kernel(ContactForceFn fn) { contact_kernel_ = fn; }
+  // For benchmarks and tests: run the kernel with every slot compiled in (same physics), with
+  // the history storage it needs.
+  void use_generic_kernel();
   // Forces a contact-list rebuild at the next step (after the state was edited from outside).
   void invalidate_contacts() { rebuild_ = true; }
 

@@ -8,6 +8,14 @@ add_executable(dssi_tests
   test_bond_oscillation.cpp
   test_friction.cpp
   test_rolling.cpp
+  test_kinematics.cpp
+  test_contact_search.cpp
+  test_stability.cpp
 )
 target_link_libraries(dssi_tests PRIVATE dssi_engine dssi_flags doctest::doctest)
 doctest_discover_tests(dssi_tests)
+
+# Thread-count determinism: its own executable so the ThreadSanitizer preset can run just it.
+add_executable(dssi_thread_tests main.cpp test_threads.cpp)
+target_link_libraries(dssi_thread_tests PRIVATE dssi_engine dssi_flags doctest::doctest)
+doctest_discover_tests(dssi_thread_tests PROPERTIES LABELS threads)

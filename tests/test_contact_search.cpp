@@ -1,0 +1,140 @@
+// The cell grid + Verlet list against brute force.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <random>
+#include <map>
+#include <set>
+#include <utility>
+
+#include "engine/bond_list.hpp"
+#include "engine/contact_list.hpp"
+#include "scene_builder.hpp"
+
+using namespace dssi;
+
+namespace {
+
+Particles random_disks(std::size_t n, double size_ratio, double fixed_fraction, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  Particles p;
+  const double r_min = 0.001;
+  const double side = std::sqrt(static_cast<double>(n)) * 2.2 * r_min * std::sqrt(size_ratio);
+  for (std::size_t i = 0; i < n; ++i) {
+    ParticleSpec s;
+    s.x = u(rng) * side;
+    s.y = u(rng) * side;
+    // log-uniform radii so that small and large disks both occur
+    s.radius = r_min * std::pow(size_ratio, u(rng));
+    s.mass = 1;
+    s.inertia = 1;
+    s.fixed = u(rng) < fixed_fraction;
+    p.add(s);
+  }
+  return p;
+}
+
+std::set<std::pair<std::uint32_t, std::uint32_t>> brute_force(const Particles& p, double skin) {
+  std::set<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  for (std::uint32_t i = 0; i < p.size(); ++i)
+    for (std::uint32_t j = i + 1; j < p.size(); ++j) {
+      if (p.fixed[i] && p.fixed[j]) continue;
+      const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], reach = p.radius[i] + p.radius[j] + skin;
+      if (dx * dx + dy * dy < reach * reach) pairs.insert({i, j});
+    }
+  return pairs;
+}
+
+std::set<std::pair<std::uint32_t, std::uint32_t>> listed(const ContactList& l) {
+  std::set<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  for (std::uint32_t i = 0; i + 1 < l.offset.size(); ++i)
+    for (std::uint32_t c = l.offset[i]; c < l.offset[i + 1]; ++c) pairs.insert({i, l.partner[c]});
+  return pairs;
+}
+
+}  // namespace
+
+TEST_CASE("cell grid finds exactly the brute-force pair set on random polydisperse disks") {
+  for (double ratio : {1.0, 3.0, 10.0}) {
+    for (double skin : {0.0, 0.0005}) {
+      for (unsigned seed : {1u, 2u, 3u}) {
+        CAPTURE(ratio);
+        CAPTURE(skin);
+        CAPTURE(seed);
+        const Particles p = random_disks(1500, ratio, 0.1, seed);
+        CellGrid grid;
+        ContactList list;
+        rebuild_contact_list(p, {skin, true, false}, nullptr, grid, list);
+        const auto expect = brute_force(p, skin);
+        CHECK(listed(list) == expect);
+        CHECK(list.size() == expect.size());  // no duplicates
+        // the transposed index lists every pair once under its partner
+        std::size_t t = 0;
+        for (std::uint32_t j = 0; j + 1 < list.by_partner_offset.size(); ++j)
+          for (std::uint32_t k = list.by_partner_offset[j]; k < list.by_partner_offset[j + 1]; ++k) {
+            CHECK(list.partner[list.by_partner[k]] == j);
+            ++t;
+          }
+        CHECK(t == list.size());
+      }
+    }
+  }
+}
+
+TEST_CASE("a rebuilt list keeps the history of surviving pairs and only theirs") {
+  const Particles p = random_disks(800, 2.0, 0.0, 7);
+  CellGrid grid;
+  ContactList list;
+  rebuild_contact_list(p, {0.0002, true, true}, nullptr, grid, list);
+  for (std::size_t c = 0; c < list.size(); ++c) {
+    list.tangential[c] = 1.0 + static_cast<double>(c);
+    list.rolling[c] = -1.0 - static_cast<double>(c);
+  }
+  std::map<std::pair<std::uint32_t, std::uint32_t>, double> before;
+  for (std::uint32_t i = 0; i + 1 < list.offset.size(); ++i)
+    for (std::uint32_t c = list.offset[i]; c < list.offset[i + 1]; ++c)
+      before[{i, list.partner[c]}] = list.tangential[c];
+  Particles moved = p;
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> jitter(0, 0.0003);
+  for (std::size_t i = 0; i < moved.size(); ++i) {
+    moved.x[i] += jitter(rng);
+    moved.y[i] += jitter(rng);
+  }
+  rebuild_contact_list(moved, {0.0002, true, true}, nullptr, grid, list);
+  std::size_t kept = 0;
+  for (std::uint32_t i = 0; i + 1 < list.offset.size(); ++i)
+    for (std::uint32_t c = list.offset[i]; c < list.offset[i + 1]; ++c) {
+      const auto it = before.find({i, list.partner[c]});
+      if (it == before.end()) {
+        CHECK(list.tangential[c] == 0.0);
+      } else {
+        CHECK(list.tangential[c] == it->second);
+        CHECK(list.rolling[c] == -it->second);
+        ++kept;
+      }
+    }
+  CHECK(kept > 0);
+  CHECK(kept < list.size());  // the jitter made and broke some pairs
+}
+
+TEST_CASE("bonded pairs are made within the tolerance and left out of the contact list") {
+  test::MaterialSpec glue;
+  glue.bonded = true;
+  Scene s = test::empty_scene(1e-5, {test::material(glue)});
+  const double r = 0.01;
+  // a row: gaps 0, 0.5 % r (bonded at 1 % tolerance), 2 % r (not bonded)
+  for (double x : {0.0, 2 * r, 4 * r + 0.005 * r, 6 * r + 0.025 * r}) s.particles.add(test::disk(s, x, 0, r));
+  PairTable table = resolve_pairs(s.materials, {});
+  CellGrid grid;
+  const BondList bonds = make_bonds(s.particles, table, 0.01, grid);
+  REQUIRE(bonds.size() == 2);
+  CHECK(bonds.bonded(0, 1));
+  CHECK(bonds.bonded(1, 2));
+  CHECK_FALSE(bonds.bonded(2, 3));
+  CHECK(bonds.rest_gap[1] == doctest::Approx(0.005 * r));
+  ContactList list;
+  rebuild_contact_list(s.particles, {0.03 * r, false, false}, &bonds, grid, list);
+  CHECK(listed(list) == std::set<std::pair<std::uint32_t, std::uint32_t>>{{2, 3}});
+}

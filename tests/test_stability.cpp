@@ -1,0 +1,100 @@
+// Critical time step: the estimate against the hexagonal-packing analytic value, a real run
+// either side of it, and the refusal of a dt above it.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <random>
+
+#include "scene_builder.hpp"
+
+using namespace dssi;
+
+namespace {
+
+// A bonded hexagonal patch (a linear spring network: its top frequency is the lattice's).
+Scene hex_patch(double dt_factor, double kt_ratio, int n_side, bool allow) {
+  test::MaterialSpec spec;
+  spec.k_n = 1e6;
+  spec.k_t = kt_ratio * 1e6;
+  spec.mu_t = 0.5;
+  spec.bonded = true;
+  Scene s = test::empty_scene(1.0, {test::material(spec)});
+  const double r = 0.01;
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> jitter(0, 1e-3);
+  for (int row = 0; row < n_side; ++row)
+    for (int col = 0; col < n_side; ++col) {
+      auto d = test::disk(s, 2 * r * col + (row % 2) * r, std::sqrt(3.0) * r * row, r);
+      d.vx = jitter(rng);
+      d.vy = jitter(rng);
+      d.omega = jitter(rng) / r;
+      s.particles.add(d);
+    }
+  const double m = test::disk_mass(r, 2500);
+  s.dt = dt_factor * std::sqrt(m / 1e6);  // in units of sqrt(m / k_n)
+  s.allow_unstable_dt = allow;
+  return s;
+}
+
+double kinetic_energy(const Particles& p) {
+  double e = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    e += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) +
+         0.5 * p.inertia[i] * p.omega[i] * p.omega[i];
+  return e;
+}
+
+}  // namespace
+
+TEST_CASE("critical dt: exact for a hexagonal packing with k_t = 0, conservative with k_t > 0") {
+  // verification note 3: dt_c / sqrt(m / k_n) = 0.8165 (k_t = 0), 0.7845 (0.25), 0.5774 (0.5),
+  // 0.4082 (k_t = k_n) for a dense hexagonal packing
+  const double m = test::disk_mass(0.01, 2500);
+  const std::pair<double, double> cases[] = {{0.0, 0.8165}, {0.25, 0.7845}, {0.5, 0.5774}, {1.0, 0.4082}};
+  for (auto [kt, exact] : cases) {
+    CAPTURE(kt);
+    World w(hex_patch(0.1, kt, 4, false));
+    const double est = w.critical_step().dt / std::sqrt(m / 1e6);
+    if (kt == 0.0)
+      CHECK(est == doctest::Approx(exact).epsilon(1e-4));
+    else
+      CHECK(est <= exact);
+    // The uniform-spin mode (24 k_t / m) is an exact eigenmode and k_t only stiffens the
+    // translational one (>= 6 k_n / m), so omega_max^2 >= max of the two, while the estimate
+    // sums them: it is at most sqrt(2) too small.
+    CHECK(est >= exact / std::sqrt(2.0));
+  }
+}
+
+TEST_CASE("a hexagonal patch is stable just below the critical dt and blows up just above it") {
+  // k_t = 0: the estimate is the lattice's own limit, omega_max^2 = 6 k_n / m.
+  const double dt_c = 2.0 / std::sqrt(6.0);
+  for (double f : {0.95, 1.05}) {
+    CAPTURE(f);
+    World w(hex_patch(f * dt_c, 0.0, 24, true));
+    const double e0 = kinetic_energy(w.particles());
+    double e_max = e0;
+    for (int n = 0; n < 4000 && std::isfinite(e_max); ++n) {
+      w.step();
+      e_max = std::max(e_max, kinetic_energy(w.particles()));
+    }
+    if (f < 1)
+      CHECK(e_max < 10 * e0);  // bounded: energy only moves between kinetic and elastic
+    else
+      CHECK(!(e_max < 1e6 * e0));  // grows without bound (or overflows)
+  }
+}
+
+TEST_CASE("a dt above the critical one is refused with a message naming the limit") {
+  const double dt_c = 2.0 / std::sqrt(6.0);
+  CHECK_NOTHROW(World(hex_patch(0.99 * dt_c, 0.0, 4, false)));
+  try {
+    World w(hex_patch(1.01 * dt_c, 0.0, 4, false));
+    FAIL("dt above critical was accepted");
+  } catch (const SceneError& e) {
+    const std::string msg = e.what();
+    CHECK(msg.find("critical time step") != std::string::npos);
+    CHECK(msg.find("allow_unstable_dt") != std::string::npos);
+  }
+  CHECK_NOTHROW(World(hex_patch(1.01 * dt_c, 0.0, 4, true)));
+}
