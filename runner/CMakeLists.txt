@@ -1,1 +1,19 @@
-# placeholder
+# The runner: scene files in, runs and result files out.
+add_library(dssi_runner STATIC
+  yaml_reader.cpp
+  generators.cpp
+  scene_file.cpp
+  atomic_file.cpp
+  series_recorder.cpp
+  run_scene.cpp
+)
+target_include_directories(dssi_runner PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(dssi_runner PUBLIC DSSI_VERSION="${PROJECT_VERSION}")
+target_link_libraries(dssi_runner
+  PUBLIC dssi_engine yaml-cpp spdlog::spdlog Eigen3::Eigen
+  PRIVATE dssi_flags)
+
+add_executable(dssi main.cpp)
+target_link_libraries(dssi PRIVATE dssi_runner CLI11::CLI11 dssi_flags)
+# The command lands at build/<preset>/dssi, where the README's commands expect it.
+set_target_properties(dssi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -51,7 +51,8 @@ TEST_CASE("critical dt: exact for a hexagonal packing with k_t = 0, conservative
   // 0.4082 (k_t = k_n) for a dense hexagonal packing
   const double m = test::disk_mass(0.01, 2500);
   const std::pair<double, double> cases[] = {{0.0, 0.8165}, {0.25, 0.7845}, {0.5, 0.5774}, {1.0, 0.4082}};
-  for (auto [kt, exact] : cases) {
+  for (const auto& c : cases) {
+    const double kt = c.first, exact = c.second;
     CAPTURE(kt);
     World w(hex_patch(0.1, kt, 4, false));
     const double est = w.critical_step().dt / std::sqrt(m / 1e6);

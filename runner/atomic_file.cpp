@@ -1,0 +1,43 @@
+#include "runner/atomic_file.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+#include <system_error>
+
+namespace dssi::runner {
+
+AtomicFile::AtomicFile(std::filesystem::path final_path)
+    : final_(std::move(final_path)), partial_(final_.string() + ".partial") {
+  f_ = std::fopen(partial_.c_str(), "wb");
+  if (!f_) throw std::runtime_error("cannot write " + partial_.string() + ": " + std::strerror(errno));
+}
+
+AtomicFile::~AtomicFile() {
+  if (f_) std::fclose(f_);
+}
+
+void AtomicFile::write(std::string_view text) {
+  if (std::fwrite(text.data(), 1, text.size(), f_) != text.size())
+    throw std::runtime_error("write failed on " + partial_.string() + ": " + std::strerror(errno));
+}
+
+void AtomicFile::flush() { std::fflush(f_); }
+
+void AtomicFile::commit() {
+  if (std::fflush(f_) != 0 || ::fsync(fileno(f_)) != 0)
+    throw std::runtime_error("cannot flush " + partial_.string() + ": " + std::strerror(errno));
+  std::fclose(f_);
+  f_ = nullptr;
+  std::filesystem::rename(partial_, final_);
+}
+
+void write_file_atomically(const std::filesystem::path& path, std::string_view text) {
+  AtomicFile f(path);
+  f.write(text);
+  f.commit();
+}
+
+}  // namespace dssi::runner

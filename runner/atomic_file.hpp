@@ -1,0 +1,31 @@
+#pragma once
+// A file that appears under its final name only when complete: written as NAME.partial, then
+// flushed and renamed in one step. An interrupted or failed run leaves at most the .partial.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace dssi::runner {
+
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::filesystem::path final_path);
+  ~AtomicFile();  // an uncommitted file stays as .partial, never under the final name
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  void write(std::string_view text);
+  void flush();
+  // Flushes, syncs and renames to the final name.
+  void commit();
+
+ private:
+  std::filesystem::path final_, partial_;
+  std::FILE* f_ = nullptr;
+};
+
+// Writes a whole file atomically.
+void write_file_atomically(const std::filesystem::path& path, std::string_view text);
+
+}  // namespace dssi::runner

@@ -1,0 +1,208 @@
+#include "runner/run_scene.hpp"
+
+#include <omp.h>
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <sstream>
+
+#include "engine/stability.hpp"
+#include "engine/world.hpp"
+#include "runner/atomic_file.hpp"
+#include "runner/json_writer.hpp"
+#include "runner/series_recorder.hpp"
+#include "runner/yaml_reader.hpp"
+
+namespace dssi::runner {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* rolling_name(RollingModel m) {
+  switch (m) {
+    case RollingModel::none: return "none";
+    case RollingModel::constant: return "constant";
+    case RollingModel::epsd: return "epsd";
+  }
+  return "?";
+}
+
+const char* rolling_set_name(contact::RollingSet r) {
+  switch (r) {
+    case contact::RollingSet::none: return "none";
+    case contact::RollingSet::constant: return "constant";
+    case contact::RollingSet::epsd: return "epsd";
+    case contact::RollingSet::mixed: return "mixed";
+  }
+  return "?";
+}
+
+void write_inputs(JsonWriter& j, const RunSpec& spec, const World& w) {
+  const Scene& s = w.scene();
+  const Particles& p = w.particles();
+  j.key("inputs").begin_object();
+  j.field("scene_file", spec.source);
+  j.field("thickness_m", s.thickness);
+  j.key("gravity").begin_array().value(s.gravity.x).value(s.gravity.y).end_array();
+  j.field("dt", s.dt);
+  j.field("steps", spec.steps);
+  j.field("record_every_steps", spec.record_every);
+  j.field("skin", s.skin);
+  j.field("bond_tolerance", s.bond_tolerance);
+  j.field("allow_unstable_dt", s.allow_unstable_dt);
+  j.key("materials").begin_object();
+  for (const auto& m : s.materials) {
+    j.key(m.name).begin_object();
+    j.field("density", m.density).field("k_n", m.k_n).field("c_n", m.c_n).field("k_t", m.k_t);
+    j.field("c_t", m.c_t).field("mu_t", m.mu_t).field("mu_r", m.mu_r);
+    j.field("rolling", rolling_name(m.rolling)).field("bonded", m.bonded);
+    j.end_object();
+  }
+  j.end_object();
+  // the resolved contact parameters of every pair of materials, as the kernel uses them
+  j.key("contact_pairs").begin_array();
+  const PairTable& t = w.pairs();
+  for (std::size_t a = 0; a < t.n; ++a)
+    for (std::size_t b = a; b < t.n; ++b) {
+      const ContactParams& c = t(a, b);
+      j.begin_object();
+      j.key("materials").begin_array().value(s.materials[a].name).value(s.materials[b].name).end_array();
+      j.field("k_n", c.k_n).field("c_n", c.c_n).field("k_t", c.k_t).field("c_t", c.c_t);
+      j.field("mu_t", c.mu_t).field("mu_r", c.mu_r).field("rolling", rolling_name(c.rolling));
+      j.field("k_roll", c.k_roll).field("bonded", c.bonded);
+      j.field("bond_tensile_strength", c.bond_tensile_strength);
+      j.field("bond_shear_strength", c.bond_shear_strength);
+      j.end_object();
+    }
+  j.end_array();
+  j.key("groups").begin_array();
+  for (std::size_t g = 0; g < s.groups.size(); ++g) {
+    std::uint64_t count = 0, fixed = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.group[i] == g) {
+        ++count;
+        fixed += p.fixed[i];
+      }
+    j.begin_object().field("name", s.groups[g]).field("particles", count).field("fixed", fixed).end_object();
+  }
+  j.end_array();
+  j.field("loads", static_cast<std::uint64_t>(s.loads.size()));
+  j.field("motions", static_cast<std::uint64_t>(s.motions.size()));
+  j.end_object();
+}
+
+std::string summary_json(const RunSpec& spec, const World* w, const RunOutcome& out, int threads) {
+  JsonWriter j;
+  j.begin_object();
+  j.field("dssi_version", DSSI_VERSION);
+  j.field("name", spec.name);
+  j.field("status", out.ok ? "ok" : "failed");
+  if (!out.ok) j.field("error", out.error);
+  j.field("thickness_m", spec.scene.thickness);
+  j.field("threads", threads);
+  if (w) {
+    const double n = static_cast<double>(w->particles().size());
+    j.field("particles", static_cast<std::uint64_t>(w->particles().size()));
+    j.field("dt", w->dt());
+    j.field("critical_dt", w->critical_step().dt);
+    j.field("dt_over_critical", w->dt() / w->critical_step().dt);
+    j.field("steps", w->step_count());
+    j.field("simulated_time", w->time());
+    j.field("wall_time_s", out.wall_seconds);
+    j.field("particle_steps_per_second",
+            out.wall_seconds > 0 ? n * static_cast<double>(w->step_count()) / out.wall_seconds : 0.0);
+    j.key("phase_time_s").begin_object();
+    j.field("search", w->phase_times().search).field("forces", w->phase_times().forces);
+    j.field("update", w->phase_times().update).end_object();
+    j.field("contact_list_builds", w->contacts().builds);
+    j.field("bonds", static_cast<std::uint64_t>(w->bonds().size()));
+    j.key("kernel").begin_object();
+    j.field("tangential", w->features().tangential).field("damping", w->features().damping);
+    j.field("rolling", rolling_set_name(w->features().rolling)).field("bonds", w->features().bonds);
+    j.end_object();
+    write_inputs(j, spec, *w);
+  }
+  j.end_object();
+  return j.str();
+}
+
+std::shared_ptr<spdlog::logger> make_logger(const fs::path& dir) {
+  auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
+  auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>((dir / "run.log").string(), true);
+  auto log = std::make_shared<spdlog::logger>("dssi", spdlog::sinks_init_list{console, file});
+  log->set_pattern("[%H:%M:%S] %v");
+  return log;
+}
+
+}  // namespace
+
+RunOutcome run_scene(const RunSpec& spec, const RunOptions& opt) {
+  fs::create_directories(opt.out);
+  // Results of an earlier run in this directory must not survive a failed rerun.
+  for (const char* stale : {"summary.json", "series.csv", "series.csv.partial"}) fs::remove(opt.out / stale);
+  if (opt.threads > 0) omp_set_num_threads(opt.threads);
+  const int threads = omp_get_max_threads();
+  auto log = make_logger(opt.out);
+  RunOutcome out;
+  std::unique_ptr<World> world;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  try {
+    try {
+      world = std::make_unique<World>(spec.scene);
+    } catch (const SceneError& e) {
+      throw InputError(spec.dt_location + ": dt: " + e.what());
+    }
+    const World& w = *world;
+    log->info("{}: {} particles ({} contact pairs listed, {} bonds), dt = {:.4g} s = {:.3f} of critical, {} steps, {} threads",
+              spec.name, w.particles().size(), w.contacts().size(), w.bonds().size(), w.dt(),
+              w.dt() / w.critical_step().dt, spec.steps, threads);
+    SeriesRecorder series(spec, w, opt.out / "series.csv");
+    series.record(w);
+    double next_progress = opt.progress_seconds;
+    for (std::uint64_t s = 1; s <= spec.steps; ++s) {
+      world->step();
+      if (s % spec.record_every == 0 || s == spec.steps) {
+        if (auto bad = first_non_finite(w.particles()))
+          throw std::runtime_error(fmt::format(
+              "blow-up at step {} (t = {:.6g} s): particle {} has a non-finite position or velocity; "
+              "likely cause: dt too large for the stiffest contact (dt / critical = {:.3f}) or an "
+              "extreme load",
+              s, w.time(), *bad, w.dt() / w.critical_step().dt));
+        series.record(w);
+      }
+      if (const double t = elapsed(); t >= next_progress) {
+        const double frac = static_cast<double>(s) / static_cast<double>(spec.steps);
+        log->info("step {}/{} ({:.1f} %), t = {:.4g} s, {:.3g} M particle-steps/s, ETA {:.0f} s", s,
+                  spec.steps, 100 * frac, w.time(),
+                  static_cast<double>(w.particles().size()) * static_cast<double>(s) / t / 1e6,
+                  t * (1 - frac) / frac);
+        next_progress = t + opt.progress_seconds;
+      }
+    }
+    out.wall_seconds = elapsed();
+    series.commit();
+    out.ok = true;
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    out.ok = false;
+    out.error = e.what();
+    out.wall_seconds = elapsed();
+    log->error("{}: failed: {}", spec.name, e.what());
+  }
+  out.steps = world ? world->step_count() : 0;
+  write_file_atomically(opt.out / "summary.json", summary_json(spec, world.get(), out, threads));
+  if (out.ok)
+    log->info("{}: done, {} steps in {:.2f} s ({:.3g} M particle-steps/s); results in {}", spec.name,
+              out.steps, out.wall_seconds,
+              static_cast<double>(world->particles().size()) * static_cast<double>(out.steps) /
+                  out.wall_seconds / 1e6,
+              opt.out.string());
+  log->flush();
+  return out;
+}
+
+}  // namespace dssi::runner

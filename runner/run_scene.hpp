@@ -1,0 +1,27 @@
+#pragma once
+// `dssi run`: one scene file to DIR/summary.json, DIR/series.csv and DIR/run.log.
+#include <filesystem>
+#include <string>
+
+#include "runner/scene_file.hpp"
+
+namespace dssi::runner {
+
+struct RunOptions {
+  std::filesystem::path out;
+  int threads = 0;              // 0: OpenMP's default
+  double progress_seconds = 2;  // wall-time interval between progress lines
+};
+
+struct RunOutcome {
+  bool ok = false;
+  std::string error;
+  double wall_seconds = 0;
+  std::uint64_t steps = 0;
+};
+
+// Runs the scene; never throws for a failure inside the run (it is recorded in summary.json
+// with status "failed"). Input errors (bad scene) are thrown before anything is written.
+RunOutcome run_scene(const RunSpec& spec, const RunOptions& opt);
+
+}  // namespace dssi::runner

@@ -1,0 +1,565 @@
+#include "runner/scene_file.hpp"
+
+#include <cmath>
+#include <map>
+#include <numbers>
+
+#include "runner/generators.hpp"
+#include "runner/yaml_reader.hpp"
+
+namespace dssi::runner {
+namespace {
+
+using YAML::Node;
+
+#define DSSI_TOP_KEYS                                                                       \
+  "name", "description", "thickness", "gravity", "dt", "duration", "steps", "allow_unstable_dt", \
+      "search", "bond_tolerance", "materials", "pairs", "particles", "loads", "motion", "record"
+
+// Keys of a material that are also allowed in a pair entry.
+#define DSSI_CONTACT_KEYS                                                                  \
+  "k_n", "c_n", "k_t", "c_t", "mu_t", "mu_r", "rolling", "k_roll", "rolling_damping_ratio", \
+      "bonded", "bond_tensile_strength", "bond_shear_strength"
+
+class SceneParser {
+ public:
+  explicit SceneParser(const std::string& path) : in_(path) { spec_.source = path; }
+
+  RunSpec parse() {
+    const Node root = in_.load();
+    in_.throw_if_errors();
+    if (!in_.check_map(root, "", {DSSI_TOP_KEYS})) in_.throw_if_errors();
+    Scene& s = spec_.scene;
+    spec_.name = in_.text(root, "", "name").value_or("scene");
+    s.thickness = in_.positive(root, "", "thickness", in_.number(root, "", "thickness").value_or(1.0));
+    if (auto g = in_.vec2(root, "", "gravity")) s.gravity = {(*g)[0], (*g)[1]};
+    if (auto dt = in_.number(root, "", "dt", true)) s.dt = in_.positive(root, "", "dt", *dt);
+    if (root["dt"]) spec_.dt_location = location(root["dt"]);
+    s.allow_unstable_dt = in_.boolean(root, "", "allow_unstable_dt").value_or(false);
+    s.bond_tolerance = in_.non_negative(root, "", "bond_tolerance",
+                                        in_.number(root, "", "bond_tolerance").value_or(0.01));
+    if (const Node search = root["search"]) {
+      if (in_.check_map(search, "search", {"skin"}))
+        s.skin = in_.non_negative(search, "search", "skin",
+                                  in_.number(search, "search", "skin").value_or(0.0));
+    }
+    parse_materials(root["materials"]);
+    if (root["pairs"]) parse_pairs(root["pairs"]);
+    parse_particles(root["particles"]);
+    if (root["loads"]) parse_loads(root["loads"]);
+    if (root["motion"]) parse_motions(root["motion"]);
+    parse_duration(root);
+    parse_record(root["record"]);
+    in_.throw_if_errors();
+    return std::move(spec_);
+  }
+
+ private:
+  std::string location(const Node& n) const {
+    return in_.file() + ":" + std::to_string(n.Mark().line + 1) + ":" +
+           std::to_string(n.Mark().column + 1);
+  }
+
+  // ---- materials and pairs ----
+  void parse_materials(const Node& mats) {
+    if (!mats) {
+      in_.error(mats, "materials", "missing (at least one material is required)");
+      return;
+    }
+    if (!mats.IsMap()) {  // keys are material names, free to choose
+      in_.error(mats, "materials", "expected a map from material names to their parameters");
+      return;
+    }
+    for (const auto& kv : mats) {
+      const std::string name = kv.first.as<std::string>();
+      const std::string path = "materials." + name;
+      const Node m = kv.second;
+      Material mat;
+      mat.name = name;
+      if (!in_.check_map(m, path, {"density", DSSI_CONTACT_KEYS})) continue;
+      mat.density = in_.positive(m, path, "density", in_.number(m, path, "density", true).value_or(1));
+      mat.k_n = in_.positive(m, path, "k_n", in_.number(m, path, "k_n", true).value_or(1));
+      ContactFields f = contact_fields(m, path);
+      mat.c_n = f.c_n.value_or(0);
+      mat.k_t = f.k_t.value_or(0);
+      mat.c_t = f.c_t.value_or(0);
+      mat.mu_t = f.mu_t.value_or(0);
+      mat.mu_r = f.mu_r.value_or(0);
+      mat.rolling = f.rolling.value_or(mat.mu_r > 0 ? RollingModel::constant : RollingModel::none);
+      mat.k_roll = f.k_roll;
+      mat.rolling_damping_ratio = f.rolling_damping_ratio.value_or(0.3);
+      mat.bonded = f.bonded.value_or(false);
+      mat.bond_tensile_strength = f.bond_tensile_strength.value_or(0);
+      mat.bond_shear_strength = f.bond_shear_strength.value_or(0);
+      material_ids_[name] = static_cast<std::uint16_t>(spec_.scene.materials.size());
+      spec_.scene.materials.push_back(mat);
+    }
+  }
+
+  struct ContactFields {
+    std::optional<double> c_n, k_t, c_t, mu_t, mu_r, k_roll, rolling_damping_ratio;
+    std::optional<double> bond_tensile_strength, bond_shear_strength, k_n;
+    std::optional<RollingModel> rolling;
+    std::optional<bool> bonded;
+  };
+
+  ContactFields contact_fields(const Node& m, const std::string& path) {
+    ContactFields f;
+    auto nn = [&](const char* key) -> std::optional<double> {
+      auto v = in_.number(m, path, key);
+      if (v) in_.non_negative(m, path, key, *v);
+      return v;
+    };
+    f.k_n = nn("k_n");
+    f.c_n = nn("c_n");
+    f.k_t = nn("k_t");
+    f.c_t = nn("c_t");
+    f.mu_t = nn("mu_t");
+    f.mu_r = nn("mu_r");
+    f.k_roll = nn("k_roll");
+    f.rolling_damping_ratio = nn("rolling_damping_ratio");
+    f.bond_tensile_strength = nn("bond_tensile_strength");
+    f.bond_shear_strength = nn("bond_shear_strength");
+    f.bonded = in_.boolean(m, path, "bonded");
+    if (auto r = in_.text(m, path, "rolling")) {
+      if (*r == "none") f.rolling = RollingModel::none;
+      else if (*r == "constant") f.rolling = RollingModel::constant;
+      else if (*r == "epsd") f.rolling = RollingModel::epsd;
+      else in_.error(m["rolling"], join(path, "rolling"), "expected none, constant or epsd, got '" + *r + "'");
+    }
+    return f;
+  }
+
+  std::optional<std::uint16_t> material_id(const Node& map, const std::string& path, const char* key) {
+    auto name = in_.text(map, path, key, true);
+    if (!name) return std::nullopt;
+    auto it = material_ids_.find(*name);
+    if (it == material_ids_.end()) {
+      in_.error(map[key], join(path, key), "no material named '" + *name + "'");
+      return std::nullopt;
+    }
+    return it->second;
+  }
+
+  void parse_pairs(const Node& pairs) {
+    if (!pairs.IsSequence()) {
+      in_.error(pairs, "pairs", "expected a list of pair entries");
+      return;
+    }
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      const Node e = pairs[k];
+      const std::string path = "pairs[" + std::to_string(k) + "]";
+      if (!in_.check_map(e, path, {"materials", DSSI_CONTACT_KEYS})) continue;
+      const Node names = e["materials"];
+      if (!names || !names.IsSequence() || names.size() != 2) {
+        in_.error(names ? names : e, join(path, "materials"), "expected two material names [a, b]");
+        continue;
+      }
+      PairOverride o;
+      bool ok = true;
+      for (int side = 0; side < 2; ++side) {
+        const std::string nm = names[side].as<std::string>();
+        auto it = material_ids_.find(nm);
+        if (it == material_ids_.end()) {
+          in_.error(names[side], join(path, "materials"), "no material named '" + nm + "'");
+          ok = false;
+        } else {
+          (side == 0 ? o.a : o.b) = it->second;
+        }
+      }
+      const ContactFields f = contact_fields(e, path);
+      o.k_n = f.k_n;
+      o.c_n = f.c_n;
+      o.k_t = f.k_t;
+      o.c_t = f.c_t;
+      o.mu_t = f.mu_t;
+      o.mu_r = f.mu_r;
+      o.k_roll = f.k_roll;
+      o.rolling_damping_ratio = f.rolling_damping_ratio;
+      o.rolling = f.rolling;
+      o.bonded = f.bonded;
+      o.bond_tensile_strength = f.bond_tensile_strength;
+      o.bond_shear_strength = f.bond_shear_strength;
+      if (ok) spec_.scene.pairs.push_back(o);
+    }
+  }
+
+  // ---- particles ----
+  std::uint16_t group_id(const std::string& name) {
+    auto it = group_ids_.find(name);
+    if (it != group_ids_.end()) return it->second;
+    const auto id = static_cast<std::uint16_t>(spec_.scene.groups.size());
+    spec_.scene.groups.push_back(name);
+    group_ids_[name] = id;
+    return id;
+  }
+
+  void parse_particles(const Node& list) {
+    if (!list || !list.IsSequence() || list.size() == 0) {
+      in_.error(list, "particles", "expected a list of particle generators (row, lattice, box, disk, disks)");
+      return;
+    }
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const std::string path = "particles[" + std::to_string(k) + "]";
+      const Node item = list[k];
+      if (!item.IsMap() || item.size() != 1) {
+        in_.error(item, path, "expected one of row:, lattice:, box:, disk:, disks:");
+        continue;
+      }
+      const std::string kind = item.begin()->first.as<std::string>();
+      const Node g = item.begin()->second;
+      const std::string gp = path + "." + kind;
+      if (kind == "row") row(g, gp);
+      else if (kind == "lattice") lattice(g, gp);
+      else if (kind == "box") box(g, gp);
+      else if (kind == "disk") single(g, gp);
+      else if (kind == "disks") many(g, gp);
+      else in_.error(item.begin()->first, path, "unknown generator '" + kind + "' (row, lattice, box, disk, disks)");
+    }
+  }
+
+  struct Common {
+    std::uint16_t material = 0, group = 0;
+    bool fixed = false, ok = false;
+    double vx = 0, vy = 0, omega = 0;
+  };
+
+  Common common(const Node& g, const std::string& path, bool fixed_default) {
+    Common c;
+    auto mat = material_id(g, path, "material");
+    c.group = group_id(in_.text(g, path, "group").value_or(mat ? spec_.scene.materials[*mat].name : "default"));
+    c.fixed = in_.boolean(g, path, "fixed").value_or(fixed_default);
+    c.vx = in_.number(g, path, "vx").value_or(0);
+    c.vy = in_.number(g, path, "vy").value_or(0);
+    c.omega = in_.number(g, path, "omega").value_or(0);
+    c.ok = mat.has_value();
+    if (mat) c.material = *mat;
+    return c;
+  }
+
+  void add(const std::vector<DiskGeom>& geom, const Common& c) {
+    if (!c.ok) return;
+    const double density = spec_.scene.materials[c.material].density;
+    for (const auto& d : geom) {
+      ParticleSpec p;
+      p.x = d.x;
+      p.y = d.y;
+      p.radius = d.r;
+      p.vx = c.vx;
+      p.vy = c.vy;
+      p.omega = c.omega;
+      p.material = c.material;
+      p.group = c.group;
+      p.fixed = c.fixed;
+      p.mass = density * std::numbers::pi * d.r * d.r * spec_.scene.thickness;
+      p.inertia = 0.5 * p.mass * d.r * d.r;  // solid disk
+      spec_.scene.particles.add(p);
+    }
+  }
+
+  double radius(const Node& g, const std::string& path) {
+    return in_.positive(g, path, "radius", in_.number(g, path, "radius", true).value_or(1));
+  }
+
+  int count(const Node& g, const std::string& path, const char* key) {
+    const auto v = in_.integer(g, path, key, true).value_or(1);
+    if (v < 1) in_.error(g[key], join(path, key), "must be at least 1");
+    return static_cast<int>(std::max<long long>(v, 1));
+  }
+
+#define DSSI_COMMON_KEYS "material", "group", "fixed", "vx", "vy", "omega"
+
+  void row(const Node& g, const std::string& path) {
+    if (!in_.check_map(g, path, {DSSI_COMMON_KEYS, "start", "count", "radius", "spacing", "direction"})) return;
+    const Common c = common(g, path, false);
+    const auto start = in_.vec2(g, path, "start", true).value_or(std::array<double, 2>{0, 0});
+    const auto dir = in_.vec2(g, path, "direction").value_or(std::array<double, 2>{1, 0});
+    const double r = radius(g, path);
+    const double spacing = in_.number(g, path, "spacing").value_or(2 * r);
+    add(make_row(start[0], start[1], dir[0], dir[1], count(g, path, "count"), r, spacing), c);
+  }
+
+  void lattice(const Node& g, const std::string& path) {
+    if (!in_.check_map(g, path, {DSSI_COMMON_KEYS, "kind", "origin", "columns", "rows", "radius",
+                                 "spacing", "radius_jitter", "seed"}))
+      return;
+    const Common c = common(g, path, false);
+    const std::string kind = in_.text(g, path, "kind").value_or("hexagonal");
+    if (kind != "hexagonal" && kind != "rectangular")
+      in_.error(g["kind"], join(path, "kind"), "expected hexagonal or rectangular, got '" + kind + "'");
+    const auto origin = in_.vec2(g, path, "origin", true).value_or(std::array<double, 2>{0, 0});
+    const double r = radius(g, path);
+    const double spacing = in_.number(g, path, "spacing").value_or(2 * r);
+    if (spacing < 2 * r) in_.error(g["spacing"], join(path, "spacing"), "must be at least the diameter");
+    const double jitter = in_.number(g, path, "radius_jitter").value_or(0);
+    if (jitter < 0 || jitter >= 1) in_.error(g["radius_jitter"], join(path, "radius_jitter"), "must be in [0, 1)");
+    const auto seed = in_.integer(g, path, "seed").value_or(1);
+    add(make_lattice(kind == "hexagonal", origin[0], origin[1], count(g, path, "columns"),
+                     count(g, path, "rows"), r, spacing, jitter, static_cast<std::uint64_t>(seed)),
+        c);
+  }
+
+  void box(const Node& g, const std::string& path) {
+    if (!in_.check_map(g, path, {DSSI_COMMON_KEYS, "lower", "upper", "radius", "open_top"})) return;
+    const Common c = common(g, path, true);
+    const auto lo = in_.vec2(g, path, "lower", true).value_or(std::array<double, 2>{0, 0});
+    const auto hi = in_.vec2(g, path, "upper", true).value_or(std::array<double, 2>{1, 1});
+    if (hi[0] <= lo[0] || hi[1] <= lo[1]) in_.error(g["upper"], join(path, "upper"), "must lie above and right of lower");
+    add(make_box(lo[0], lo[1], hi[0], hi[1], radius(g, path), in_.boolean(g, path, "open_top").value_or(true)), c);
+  }
+
+  void single(const Node& g, const std::string& path) {
+    if (!in_.check_map(g, path, {DSSI_COMMON_KEYS, "x", "y", "radius", "mass", "inertia"})) return;
+    const Common c = common(g, path, false);
+    const double x = in_.number(g, path, "x", true).value_or(0);
+    const double y = in_.number(g, path, "y", true).value_or(0);
+    const double r = radius(g, path);
+    const std::size_t before = spec_.scene.particles.size();
+    add({{x, y, r}}, c);
+    if (spec_.scene.particles.size() == before) return;
+    // "each particle may be given specific inertia properties" (seed paper, abstract)
+    Particles& p = spec_.scene.particles;
+    if (auto m = in_.number(g, path, "mass")) {
+      p.mass[before] = in_.positive(g, path, "mass", *m);
+      p.inertia[before] = 0.5 * *m * r * r;
+    }
+    if (auto i = in_.number(g, path, "inertia")) p.inertia[before] = in_.positive(g, path, "inertia", *i);
+    if (!p.fixed[before]) {
+      p.inv_mass[before] = 1.0 / p.mass[before];
+      p.inv_inertia[before] = 1.0 / p.inertia[before];
+    }
+  }
+
+  void many(const Node& g, const std::string& path) {
+    if (!in_.check_map(g, path, {DSSI_COMMON_KEYS, "xyr"})) return;
+    const Common c = common(g, path, false);
+    const Node list = g["xyr"];
+    if (!list || !list.IsSequence()) {
+      in_.error(list ? list : g, join(path, "xyr"), "expected a list of [x, y, radius]");
+      return;
+    }
+    std::vector<DiskGeom> geom;
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const std::string ip = join(path, "xyr") + "[" + std::to_string(k) + "]";
+      if (!list[k].IsSequence() || list[k].size() != 3) {
+        in_.error(list[k], ip, "expected [x, y, radius]");
+        continue;
+      }
+      auto x = in_.as_number(list[k][0], ip), y = in_.as_number(list[k][1], ip), r = in_.as_number(list[k][2], ip);
+      if (x && y && r) {
+        if (*r <= 0) in_.error(list[k][2], ip, "radius must be positive");
+        geom.push_back({*x, *y, *r});
+      }
+    }
+    add(geom, c);
+  }
+
+  // ---- loads and motion ----
+  std::optional<std::uint16_t> movable_group(const Node& e, const std::string& path) {
+    auto name = in_.text(e, path, "group", true);
+    if (!name) return std::nullopt;
+    auto it = group_ids_.find(*name);
+    if (it == group_ids_.end()) {
+      in_.error(e["group"], join(path, "group"), "no particle group named '" + *name + "'");
+      return std::nullopt;
+    }
+    const Particles& p = spec_.scene.particles;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.group[i] == it->second && p.fixed[i]) {
+        in_.error(e["group"], join(path, "group"),
+                  "group '" + *name + "' holds fixed boundary particles, which take no loads or motion");
+        return std::nullopt;
+      }
+    return it->second;
+  }
+
+  TimeFunction time_function(const Node& n, const std::string& path) {
+    TimeFunction f;
+    if (n.IsScalar()) {
+      if (auto v = in_.as_number(n, path)) f.terms.push_back({TimeTerm::Kind::constant, *v});
+      return f;
+    }
+    if (n.IsSequence()) {
+      for (std::size_t k = 0; k < n.size(); ++k) {
+        const TimeFunction part = time_function(n[k], path + "[" + std::to_string(k) + "]");
+        f.terms.insert(f.terms.end(), part.terms.begin(), part.terms.end());
+      }
+      return f;
+    }
+    if (!n.IsMap() || n.size() != 1) {
+      in_.error(n, path, "expected a number, {constant: v}, {ramp: {...}}, {sine: {...}} or a list of them");
+      return f;
+    }
+    const std::string kind = n.begin()->first.as<std::string>();
+    const Node a = n.begin()->second;
+    const std::string p = path + "." + kind;
+    if (kind == "constant") {
+      if (auto v = in_.as_number(a, p)) f.terms.push_back({TimeTerm::Kind::constant, *v});
+    } else if (kind == "ramp") {
+      if (!in_.check_map(a, p, {"t0", "t1", "from", "to"})) return f;
+      TimeTerm r{TimeTerm::Kind::ramp};
+      r.t0 = in_.number(a, p, "t0", true).value_or(0);
+      r.t1 = in_.number(a, p, "t1", true).value_or(1);
+      if (r.t1 <= r.t0) in_.error(a["t1"], join(p, "t1"), "must be after t0");
+      const double from = in_.number(a, p, "from").value_or(0);
+      r.value = in_.number(a, p, "to", true).value_or(0) - from;
+      if (from != 0) f.terms.push_back({TimeTerm::Kind::constant, from});
+      f.terms.push_back(r);
+    } else if (kind == "sine") {
+      if (!in_.check_map(a, p, {"amplitude", "frequency", "phase", "start", "end"})) return f;
+      TimeTerm s{TimeTerm::Kind::sine};
+      s.amplitude = in_.number(a, p, "amplitude", true).value_or(0);
+      s.frequency = in_.non_negative(a, p, "frequency", in_.number(a, p, "frequency", true).value_or(0));
+      s.phase = in_.number(a, p, "phase").value_or(0);
+      s.t0 = in_.number(a, p, "start").value_or(0);
+      s.end = in_.number(a, p, "end").value_or(-1);
+      f.terms.push_back(s);
+    } else {
+      in_.error(n.begin()->first, path, "unknown function '" + kind + "' (constant, ramp, sine)");
+    }
+    return f;
+  }
+
+  void parse_loads(const Node& list) {
+    if (!list.IsSequence()) {
+      in_.error(list, "loads", "expected a list of loads");
+      return;
+    }
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const std::string path = "loads[" + std::to_string(k) + "]";
+      const Node e = list[k];
+      if (!in_.check_map(e, path, {"group", "fx", "fy", "torque", "per_particle"})) continue;
+      GroupLoad l;
+      auto g = movable_group(e, path);
+      if (e["fx"]) l.fx = time_function(e["fx"], join(path, "fx"));
+      if (e["fy"]) l.fy = time_function(e["fy"], join(path, "fy"));
+      if (e["torque"]) l.torque = time_function(e["torque"], join(path, "torque"));
+      l.per_particle = in_.boolean(e, path, "per_particle").value_or(false);
+      if (g) {
+        l.group = *g;
+        spec_.scene.loads.push_back(l);
+      }
+    }
+  }
+
+  void parse_motions(const Node& list) {
+    if (!list.IsSequence()) {
+      in_.error(list, "motion", "expected a list of prescribed motions");
+      return;
+    }
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const std::string path = "motion[" + std::to_string(k) + "]";
+      const Node e = list[k];
+      if (!in_.check_map(e, path, {"group", "vx", "vy", "ux", "uy", "omega"})) continue;
+      GroupMotion m;
+      auto g = movable_group(e, path);
+      auto axis = [&](const char* v, const char* u, MotionKind& kind, TimeFunction& fn) {
+        if (e[v] && e[u]) in_.error(e[u], join(path, u), std::string("give either ") + v + " or " + u + ", not both");
+        if (e[v]) { kind = MotionKind::velocity; fn = time_function(e[v], join(path, v)); }
+        else if (e[u]) { kind = MotionKind::displacement; fn = time_function(e[u], join(path, u)); }
+      };
+      axis("vx", "ux", m.x, m.fx);
+      axis("vy", "uy", m.y, m.fy);
+      if (e["omega"]) { m.rotation = MotionKind::velocity; m.frot = time_function(e["omega"], join(path, "omega")); }
+      if (g) {
+        m.group = *g;
+        spec_.scene.motions.push_back(m);
+      }
+    }
+  }
+
+  // ---- duration and recording ----
+  void parse_duration(const Node& root) {
+    const double dt = spec_.scene.dt > 0 ? spec_.scene.dt : 1;
+    if (root["duration"] && root["steps"]) in_.error(root["steps"], "steps", "give either duration or steps, not both");
+    if (auto d = in_.number(root, "", "duration")) {
+      in_.positive(root, "", "duration", *d);
+      spec_.steps = static_cast<std::uint64_t>(std::llround(std::max(*d, 0.0) / dt));
+    } else if (auto s = in_.integer(root, "", "steps")) {
+      if (*s < 1) in_.error(root["steps"], "steps", "must be at least 1");
+      spec_.steps = static_cast<std::uint64_t>(std::max<long long>(*s, 1));
+    } else {
+      in_.error(root, "duration", "missing (give duration in s, or steps)");
+    }
+  }
+
+  void parse_record(const Node& rec) {
+    const double dt = spec_.scene.dt > 0 ? spec_.scene.dt : 1;
+    spec_.record_every = std::max<std::uint64_t>(1, spec_.steps / 1000);
+    std::vector<std::string> names = {"kinetic_energy", "contacts"};
+    if (rec) {
+      if (!in_.check_map(rec, "record", {"every", "quantities"})) return;
+      if (auto e = in_.number(rec, "record", "every")) {
+        in_.positive(rec, "record", "every", *e);
+        spec_.record_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(*e / dt)));
+      }
+      if (const Node q = rec["quantities"]) {
+        if (!q.IsSequence()) {
+          in_.error(q, "record.quantities", "expected a list of quantity names");
+        } else {
+          names.clear();
+          for (std::size_t k = 0; k < q.size(); ++k) names.push_back(q[k].as<std::string>());
+        }
+      }
+    }
+    for (std::size_t k = 0; k < names.size(); ++k)
+      quantity(names[k], rec && rec["quantities"] ? rec["quantities"][k] : rec, "record.quantities[" + std::to_string(k) + "]");
+  }
+
+  void quantity(const std::string& name, const Node& at, const std::string& path) {
+    static const std::map<std::string, Field> fields = {
+        {"x", Field::x}, {"y", Field::y}, {"vx", Field::vx}, {"vy", Field::vy},
+        {"omega", Field::omega}, {"theta", Field::theta}, {"ux", Field::ux}, {"uy", Field::uy},
+        {"fx", Field::fx}, {"fy", Field::fy}, {"torque", Field::torque}};
+    Quantity q;
+    q.column = name;
+    if (name == "kinetic_energy") q.kind = Quantity::Kind::kinetic_energy;
+    else if (name == "potential_energy") q.kind = Quantity::Kind::potential_energy;
+    else if (name == "contacts") q.kind = Quantity::Kind::contacts;
+    else if (name == "bonds") q.kind = Quantity::Kind::bonds;
+    else {
+      // group.<name>.<field> or particle.<index>.<field>
+      const auto a = name.find('.'), b = name.rfind('.');
+      const std::string head = name.substr(0, a);
+      const std::string mid = a != std::string::npos && b > a ? name.substr(a + 1, b - a - 1) : "";
+      const std::string tail = b != std::string::npos ? name.substr(b + 1) : "";
+      const auto f = fields.find(tail);
+      if ((head != "group" && head != "particle") || mid.empty() || f == fields.end()) {
+        in_.error(at, path, "unknown quantity '" + name + "' (kinetic_energy, potential_energy, contacts, bonds, "
+                            "group.<name>.<field>, particle.<index>.<field>; fields: x y vx vy omega theta ux uy fx fy torque)");
+        return;
+      }
+      q.field = f->second;
+      if (head == "group") {
+        q.kind = Quantity::Kind::group;
+        auto it = group_ids_.find(mid);
+        if (it == group_ids_.end()) {
+          in_.error(at, path, "no particle group named '" + mid + "'");
+          return;
+        }
+        q.index = it->second;
+      } else {
+        q.kind = Quantity::Kind::particle;
+        char* end = nullptr;
+        const unsigned long long idx = std::strtoull(mid.c_str(), &end, 10);
+        if (*end != '\0' || idx >= spec_.scene.particles.size()) {
+          in_.error(at, path, "particle index '" + mid + "' is not between 0 and " +
+                                  std::to_string(spec_.scene.particles.size() - 1));
+          return;
+        }
+        q.index = static_cast<std::size_t>(idx);
+      }
+    }
+    spec_.quantities.push_back(q);
+  }
+
+  YamlReader in_;
+  RunSpec spec_;
+  std::map<std::string, std::uint16_t> material_ids_, group_ids_;
+};
+
+}  // namespace
+
+RunSpec load_scene_file(const std::string& path) { return SceneParser(path).parse(); }
+
+}  // namespace dssi::runner

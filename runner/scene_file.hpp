@@ -1,0 +1,34 @@
+#pragma once
+// Scene files: YAML in, an engine Scene plus what to run and record out.
+// The format is documented in README.md ("Scene files").
+#include <string>
+#include <vector>
+
+#include "engine/scene.hpp"
+
+namespace dssi::runner {
+
+enum class Field { x, y, vx, vy, omega, theta, ux, uy, fx, fy, torque };
+
+struct Quantity {
+  enum class Kind { kinetic_energy, potential_energy, contacts, bonds, group, particle };
+  Kind kind = Kind::kinetic_energy;
+  std::size_t index = 0;  // group id or particle id
+  Field field = Field::x;
+  std::string column;     // CSV column name
+};
+
+struct RunSpec {
+  std::string source;      // scene file path
+  std::string name;
+  Scene scene;
+  std::uint64_t steps = 0;
+  std::uint64_t record_every = 0;  // steps between rows of series.csv
+  std::vector<Quantity> quantities;
+  std::string dt_location;  // "file:line:col" of the dt key, for messages about dt
+};
+
+// Parses and validates a scene file; throws InputError listing every problem.
+RunSpec load_scene_file(const std::string& path);
+
+}  // namespace dssi::runner

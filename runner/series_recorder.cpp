@@ -1,0 +1,91 @@
+#include "runner/series_recorder.hpp"
+
+#include <fmt/format.h>
+
+namespace dssi::runner {
+namespace {
+
+double field_of(const Particles& p, std::size_t i, Field f) {
+  switch (f) {
+    case Field::x: return p.x[i];
+    case Field::y: return p.y[i];
+    case Field::vx: return p.vx[i];
+    case Field::vy: return p.vy[i];
+    case Field::omega: return p.omega[i];
+    case Field::theta: return p.theta[i];
+    case Field::ux: return p.x[i] - p.x0[i];
+    case Field::uy: return p.y[i] - p.y0[i];
+    case Field::fx: return p.fx[i];
+    case Field::fy: return p.fy[i];
+    case Field::torque: return p.torque[i];
+  }
+  return 0;
+}
+
+bool is_resultant(Field f) { return f == Field::fx || f == Field::fy || f == Field::torque; }
+
+}  // namespace
+
+std::size_t touching_contacts(const World& w) {
+  const Particles& p = w.particles();
+  const ContactList& l = w.contacts();
+  std::size_t n = 0;
+  for (std::size_t i = 0; i + 1 < l.offset.size(); ++i)
+    for (std::uint32_t c = l.offset[i]; c < l.offset[i + 1]; ++c) {
+      const std::uint32_t j = l.partner[c];
+      const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], reach = p.radius[i] + p.radius[j];
+      n += dx * dx + dy * dy < reach * reach;
+    }
+  return n;
+}
+
+double evaluate(const Quantity& q, const World& w, const std::vector<std::vector<std::uint32_t>>& members) {
+  const Particles& p = w.particles();
+  switch (q.kind) {
+    case Quantity::Kind::kinetic_energy: {
+      double e = 0;
+      for (std::size_t i = 0; i < p.size(); ++i)
+        if (!p.fixed[i])
+          e += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) +
+               0.5 * p.inertia[i] * p.omega[i] * p.omega[i];
+      return e;
+    }
+    case Quantity::Kind::potential_energy: {
+      const Gravity g = w.scene().gravity;
+      double e = 0;
+      for (std::size_t i = 0; i < p.size(); ++i)
+        if (!p.fixed[i]) e -= p.mass[i] * (g.x * p.x[i] + g.y * p.y[i]);
+      return e;
+    }
+    case Quantity::Kind::contacts: return static_cast<double>(touching_contacts(w));
+    case Quantity::Kind::bonds: return static_cast<double>(w.bonds().size());
+    case Quantity::Kind::particle: return field_of(p, q.index, q.field);
+    case Quantity::Kind::group: {
+      const auto& m = members[q.index];
+      double s = 0;
+      for (auto i : m) s += field_of(p, i, q.field);
+      return is_resultant(q.field) || m.empty() ? s : s / static_cast<double>(m.size());
+    }
+  }
+  return 0;
+}
+
+SeriesRecorder::SeriesRecorder(const RunSpec& spec, const World& w, const std::filesystem::path& file)
+    : spec_(spec), members_(w.scene().groups.size()), file_(file) {
+  const Particles& p = w.particles();
+  for (std::uint32_t i = 0; i < p.size(); ++i) members_[p.group[i]].push_back(i);
+  std::string header = "time";
+  for (const auto& q : spec_.quantities) header += "," + q.column;
+  // Forces and energies are for a slab of this thickness (2D: per metre when it is 1 m).
+  header += ",thickness_m\n";
+  file_.write(header);
+}
+
+void SeriesRecorder::record(const World& w) {
+  line_ = fmt::format("{}", w.time());
+  for (const auto& q : spec_.quantities) line_ += fmt::format(",{}", evaluate(q, w, members_));
+  line_ += fmt::format(",{}\n", w.scene().thickness);
+  file_.write(line_);
+}
+
+}  // namespace dssi::runner

@@ -1,0 +1,34 @@
+#pragma once
+// series.csv: one row per record interval, simulated quantities only (no timings), so two runs
+// of one scene compare byte for byte. Written through an AtomicFile.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "engine/world.hpp"
+#include "runner/atomic_file.hpp"
+#include "runner/scene_file.hpp"
+
+namespace dssi::runner {
+
+// Value of one recorded quantity. Kinematic fields of a group are means over its particles;
+// force fields (fx, fy, torque) are sums, the group's resultant. Energies use the half-step
+// velocities the leapfrog scheme holds and count only particles that can move.
+double evaluate(const Quantity& q, const World& w, const std::vector<std::vector<std::uint32_t>>& members);
+
+std::size_t touching_contacts(const World& w);
+
+class SeriesRecorder {
+ public:
+  SeriesRecorder(const RunSpec& spec, const World& w, const std::filesystem::path& file);
+  void record(const World& w);
+  void commit() { file_.commit(); }
+
+ private:
+  const RunSpec& spec_;
+  std::vector<std::vector<std::uint32_t>> members_;  // particles of each group
+  AtomicFile file_;
+  std::string line_;
+};
+
+}  // namespace dssi::runner
