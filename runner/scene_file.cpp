@@ -79,7 +79,7 @@ class SceneParser {
       if (!in_.check_map(m, path, {"density", DSSI_CONTACT_KEYS})) continue;
       mat.density = in_.positive(m, path, "density", in_.number(m, path, "density", true).value_or(1));
       mat.k_n = in_.positive(m, path, "k_n", in_.number(m, path, "k_n", true).value_or(1));
-      ContactFields f = contact_fields(m, path);
+      ContactFields f = contact_fields(m, path, false);
       mat.c_n = f.c_n.value_or(0);
       mat.k_t = f.k_t.value_or(0);
       mat.c_t = f.c_t.value_or(0);
@@ -103,14 +103,15 @@ class SceneParser {
     std::optional<bool> bonded;
   };
 
-  ContactFields contact_fields(const Node& m, const std::string& path) {
+  // k_n is required of a material (read there) and optional in a pair entry.
+  ContactFields contact_fields(const Node& m, const std::string& path, bool with_k_n) {
     ContactFields f;
     auto nn = [&](const char* key) -> std::optional<double> {
       auto v = in_.number(m, path, key);
       if (v) in_.non_negative(m, path, key, *v);
       return v;
     };
-    f.k_n = nn("k_n");
+    if (with_k_n) f.k_n = nn("k_n");
     f.c_n = nn("c_n");
     f.k_t = nn("k_t");
     f.c_t = nn("c_t");
@@ -167,7 +168,7 @@ class SceneParser {
           (side == 0 ? o.a : o.b) = it->second;
         }
       }
-      const ContactFields f = contact_fields(e, path);
+      const ContactFields f = contact_fields(e, path, true);
       o.k_n = f.k_n;
       o.c_n = f.c_n;
       o.k_t = f.k_t;

@@ -11,8 +11,9 @@ add_executable(dssi_tests
   test_kinematics.cpp
   test_contact_search.cpp
   test_stability.cpp
+  test_scene_file.cpp
 )
-target_link_libraries(dssi_tests PRIVATE dssi_engine dssi_flags doctest::doctest)
+target_link_libraries(dssi_tests PRIVATE dssi_engine dssi_runner dssi_flags doctest::doctest)
 doctest_discover_tests(dssi_tests)
 
 # Thread-count determinism: its own executable so the ThreadSanitizer preset can run just it.
