@@ -1,5 +1,7 @@
 #include "engine/cell_grid.hpp"
 
+#include "engine/parallel.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -23,7 +25,7 @@ void bin_particles(const Particles& p, double min_cell, CellGrid& grid) {
   const std::size_t n = p.size();
   double xmin = std::numeric_limits<double>::max(), ymin = xmin;
   double xmax = std::numeric_limits<double>::lowest(), ymax = xmax;
-#pragma omp parallel for schedule(static) reduction(min : xmin, ymin) reduction(max : xmax, ymax)
+#pragma omp parallel for schedule(static) reduction(min : xmin, ymin) reduction(max : xmax, ymax) if (worth_parallel(n))
   for (std::size_t i = 0; i < n; ++i) {
     xmin = std::min(xmin, p.x[i]);
     xmax = std::max(xmax, p.x[i]);

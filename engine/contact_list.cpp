@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "engine/bond_list.hpp"
+#include "engine/parallel.hpp"
 
 namespace dssi {
 namespace {
@@ -40,7 +41,7 @@ void rebuild_contact_list(const Particles& p, const ContactListOptions& opt,
 
   // Pass 1: count each particle's pairs; pass 2: fill them, sorted by j.
   std::vector<std::uint32_t> offset(n + 1, 0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (worth_parallel(n))
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t count = 0;
     for_each_neighbour(p, grid, opt.skin, bonds, static_cast<std::uint32_t>(i),
@@ -50,7 +51,7 @@ void rebuild_contact_list(const Particles& p, const ContactListOptions& opt,
   for (std::size_t i = 0; i < n; ++i) offset[i + 1] += offset[i];
   const std::size_t m = offset[n];
   std::vector<std::uint32_t> partner(m);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (worth_parallel(n))
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t* out = partner.data() + offset[i];
     std::uint32_t k = 0;
@@ -64,7 +65,7 @@ void rebuild_contact_list(const Particles& p, const ContactListOptions& opt,
   std::vector<double> rolling(opt.rolling_history ? m : 0, 0.0);
   const bool had_list = list.offset.size() == n + 1;
   if (had_list && (opt.tangential_history || opt.rolling_history)) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (worth_parallel(n))
     for (std::size_t i = 0; i < n; ++i) {
       std::uint32_t a = list.offset[i];
       const std::uint32_t a_end = list.offset[i + 1];

@@ -1,5 +1,7 @@
 #include "engine/forces.hpp"
 
+#include "engine/parallel.hpp"
+
 #include <cmath>
 #include <type_traits>
 
@@ -29,7 +31,7 @@ void contact_forces(Particles& p, const PairTable& table, ContactList& list, dou
   double* __restrict fjy = list.fj_y.data();
   double* __restrict tj = list.tj.data();
 
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (worth_parallel(p.size()))
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     double fxi = 0, fyi = 0, ti = 0;
@@ -101,7 +103,7 @@ ContactForceFn generic_contact_kernel() {
 
 void compute_bond_forces(const Particles& p, const PairTable& table, BondList& bonds, double dt) {
   const auto nb = static_cast<std::int64_t>(bonds.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (worth_parallel(bonds.size()))
   for (std::int64_t bb = 0; bb < nb; ++bb) {
     const auto b = static_cast<std::size_t>(bb);
     const std::uint32_t i = bonds.i[b], j = bonds.j[b];

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "engine/parallel.hpp"
 #include "engine/bond_list.hpp"
 #include "engine/contact_list.hpp"
 #include "engine/loads.hpp"
@@ -25,7 +26,7 @@ double integrate_leapfrog(Particles& p, const ContactList& list, const BondList&
                           const StepLoads& loads, const StepMotion& motion, Gravity g, double dt) {
   const auto n = static_cast<std::int64_t>(p.size());
   double max_d2 = 0;
-#pragma omp parallel for schedule(static) reduction(max : max_d2)
+#pragma omp parallel for schedule(static) reduction(max : max_d2) if (worth_parallel(p.size()))
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     double fx = p.fx[i], fy = p.fy[i], t = p.torque[i];

@@ -1,5 +1,7 @@
 #include "engine/stability.hpp"
 
+#include "engine/parallel.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -48,7 +50,7 @@ CriticalStep critical_time_step(const Particles& p, const PairTable& table) {
 std::optional<std::size_t> first_non_finite(const Particles& p) {
   const std::size_t n = p.size();
   std::size_t first = n;
-#pragma omp parallel for schedule(static) reduction(min : first)
+#pragma omp parallel for schedule(static) reduction(min : first) if (worth_parallel(n))
   for (std::size_t i = 0; i < n; ++i) {
     const double s = p.x[i] + p.y[i] + p.vx[i] + p.vy[i] + p.omega[i] + p.theta[i];
     if (!std::isfinite(s)) first = std::min(first, i);
