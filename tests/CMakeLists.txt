@@ -9,6 +9,7 @@ add_executable(dssi_tests
   test_friction.cpp
   test_rolling.cpp
   test_kinematics.cpp
+  test_loads.cpp
   test_contact_search.cpp
   test_stability.cpp
   test_scene_file.cpp

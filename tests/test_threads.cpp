@@ -80,7 +80,7 @@ std::uint64_t state_hash(const Particles& p) {
 
 std::uint64_t run_with_threads(int threads, int steps) {
   omp_set_num_threads(threads);
-  World w(settling_bed(40, 30));
+  World w(settling_bed(60, 40));
   w.run(static_cast<std::uint64_t>(steps));
   REQUIRE(w.contacts().builds > 2);
   REQUIRE(w.bonds().size() > 0);
