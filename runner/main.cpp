@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   run->add_option("scene", scene, "scene file (YAML)")->required()->check(CLI::ExistingFile);
   run->add_option("-o,--out", opt.out, "output directory")->required();
   run->add_option("-t,--threads", opt.threads, "engine threads (default: OpenMP's)")->check(CLI::NonNegativeNumber);
+  run->add_flag("--generic-kernel", opt.generic_kernel,
+                "run the contact kernel with every slot compiled in (for benchmarks)");
 
   CLI11_PARSE(app, argc, argv);
   try {

@@ -93,7 +93,8 @@ void write_inputs(JsonWriter& j, const RunSpec& spec, const World& w) {
   j.end_object();
 }
 
-std::string summary_json(const RunSpec& spec, const World* w, const RunOutcome& out, int threads) {
+std::string summary_json(const RunSpec& spec, const World* w, const RunOutcome& out, int threads,
+                         bool generic) {
   JsonWriter j;
   j.begin_object();
   j.field("dssi_version", DSSI_VERSION);
@@ -121,6 +122,7 @@ std::string summary_json(const RunSpec& spec, const World* w, const RunOutcome& 
     j.key("kernel").begin_object();
     j.field("tangential", w->features().tangential).field("damping", w->features().damping);
     j.field("rolling", rolling_set_name(w->features().rolling)).field("bonds", w->features().bonds);
+    j.field("generic", generic);
     j.end_object();
     write_inputs(j, spec, *w);
   }
@@ -155,6 +157,7 @@ RunOutcome run_scene(const RunSpec& spec, const RunOptions& opt) {
     } catch (const SceneError& e) {
       throw InputError(spec.dt_location + ": dt: " + e.what());
     }
+    if (opt.generic_kernel) world->use_generic_kernel();
     const World& w = *world;
     log->info("{}: {} particles ({} contact pairs listed, {} bonds), dt = {:.4g} s = {:.3f} of critical, {} steps, {} threads",
               spec.name, w.particles().size(), w.contacts().size(), w.bonds().size(), w.dt(),
@@ -194,7 +197,7 @@ RunOutcome run_scene(const RunSpec& spec, const RunOptions& opt) {
     log->error("{}: failed: {}", spec.name, e.what());
   }
   out.steps = world ? world->step_count() : 0;
-  write_file_atomically(opt.out / "summary.json", summary_json(spec, world.get(), out, threads));
+  write_file_atomically(opt.out / "summary.json", summary_json(spec, world.get(), out, threads, opt.generic_kernel));
   if (out.ok)
     log->info("{}: done, {} steps in {:.2f} s ({:.3g} M particle-steps/s); results in {}", spec.name,
               out.steps, out.wall_seconds,

@@ -11,6 +11,7 @@ struct RunOptions {
   std::filesystem::path out;
   int threads = 0;              // 0: OpenMP's default
   double progress_seconds = 2;  // wall-time interval between progress lines
+  bool generic_kernel = false;  // benchmarks: every contact slot compiled in (same physics)
 };
 
 struct RunOutcome {
