@@ -6,6 +6,11 @@ add_library(dssi_runner STATIC
   atomic_file.cpp
   series_recorder.cpp
   run_scene.cpp
+  analysis/frequency.cpp
+  analysis/elastic.cpp
+  analysis/settlement.cpp
+  analysis/repose.cpp
+  analysis/uplift.cpp
 )
 target_include_directories(dssi_runner PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(dssi_runner PUBLIC DSSI_VERSION="${PROJECT_VERSION}")

@@ -13,6 +13,7 @@ add_executable(dssi_tests
   test_contact_search.cpp
   test_stability.cpp
   test_scene_file.cpp
+  test_analysis.cpp
 )
 target_link_libraries(dssi_tests PRIVATE dssi_engine dssi_runner dssi_flags doctest::doctest)
 doctest_discover_tests(dssi_tests)

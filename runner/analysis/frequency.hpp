@@ -1,0 +1,31 @@
+#pragma once
+// Natural frequency and damping of a recorded displacement history (studies 4-6).
+#include <optional>
+#include <vector>
+
+namespace dssi::analysis {
+
+struct Signal {
+  std::vector<double> t, y;  // uniformly sampled
+};
+
+// The samples with t0 <= t <= t1.
+Signal window(const Signal& s, double t0, double t1);
+
+struct FrequencyEstimate {
+  double fft_hz = 0;             // Hann-windowed, zero-padded FFT peak, refined by a parabola
+                                 // through the log-magnitudes of the three top bins
+  double zero_crossing_hz = 0;   // mean period between the first and last upward crossings
+  int crossings = 0;             // upward zero crossings used
+  double damping_ratio = 0;      // logarithmic decrement of successive maxima (0 if < 2 peaks)
+};
+
+// Estimates the dominant frequency of s about its mean (a linear trend is removed first, so a
+// slow settlement under the oscillation does not shift the peak).
+FrequencyEstimate dominant_frequency(const Signal& s);
+
+// Least-squares fit y = c + a sin(2 pi f t) + b cos(2 pi f t) at a known f: the steady
+// amplitude sqrt(a^2 + b^2).
+double amplitude_at(const Signal& s, double f);
+
+}  // namespace dssi::analysis

@@ -1,0 +1,142 @@
+// The analyses on synthetic signals with known answers.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "runner/analysis/elastic.hpp"
+#include "runner/analysis/frequency.hpp"
+#include "runner/analysis/repose.hpp"
+#include "runner/analysis/settlement.hpp"
+#include "runner/analysis/uplift.hpp"
+
+using namespace dssi::analysis;
+constexpr double kPi = std::numbers::pi;
+
+TEST_CASE("dominant frequency of a damped oscillation on a settling trend") {
+  // y = offset + slow settlement + A exp(-zeta w t) sin(w_d t + phi), 9.6 Hz, zeta = 0.01,
+  // sampled at 1 kHz for 2 s (the record of a foundation's free vibration).
+  const double f = 9.6, zeta = 0.01, w = 2 * kPi * f, wd = w * std::sqrt(1 - zeta * zeta);
+  Signal s;
+  for (int i = 0; i <= 2000; ++i) {
+    const double t = 1e-3 * i;
+    s.t.push_back(t);
+    s.y.push_back(-3e-4 - 2e-5 * t + 1e-5 * std::exp(-zeta * w * t) * std::sin(wd * t + 0.4));
+  }
+  const FrequencyEstimate e = dominant_frequency(s);
+  // the peak bin of the 8x zero-padded FFT is within half a bin (1 / (16384 dt) = 0.061 Hz) of
+  // the true peak, and the log-parabola only refines it
+  CHECK(std::abs(e.fft_hz - wd / (2 * kPi)) <= 0.5 / (16384 * 1e-3));
+  // zero crossings of exp(-a t) sin(w_d t) are exactly a period apart; the linear detrend leaves
+  // an offset below A / (w T) that shifts late crossings of the decayed signal by < 0.2 %
+  CHECK(e.zero_crossing_hz == doctest::Approx(wd / (2 * kPi)).epsilon(2e-3));
+  CHECK(e.crossings >= 18);
+  // log decrement: peaks sampled to within (1 - cos(pi f dt)) = 5e-4 relative
+  CHECK(e.damping_ratio == doctest::Approx(zeta).epsilon(0.05));
+}
+
+TEST_CASE("steady amplitude at a known frequency, and windowing") {
+  Signal s;
+  for (int i = 0; i <= 4000; ++i) {
+    const double t = 5e-4 * i;
+    s.t.push_back(t);
+    s.y.push_back(t < 1 ? 0.0 : -1e-3 + 2.5e-5 * std::sin(2 * kPi * 1.92 * t + 1.1));
+  }
+  const Signal steady = window(s, 1.0, 2.0);
+  CHECK(steady.t.front() == doctest::Approx(1.0));
+  CHECK(steady.t.back() == doctest::Approx(2.0));
+  CHECK(amplitude_at(steady, 1.92) == doctest::Approx(2.5e-5).epsilon(1e-9));
+}
+
+TEST_CASE("E and nu from the sample's heights and widths (eqs 9-10)") {
+  // 1000 N on a 0.28 m x 1 m top: sigma = 3571.4 Pa; height 0.29 -> 0.2899 (strain 3.448e-4);
+  // width 0.28 -> 0.2800294 (strain 1.05e-4): E = 1.0357e7 Pa, nu = 0.3045
+  const ElasticConstants c = elastic_from_sample(1000, 0.28, 0.29, 0.2899, 0.28, 0.28 + 2.94e-5);
+  CHECK(c.stress == doctest::Approx(1000 / 0.28));
+  CHECK(c.vertical_strain == doctest::Approx(1e-4 / 0.29));
+  CHECK(c.young == doctest::Approx((1000 / 0.28) / (1e-4 / 0.29)));
+  CHECK(c.poisson == doctest::Approx((2.94e-5 / 0.28) / (1e-4 / 0.29)));
+  CHECK(c.shear == doctest::Approx(c.young / (2 * (1 + c.poisson))));
+}
+
+TEST_CASE("affine fit recovers a uniform displacement gradient exactly") {
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(0, 0.3);
+  std::vector<double> x, y, ux, uy;
+  const double h00 = 1e-4, h01 = -2e-5, h10 = 3e-5, h11 = -4e-4;
+  for (int i = 0; i < 200; ++i) {
+    x.push_back(u(rng));
+    y.push_back(u(rng));
+    ux.push_back(h00 * x.back() + h01 * y.back() + 1e-6);
+    uy.push_back(h10 * x.back() + h11 * y.back() - 2e-6);
+  }
+  const DisplacementGradient g = fit_displacement_gradient(x, y, ux, uy);
+  CHECK(g.h[0][0] == doctest::Approx(h00).epsilon(1e-9));
+  CHECK(g.h[0][1] == doctest::Approx(h01).epsilon(1e-9));
+  CHECK(g.h[1][0] == doctest::Approx(h10).epsilon(1e-9));
+  CHECK(g.h[1][1] == doctest::Approx(h11).epsilon(1e-9));
+}
+
+TEST_CASE("hexagonal lattice constants (verification note 5)") {
+  CHECK(hexagonal_poisson(1e6, 0) == doctest::Approx(1.0 / 3.0));
+  CHECK(hexagonal_young(1e6, 0, 1.0) == doctest::Approx(1.1547e6).epsilon(1e-4));
+  CHECK(hexagonal_poisson(1e6, 1e6) == doctest::Approx(0.0));
+}
+
+TEST_CASE("flexible strip settlement: centre minus edge, symmetry, and profile comparison") {
+  const double a = 0.05, p = 1e4, e2d = 1e7;
+  // w(0) - w(a) = 4 p a ln 2 / (pi E_2D) (the plane-strain 2 (1 - nu) p a ln 2 / (pi G))
+  CHECK(strip_settlement(0, a, p, e2d, a) == doctest::Approx(4 * p * a * std::log(2.0) / (kPi * e2d)));
+  CHECK(flamant_integral(-0.07, a) == doctest::Approx(flamant_integral(0.07, a)));
+  // settlement falls off monotonically away from the strip
+  CHECK(strip_settlement(0.1, a, p, e2d, 0.3) > strip_settlement(0.2, a, p, e2d, 0.3));
+  std::vector<double> x, w, w_scaled;
+  for (int i = -30; i <= 30; ++i) {
+    x.push_back(0.01 * i);
+    w.push_back(strip_settlement(x.back(), a, p, e2d, 0.3) + 1.234e-4);  // any constant offset
+    w_scaled.push_back(1.2 * strip_settlement(x.back(), a, p, e2d, 0.3));
+  }
+  CHECK(compare_with_strip(x, w, a, p, e2d, 0.25).relative < 1e-9);
+  CHECK(compare_with_strip(x, w_scaled, a, p, e2d, 0.25).relative > 0.05);
+}
+
+TEST_CASE("angle of repose of a synthetic 21 degree heap") {
+  const double theta = 21 * kPi / 180, r = 0.001, height = 0.1;
+  std::vector<double> x, y, rr;
+  for (int i = -4000; i <= 4000; ++i) {
+    const double xi = 0.0001 * i;
+    const double top = height - std::abs(xi) * std::tan(theta);
+    if (top < 0) continue;
+    for (double yi = top - r; yi > 0; yi -= 0.02) {  // a column of disks under the surface
+      x.push_back(xi);
+      y.push_back(yi);
+      rr.push_back(r);
+    }
+  }
+  const ReposeAngle a = angle_of_repose(x, y, rr, 4 * r, 0.0);
+  CHECK(a.flanks == 2);
+  // the bin maximum sits at the bin's upslope end on every bin: a constant shift along x, so the
+  // fitted slope is exact up to the 0.1 mm placement step over a 0.15 m flank
+  CHECK(a.left_deg == doctest::Approx(21.0).epsilon(1e-3));
+  CHECK(a.right_deg == doctest::Approx(21.0).epsilon(1e-3));
+}
+
+TEST_CASE("uplift: lift-off and re-contact times, time airborne, contact fraction") {
+  std::vector<double> t, c;
+  for (int i = 0; i <= 300; ++i) {
+    const double ti = 0.01 * i;
+    t.push_back(ti);
+    const bool up = (ti >= 1.0 && ti < 1.3) || (ti >= 2.0 && ti < 2.2);
+    c.push_back(up ? 0 : (ti > 2.2 ? 4 : 10));
+  }
+  const UpliftEvents e = detect_uplift(t, c, 0.5);
+  REQUIRE(e.lift_off.size() == 2);
+  REQUIRE(e.re_contact.size() == 2);
+  CHECK(e.lift_off[0] == doctest::Approx(1.0));
+  CHECK(e.re_contact[0] == doctest::Approx(1.3));
+  CHECK(e.lift_off[1] == doctest::Approx(2.0));
+  CHECK(e.re_contact[1] == doctest::Approx(2.2));
+  CHECK(e.time_airborne == doctest::Approx(0.5));
+  CHECK(e.min_contact_fraction == 0.0);
+}
