@@ -11,6 +11,7 @@ add_library(dssi_runner STATIC
   analysis/settlement.cpp
   analysis/repose.cpp
   analysis/uplift.cpp
+  study_analysis.cpp
 )
 target_include_directories(dssi_runner PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(dssi_runner PUBLIC DSSI_VERSION="${PROJECT_VERSION}")

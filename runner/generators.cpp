@@ -16,7 +16,7 @@ std::vector<DiskGeom> make_row(double x, double y, double dx, double dy, int cou
 
 std::vector<DiskGeom> make_lattice(bool hexagonal, double x0, double y0, int columns, int rows,
                                    double radius, double spacing, double radius_jitter,
-                                   std::uint64_t seed) {
+                                   std::uint64_t seed, bool shift_first_row) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(1.0 - radius_jitter, 1.0);
   const double row_pitch = hexagonal ? spacing * std::sqrt(3.0) / 2 : spacing;
@@ -24,7 +24,8 @@ std::vector<DiskGeom> make_lattice(bool hexagonal, double x0, double y0, int col
   out.reserve(static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows));
   for (int j = 0; j < rows; ++j)
     for (int i = 0; i < columns; ++i) {
-      const double shift = hexagonal && (j % 2) ? 0.5 * spacing : 0.0;
+      const bool odd = (j % 2 == 1) != shift_first_row;
+      const double shift = hexagonal && odd ? 0.5 * spacing : 0.0;
       const double r = radius_jitter > 0 ? radius * u(rng) : radius;
       out.push_back({x0 + i * spacing + shift, y0 + j * row_pitch, r});
     }

@@ -17,9 +17,11 @@ std::vector<DiskGeom> make_row(double x, double y, double dx, double dy, int cou
 // `columns` x `rows` disks from `origin` (the first centre). Hexagonal: odd rows shifted by half
 // the spacing, rows sqrt(3)/2 spacing apart. radius_jitter scales each radius by a uniform
 // factor in [1 - jitter, 1], seeded, so a jittered lattice never overlaps.
+// shift_first_row starts the alternation with a shifted row, so that a lattice can be built from
+// several generators, one per group of rows.
 std::vector<DiskGeom> make_lattice(bool hexagonal, double x0, double y0, int columns, int rows,
                                    double radius, double spacing, double radius_jitter,
-                                   std::uint64_t seed);
+                                   std::uint64_t seed, bool shift_first_row = false);
 
 // Touching disks of radius r along the bottom, left and right sides of the box [lower, upper]
 // (and the top unless open_top): the inner faces of the disks lie on the box's sides.

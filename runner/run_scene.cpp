@@ -6,6 +6,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <map>
 #include <sstream>
 
 #include "engine/stability.hpp"
@@ -13,6 +14,7 @@
 #include "runner/atomic_file.hpp"
 #include "runner/json_writer.hpp"
 #include "runner/series_recorder.hpp"
+#include "runner/study_analysis.hpp"
 #include "runner/yaml_reader.hpp"
 
 namespace dssi::runner {
@@ -94,13 +96,23 @@ void write_inputs(JsonWriter& j, const RunSpec& spec, const World& w) {
 }
 
 std::string summary_json(const RunSpec& spec, const World* w, const RunOutcome& out, int threads,
-                         bool generic) {
+                         bool generic, const std::vector<StudyResult>& results) {
   JsonWriter j;
   j.begin_object();
   j.field("dssi_version", DSSI_VERSION);
   j.field("name", spec.name);
   j.field("status", out.ok ? "ok" : "failed");
   if (!out.ok) j.field("error", out.error);
+  if (!results.empty()) {
+    j.key("results").begin_object();
+    for (const auto& r : results) {
+      j.key(r.name).begin_object().field("value", r.value).field("unit", r.unit);
+      if (r.paper) j.field("paper", *r.paper);
+      if (r.analytic) j.field("analytic", *r.analytic);
+      j.end_object();
+    }
+    j.end_object();
+  }
   j.field("thickness_m", spec.scene.thickness);
   j.field("threads", threads);
   if (w) {
@@ -149,6 +161,7 @@ RunOutcome run_scene(const RunSpec& spec, const RunOptions& opt) {
   auto log = make_logger(opt.out);
   RunOutcome out;
   std::unique_ptr<World> world;
+  std::vector<StudyResult> results;
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   try {
@@ -164,9 +177,18 @@ RunOutcome run_scene(const RunSpec& spec, const RunOptions& opt) {
               w.dt() / w.critical_step().dt, spec.steps, threads);
     SeriesRecorder series(spec, w, opt.out / "series.csv");
     series.record(w);
+    // the analyses' snapshots, taken at the first step at or after each requested time
+    std::vector<double> pending = snapshot_times(spec.analysis);
+    std::map<double, Snapshot> snapshots;
+    auto take_due_snapshots = [&] {
+      for (double t : pending)
+        if (!snapshots.count(t) && w.time() >= t - 0.5 * w.dt()) snapshots[t] = take_snapshot(w);
+    };
+    take_due_snapshots();
     double next_progress = opt.progress_seconds;
     for (std::uint64_t s = 1; s <= spec.steps; ++s) {
       world->step();
+      if (!pending.empty()) take_due_snapshots();
       if (s % spec.record_every == 0 || s == spec.steps) {
         if (auto bad = first_non_finite(w.particles()))
           throw std::runtime_error(fmt::format(
@@ -186,6 +208,7 @@ RunOutcome run_scene(const RunSpec& spec, const RunOptions& opt) {
       }
     }
     out.wall_seconds = elapsed();
+    results = evaluate_analyses(spec.analysis, w, series, snapshots, opt.out.string());
     series.commit();
     out.ok = true;
   } catch (const InputError&) {
@@ -197,13 +220,20 @@ RunOutcome run_scene(const RunSpec& spec, const RunOptions& opt) {
     log->error("{}: failed: {}", spec.name, e.what());
   }
   out.steps = world ? world->step_count() : 0;
-  write_file_atomically(opt.out / "summary.json", summary_json(spec, world.get(), out, threads, opt.generic_kernel));
+  out.results = results;
+  write_file_atomically(opt.out / "summary.json", summary_json(spec, world.get(), out, threads, opt.generic_kernel, results));
   if (out.ok)
     log->info("{}: done, {} steps in {:.2f} s ({:.3g} M particle-steps/s); results in {}", spec.name,
               out.steps, out.wall_seconds,
               static_cast<double>(world->particles().size()) * static_cast<double>(out.steps) /
                   out.wall_seconds / 1e6,
               opt.out.string());
+  if (!results.empty()) {
+    log->info("{:<34} {:>14} {:>14} {:>14}", "result", "dssi", "paper", "analytic");
+    auto num = [](const std::optional<double>& v) { return v ? fmt::format("{:.6g}", *v) : std::string("-"); };
+    for (const auto& r : results)
+      log->info("{:<34} {:>14} {:>14} {:>14}", r.name + " (" + r.unit + ")", fmt::format("{:.6g}", r.value), num(r.paper), num(r.analytic));
+  }
   log->flush();
   return out;
 }

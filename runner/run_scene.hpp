@@ -4,6 +4,7 @@
 #include <string>
 
 #include "runner/scene_file.hpp"
+#include "runner/study_analysis.hpp"
 
 namespace dssi::runner {
 
@@ -16,6 +17,7 @@ struct RunOptions {
 
 struct RunOutcome {
   bool ok = false;
+  std::vector<StudyResult> results;  // of the scene's analysis section
   std::string error;
   double wall_seconds = 0;
   std::uint64_t steps = 0;

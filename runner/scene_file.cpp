@@ -1,5 +1,7 @@
 #include "runner/scene_file.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -14,7 +16,8 @@ using YAML::Node;
 
 #define DSSI_TOP_KEYS                                                                       \
   "name", "description", "thickness", "gravity", "dt", "duration", "steps", "allow_unstable_dt", \
-      "search", "bond_tolerance", "materials", "pairs", "particles", "loads", "motion", "record"
+      "search", "bond_tolerance", "materials", "pairs", "particles", "loads", "motion", "record", \
+      "analysis"
 
 // Keys of a material that are also allowed in a pair entry.
 #define DSSI_CONTACT_KEYS                                                                  \
@@ -50,6 +53,7 @@ class SceneParser {
     if (root["motion"]) parse_motions(root["motion"]);
     parse_duration(root);
     parse_record(root["record"]);
+    if (root["analysis"]) parse_analysis(root["analysis"]);
     in_.throw_if_errors();
     return std::move(spec_);
   }
@@ -282,7 +286,7 @@ class SceneParser {
 
   void lattice(const Node& g, const std::string& path) {
     if (!in_.check_map(g, path, {DSSI_COMMON_KEYS, "kind", "origin", "columns", "rows", "radius",
-                                 "spacing", "radius_jitter", "seed"}))
+                                 "spacing", "radius_jitter", "seed", "shift_first_row"}))
       return;
     const Common c = common(g, path, false);
     const std::string kind = in_.text(g, path, "kind").value_or("hexagonal");
@@ -295,8 +299,10 @@ class SceneParser {
     const double jitter = in_.number(g, path, "radius_jitter").value_or(0);
     if (jitter < 0 || jitter >= 1) in_.error(g["radius_jitter"], join(path, "radius_jitter"), "must be in [0, 1)");
     const auto seed = in_.integer(g, path, "seed").value_or(1);
+    const bool shifted = in_.boolean(g, path, "shift_first_row").value_or(false);
     add(make_lattice(kind == "hexagonal", origin[0], origin[1], count(g, path, "columns"),
-                     count(g, path, "rows"), r, spacing, jitter, static_cast<std::uint64_t>(seed)),
+                     count(g, path, "rows"), r, spacing, jitter, static_cast<std::uint64_t>(seed),
+                     shifted),
         c);
   }
 
@@ -507,18 +513,131 @@ class SceneParser {
       quantity(names[k], rec && rec["quantities"] ? rec["quantities"][k] : rec, "record.quantities[" + std::to_string(k) + "]");
   }
 
+  // ---- analysis ----
+  // Index of the recorded quantity `key` names, recording it if the record list lacks it.
+  std::optional<std::size_t> column(const Node& map, const std::string& path, const char* key) {
+    auto name = in_.text(map, path, key, true);
+    if (!name) return std::nullopt;
+    for (std::size_t k = 0; k < spec_.quantities.size(); ++k)
+      if (spec_.quantities[k].column == *name) return k;
+    const std::size_t before = spec_.quantities.size();
+    quantity(*name, map[key], join(path, key));
+    if (spec_.quantities.size() == before) return std::nullopt;
+    return before;
+  }
+
+  double time_in_run(const Node& map, const std::string& path, const char* key) {
+    const double t = in_.number(map, path, key, true).value_or(0);
+    const double end = static_cast<double>(spec_.steps) * spec_.scene.dt;
+    if (t < 0 || t > end) in_.error(map[key], join(path, key), fmt::format("must lie within the run, 0 to {} s", end));
+    return t;
+  }
+
+  std::optional<std::uint16_t> named_group(const Node& map, const std::string& path, const char* key) {
+    auto name = in_.text(map, path, key, true);
+    if (!name) return std::nullopt;
+    auto it = group_ids_.find(*name);
+    if (it == group_ids_.end()) {
+      in_.error(map[key], join(path, key), "no particle group named '" + *name + "'");
+      return std::nullopt;
+    }
+    return it->second;
+  }
+
+  void parse_analysis(const Node& a) {
+    const std::string path = "analysis";
+    if (!in_.check_map(a, path, {"natural_frequency", "steady_response", "uplift", "elastic", "settlement", "repose"}))
+      return;
+    AnalysisSpec& out = spec_.analysis;
+    if (const Node n = a["natural_frequency"]; n && in_.check_map(n, join(path, "natural_frequency"), {"quantity", "from", "to", "paper", "analytic"})) {
+      const std::string p = join(path, "natural_frequency");
+      NaturalFrequencySpec f;
+      const auto c = column(n, p, "quantity");
+      f.from = time_in_run(n, p, "from");
+      f.to = time_in_run(n, p, "to");
+      f.paper = in_.number(n, p, "paper");
+      f.analytic = in_.number(n, p, "analytic");
+      if (c) { f.column = *c; out.natural_frequency = f; }
+    }
+    if (const Node n = a["steady_response"]; n && in_.check_map(n, join(path, "steady_response"), {"quantity", "frequency", "from", "to"})) {
+      const std::string p = join(path, "steady_response");
+      SteadyResponseSpec f;
+      const auto c = column(n, p, "quantity");
+      f.frequency = in_.positive(n, p, "frequency", in_.number(n, p, "frequency", true).value_or(1));
+      f.from = time_in_run(n, p, "from");
+      f.to = time_in_run(n, p, "to");
+      if (c) { f.column = *c; out.steady_response = f; }
+    }
+    if (const Node n = a["uplift"]; n && in_.check_map(n, join(path, "uplift"), {"quantity", "reference_time"})) {
+      const std::string p = join(path, "uplift");
+      UpliftSpec u;
+      const auto c = column(n, p, "quantity");
+      u.reference_time = time_in_run(n, p, "reference_time");
+      if (c) { u.column = *c; out.uplift = u; }
+    }
+    if (const Node n = a["elastic"]; n && in_.check_map(n, join(path, "elastic"), {"sample", "initial_time", "force", "compare", "paper_young", "paper_poisson"})) {
+      const std::string p = join(path, "elastic");
+      ElasticSpec e;
+      const auto g = named_group(n, p, "sample");
+      e.initial_time = time_in_run(n, p, "initial_time");
+      e.force = in_.positive(n, p, "force", in_.number(n, p, "force", true).value_or(1));
+      if (auto cmp = in_.text(n, p, "compare")) {
+        if (*cmp == "hexagonal") e.hexagonal = true;
+        else in_.error(n["compare"], join(p, "compare"), "expected hexagonal (the lattice formulas)");
+      }
+      e.paper_young = in_.number(n, p, "paper_young");
+      e.paper_poisson = in_.number(n, p, "paper_poisson");
+      if (g) { e.sample = *g; out.elastic = e; }
+    }
+    if (const Node n = a["settlement"]; n && in_.check_map(n, join(path, "settlement"), {"group", "initial_time", "center", "half_width", "force", "young_2d", "reference"})) {
+      const std::string p = join(path, "settlement");
+      SettlementSpec st;
+      const auto g = named_group(n, p, "group");
+      st.initial_time = time_in_run(n, p, "initial_time");
+      st.center = in_.number(n, p, "center", true).value_or(0);
+      st.half_width = in_.positive(n, p, "half_width", in_.number(n, p, "half_width", true).value_or(1));
+      st.force = in_.number(n, p, "force", true).value_or(0);
+      st.young_2d = in_.positive(n, p, "young_2d", in_.number(n, p, "young_2d", true).value_or(1));
+      st.reference = in_.positive(n, p, "reference", in_.number(n, p, "reference", true).value_or(1));
+      if (g) { st.group = *g; out.settlement = st; }
+    }
+    if (const Node n = a["repose"]; n && in_.check_map(n, join(path, "repose"), {"group", "bin_width", "base", "paper"})) {
+      const std::string p = join(path, "repose");
+      ReposeSpec r;
+      const auto g = named_group(n, p, "group");
+      r.bin_width = in_.positive(n, p, "bin_width", in_.number(n, p, "bin_width", true).value_or(1));
+      r.base = in_.number(n, p, "base").value_or(0);
+      r.paper = in_.number(n, p, "paper");
+      if (g) { r.group = *g; out.repose = r; }
+    }
+  }
+
   void quantity(const std::string& name, const Node& at, const std::string& path) {
     static const std::map<std::string, Field> fields = {
         {"x", Field::x}, {"y", Field::y}, {"vx", Field::vx}, {"vy", Field::vy},
         {"omega", Field::omega}, {"theta", Field::theta}, {"ux", Field::ux}, {"uy", Field::uy},
-        {"fx", Field::fx}, {"fy", Field::fy}, {"torque", Field::torque}};
+        {"fx", Field::fx}, {"fy", Field::fy}, {"torque", Field::torque},
+        {"height", Field::height}, {"width", Field::width}};
     Quantity q;
     q.column = name;
     if (name == "kinetic_energy") q.kind = Quantity::Kind::kinetic_energy;
     else if (name == "potential_energy") q.kind = Quantity::Kind::potential_energy;
     else if (name == "contacts") q.kind = Quantity::Kind::contacts;
     else if (name == "bonds") q.kind = Quantity::Kind::bonds;
-    else {
+    else if (name.rfind("contacts.", 0) == 0) {
+      // contacts.<group a>.<group b>: closed contacts between the two groups
+      const std::string rest = name.substr(9);
+      const auto dot = rest.find('.');
+      const auto a = group_ids_.find(rest.substr(0, dot));
+      const auto b = dot == std::string::npos ? group_ids_.end() : group_ids_.find(rest.substr(dot + 1));
+      if (a == group_ids_.end() || b == group_ids_.end()) {
+        in_.error(at, path, "contacts.<group>.<group> names two particle groups; '" + name + "' does not");
+        return;
+      }
+      q.kind = Quantity::Kind::contacts_between;
+      q.index = a->second;
+      q.index2 = b->second;
+    } else {
       // group.<name>.<field> or particle.<index>.<field>
       const auto a = name.find('.'), b = name.rfind('.');
       const std::string head = name.substr(0, a);
@@ -527,10 +646,15 @@ class SceneParser {
       const auto f = fields.find(tail);
       if ((head != "group" && head != "particle") || mid.empty() || f == fields.end()) {
         in_.error(at, path, "unknown quantity '" + name + "' (kinetic_energy, potential_energy, contacts, bonds, "
-                            "group.<name>.<field>, particle.<index>.<field>; fields: x y vx vy omega theta ux uy fx fy torque)");
+                            "contacts.<group>.<group>, group.<name>.<field>, particle.<index>.<field>; fields: x y vx vy omega theta ux uy fx fy torque, "
+                            "and for groups height width)");
         return;
       }
       q.field = f->second;
+      if (head == "particle" && (q.field == Field::height || q.field == Field::width)) {
+        in_.error(at, path, "height and width are fields of a group, not of a particle");
+        return;
+      }
       if (head == "group") {
         q.kind = Quantity::Kind::group;
         auto it = group_ids_.find(mid);

@@ -5,15 +5,19 @@
 #include <vector>
 
 #include "engine/scene.hpp"
+#include "runner/analysis_spec.hpp"
 
 namespace dssi::runner {
 
-enum class Field { x, y, vx, vy, omega, theta, ux, uy, fx, fy, torque };
+enum class Field { x, y, vx, vy, omega, theta, ux, uy, fx, fy, torque, height, width };
 
 struct Quantity {
-  enum class Kind { kinetic_energy, potential_energy, contacts, bonds, group, particle };
+  enum class Kind {
+    kinetic_energy, potential_energy, contacts, bonds, group, particle, contacts_between
+  };
   Kind kind = Kind::kinetic_energy;
-  std::size_t index = 0;  // group id or particle id
+  std::size_t index = 0;   // group id or particle id
+  std::size_t index2 = 0;  // second group of contacts_between
   Field field = Field::x;
   std::string column;     // CSV column name
 };
@@ -26,6 +30,7 @@ struct RunSpec {
   std::uint64_t record_every = 0;  // steps between rows of series.csv
   std::vector<Quantity> quantities;
   std::string dt_location;  // "file:line:col" of the dt key, for messages about dt
+  AnalysisSpec analysis;
 };
 
 // Parses and validates a scene file; throws InputError listing every problem.

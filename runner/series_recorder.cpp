@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 namespace dssi::runner {
 namespace {
 
@@ -18,25 +20,54 @@ double field_of(const Particles& p, std::size_t i, Field f) {
     case Field::fx: return p.fx[i];
     case Field::fy: return p.fy[i];
     case Field::torque: return p.torque[i];
+    case Field::height:
+    case Field::width: return 0;  // group extents, computed over the group below
   }
   return 0;
+}
+
+// Extent of a group along y (height) or x (width), from the disks' outer edges.
+double extent(const Particles& p, const std::vector<std::uint32_t>& members, Field f) {
+  if (members.empty()) return 0;
+  double lo = 1e300, hi = -1e300;
+  for (auto i : members) {
+    const double c = f == Field::height ? p.y[i] : p.x[i];
+    lo = std::min(lo, c - p.radius[i]);
+    hi = std::max(hi, c + p.radius[i]);
+  }
+  return hi - lo;
 }
 
 bool is_resultant(Field f) { return f == Field::fx || f == Field::fy || f == Field::torque; }
 
 }  // namespace
 
-std::size_t touching_contacts(const World& w) {
+namespace {
+template <class Keep>
+std::size_t count_touching(const World& w, Keep keep) {
   const Particles& p = w.particles();
   const ContactList& l = w.contacts();
   std::size_t n = 0;
-  for (std::size_t i = 0; i + 1 < l.offset.size(); ++i)
+  for (std::uint32_t i = 0; i + 1 < l.offset.size(); ++i)
     for (std::uint32_t c = l.offset[i]; c < l.offset[i + 1]; ++c) {
       const std::uint32_t j = l.partner[c];
+      if (!keep(i, j)) continue;
       const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], reach = p.radius[i] + p.radius[j];
       n += dx * dx + dy * dy < reach * reach;
     }
   return n;
+}
+}  // namespace
+
+std::size_t touching_contacts(const World& w) {
+  return count_touching(w, [](std::uint32_t, std::uint32_t) { return true; });
+}
+
+std::size_t touching_contacts_between(const World& w, std::size_t a, std::size_t b) {
+  const auto& g = w.particles().group;
+  return count_touching(w, [&](std::uint32_t i, std::uint32_t j) {
+    return (g[i] == a && g[j] == b) || (g[i] == b && g[j] == a);
+  });
 }
 
 double evaluate(const Quantity& q, const World& w, const std::vector<std::vector<std::uint32_t>>& members) {
@@ -59,9 +90,12 @@ double evaluate(const Quantity& q, const World& w, const std::vector<std::vector
     }
     case Quantity::Kind::contacts: return static_cast<double>(touching_contacts(w));
     case Quantity::Kind::bonds: return static_cast<double>(w.bonds().size());
+    case Quantity::Kind::contacts_between:
+      return static_cast<double>(touching_contacts_between(w, q.index, q.index2));
     case Quantity::Kind::particle: return field_of(p, q.index, q.field);
     case Quantity::Kind::group: {
       const auto& m = members[q.index];
+      if (q.field == Field::height || q.field == Field::width) return extent(p, m, q.field);
       double s = 0;
       for (auto i : m) s += field_of(p, i, q.field);
       return is_resultant(q.field) || m.empty() ? s : s / static_cast<double>(m.size());
@@ -71,7 +105,7 @@ double evaluate(const Quantity& q, const World& w, const std::vector<std::vector
 }
 
 SeriesRecorder::SeriesRecorder(const RunSpec& spec, const World& w, const std::filesystem::path& file)
-    : spec_(spec), members_(w.scene().groups.size()), file_(file) {
+    : spec_(spec), members_(w.scene().groups.size()), file_(file), columns_(spec.quantities.size()) {
   const Particles& p = w.particles();
   for (std::uint32_t i = 0; i < p.size(); ++i) members_[p.group[i]].push_back(i);
   std::string header = "time";
@@ -83,7 +117,12 @@ SeriesRecorder::SeriesRecorder(const RunSpec& spec, const World& w, const std::f
 
 void SeriesRecorder::record(const World& w) {
   line_ = fmt::format("{}", w.time());
-  for (const auto& q : spec_.quantities) line_ += fmt::format(",{}", evaluate(q, w, members_));
+  times_.push_back(w.time());
+  for (std::size_t k = 0; k < spec_.quantities.size(); ++k) {
+    const double v = evaluate(spec_.quantities[k], w, members_);
+    columns_[k].push_back(v);
+    line_ += fmt::format(",{}", v);
+  }
   line_ += fmt::format(",{}\n", w.scene().thickness);
   file_.write(line_);
 }

@@ -16,7 +16,9 @@ namespace dssi::runner {
 // velocities the leapfrog scheme holds and count only particles that can move.
 double evaluate(const Quantity& q, const World& w, const std::vector<std::vector<std::uint32_t>>& members);
 
+// Touching contacts; with groups a and b, only those between a particle of a and one of b.
 std::size_t touching_contacts(const World& w);
+std::size_t touching_contacts_between(const World& w, std::size_t a, std::size_t b);
 
 class SeriesRecorder {
  public:
@@ -24,11 +26,17 @@ class SeriesRecorder {
   void record(const World& w);
   void commit() { file_.commit(); }
 
+  // The recorded values, kept for the end-of-run analyses: times and one column per quantity.
+  [[nodiscard]] const std::vector<double>& times() const { return times_; }
+  [[nodiscard]] const std::vector<double>& column(std::size_t q) const { return columns_[q]; }
+
  private:
   const RunSpec& spec_;
   std::vector<std::vector<std::uint32_t>> members_;  // particles of each group
   AtomicFile file_;
   std::string line_;
+  std::vector<double> times_;
+  std::vector<std::vector<double>> columns_;
 };
 
 }  // namespace dssi::runner

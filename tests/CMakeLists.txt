@@ -14,8 +14,10 @@ add_executable(dssi_tests
   test_stability.cpp
   test_scene_file.cpp
   test_analysis.cpp
+  test_studies_fast.cpp
 )
 target_link_libraries(dssi_tests PRIVATE dssi_engine dssi_runner dssi_flags doctest::doctest)
+target_compile_definitions(dssi_tests PRIVATE DSSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(dssi_tests)
 
 # Thread-count determinism: its own executable so the ThreadSanitizer preset can run just it.

@@ -2,6 +2,7 @@
 // good file runs to byte-identical results.
 #include <doctest/doctest.h>
 #include <omp.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>

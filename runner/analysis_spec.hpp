@@ -1,0 +1,54 @@
+#pragma once
+// What a scene's `analysis:` section asks for: plain data, filled by the scene file reader and
+// evaluated at the end of a run by study_analysis.
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+
+namespace dssi::runner {
+
+struct NaturalFrequencySpec {
+  std::size_t column = 0;  // index into the recorded quantities
+  double from = 0, to = 0;
+  std::optional<double> paper, analytic;
+};
+struct SteadyResponseSpec {
+  std::size_t column = 0;
+  double frequency = 0, from = 0, to = 0;
+};
+struct UpliftSpec {
+  std::size_t column = 0;  // a contacts.<a>.<b> quantity
+  double reference_time = 0;
+};
+struct ElasticSpec {
+  std::uint16_t sample = 0;   // group whose height and width are measured
+  double initial_time = 0;    // before the load
+  double force = 0;           // N, the compressive load on the top at the end
+  bool hexagonal = false;     // compare with the lattice formulas of the sample's material
+  std::optional<double> paper_young, paper_poisson;
+};
+struct SettlementSpec {
+  std::uint16_t group = 0;    // soil group whose top layer is the surface
+  double initial_time = 0;    // the surface and its reference heights are taken here
+  double center = 0, half_width = 0, force = 0;  // strip load: total force (N) over 2a
+  double young_2d = 0, reference = 0;            // E_2D of the soil, reference distance D
+};
+struct ReposeSpec {
+  std::uint16_t group = 0;
+  double bin_width = 0, base = 0;
+  std::optional<double> paper;
+};
+
+struct AnalysisSpec {
+  std::optional<NaturalFrequencySpec> natural_frequency;
+  std::optional<SteadyResponseSpec> steady_response;
+  std::optional<UpliftSpec> uplift;
+  std::optional<ElasticSpec> elastic;
+  std::optional<SettlementSpec> settlement;
+  std::optional<ReposeSpec> repose;
+  [[nodiscard]] bool empty() const {
+    return !natural_frequency && !steady_response && !uplift && !elastic && !settlement && !repose;
+  }
+};
+
+}  // namespace dssi::runner

@@ -1,0 +1,64 @@
+// Fast variants of the paper's studies, run from their experiment files, against analytic
+// expectations.
+#include <doctest/doctest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <numbers>
+#include <string>
+
+#include "runner/run_scene.hpp"
+#include "runner/scene_file.hpp"
+
+using namespace dssi::runner;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Runs an experiment file and returns its results by name.
+std::map<std::string, double> run_study(const std::string& relative) {
+  const RunSpec spec = load_scene_file(std::string(DSSI_SOURCE_DIR) + "/" + relative);
+  RunOptions opt;
+  opt.out = fs::temp_directory_path() / ("dssi_study_" + spec.name + "_" + std::to_string(::getpid()));
+  opt.progress_seconds = 1e9;
+  std::map<std::string, double> values;
+  const RunOutcome o = run_scene(spec, opt);
+  REQUIRE(o.ok);
+  for (const auto& r : o.results) values[r.name] = r.value;
+  fs::remove_all(opt.out);
+  return values;
+}
+
+}  // namespace
+
+TEST_CASE("study 4 (fast): a foundation disk on one contact spring vibrates at sqrt(k/m)/(2 pi)") {
+  const auto r = run_study("experiments/natural_frequency/single_disk.yaml");
+  const double f = std::sqrt(1e4 / 1.0) / (2 * std::numbers::pi);  // 15.9155 Hz
+  // FFT over 2 s sampled at 1 kHz, 8x zero padding: half a padded bin is 0.031 Hz
+  CHECK(std::abs(r.at("natural_frequency_fft") - f) <= 0.5 / (16384 * 1e-3));
+  // damping ratio set to 0.01 through C_n = 2 zeta sqrt(k m); log decrement of 30 peaks
+  CHECK(r.at("damping_ratio") == doctest::Approx(0.01).epsilon(0.05));
+}
+
+TEST_CASE("study 2 (fast): a hexagonal patch's E and nu converge as 1/N to the lattice formulas") {
+  // The free sides and loaded ends leave a surface layer of fixed thickness, so the measured
+  // constants err by O(1/N) for N disks a side: doubling N must halve the error, and the
+  // Richardson extrapolation 2 X(24) - X(12) removes it.
+  const auto coarse = run_study("experiments/elastic/hexagonal_fast_12.yaml");
+  const auto fine = run_study("experiments/elastic/hexagonal_fast.yaml");
+  const double kn = 1e6, kt = 2.5e5;
+  const double nu = (kn - kt) / (3 * kn + kt), e = 2 * std::sqrt(3.0) * kn * (kn + kt) / (3 * kn + kt);
+  for (const char* key : {"poisson_ratio_affine", "young_modulus_affine"}) {
+    CAPTURE(key);
+    const double exact = std::string(key).find("poisson") != std::string::npos ? nu : e;
+    const double err12 = coarse.at(key) / exact - 1, err24 = fine.at(key) / exact - 1;
+    CAPTURE(err12);
+    CAPTURE(err24);
+    CHECK(std::abs(err24) < 0.6 * std::abs(err12));  // 1/N predicts 0.5
+    // what is left after extrapolation is the O(1/N^2) term: below half the O(1/N) error at 24
+    CHECK(std::abs((2 * fine.at(key) - coarse.at(key)) / exact - 1) < 0.5 * std::abs(err24) + 0.01);
+  }
+}
