@@ -23,4 +23,6 @@ doctest_discover_tests(dssi_tests)
 # Thread-count determinism: its own executable so the ThreadSanitizer preset can run just it.
 add_executable(dssi_thread_tests main.cpp test_threads.cpp)
 target_link_libraries(dssi_thread_tests PRIVATE dssi_engine dssi_flags doctest::doctest)
-doctest_discover_tests(dssi_thread_tests PROPERTIES LABELS threads)
+# RUN_SERIAL: each runs up to 3 OpenMP threads, which crawl when they share the cores with
+# another test (spinning waits on an oversubscribed machine)
+doctest_discover_tests(dssi_thread_tests PROPERTIES LABELS threads RUN_SERIAL TRUE)
