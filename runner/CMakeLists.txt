@@ -12,6 +12,7 @@ add_library(dssi_runner STATIC
   analysis/repose.cpp
   analysis/uplift.cpp
   study_analysis.cpp
+  vtk_writer.cpp
 )
 target_include_directories(dssi_runner PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(dssi_runner PUBLIC DSSI_VERSION="${PROJECT_VERSION}")

@@ -15,6 +15,7 @@
 #include "runner/json_writer.hpp"
 #include "runner/series_recorder.hpp"
 #include "runner/study_analysis.hpp"
+#include "runner/vtk_writer.hpp"
 #include "runner/yaml_reader.hpp"
 
 namespace dssi::runner {
@@ -155,7 +156,9 @@ std::shared_ptr<spdlog::logger> make_logger(const fs::path& dir) {
 RunOutcome run_scene(const RunSpec& spec, const RunOptions& opt) {
   fs::create_directories(opt.out);
   // Results of an earlier run in this directory must not survive a failed rerun.
-  for (const char* stale : {"summary.json", "series.csv", "series.csv.partial"}) fs::remove(opt.out / stale);
+  for (const char* stale : {"summary.json", "series.csv", "series.csv.partial", "profile.csv", "particles.pvd", "contacts.pvd"})
+    fs::remove(opt.out / stale);
+  fs::remove_all(opt.out / "vtk");
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   const int threads = omp_get_max_threads();
   auto log = make_logger(opt.out);
@@ -177,6 +180,11 @@ RunOutcome run_scene(const RunSpec& spec, const RunOptions& opt) {
               w.dt() / w.critical_step().dt, spec.steps, threads);
     SeriesRecorder series(spec, w, opt.out / "series.csv");
     series.record(w);
+    std::optional<VtkWriter> vtk;
+    if (spec.vtk_every > 0) {
+      vtk.emplace(opt.out, spec.vtk_contacts);
+      vtk->write_frame(w);
+    }
     // the analyses' snapshots, taken at the first step at or after each requested time
     std::vector<double> pending = snapshot_times(spec.analysis);
     std::map<double, Snapshot> snapshots;
@@ -198,6 +206,7 @@ RunOutcome run_scene(const RunSpec& spec, const RunOptions& opt) {
               s, w.time(), *bad, w.dt() / w.critical_step().dt));
         series.record(w);
       }
+      if (vtk && (s % spec.vtk_every == 0 || s == spec.steps)) vtk->write_frame(w);
       if (const double t = elapsed(); t >= next_progress) {
         const double frac = static_cast<double>(s) / static_cast<double>(spec.steps);
         log->info("step {}/{} ({:.1f} %), t = {:.4g} s, {:.3g} M particle-steps/s, ETA {:.0f} s", s,

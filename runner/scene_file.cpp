@@ -17,7 +17,7 @@ using YAML::Node;
 #define DSSI_TOP_KEYS                                                                       \
   "name", "description", "thickness", "gravity", "dt", "duration", "steps", "allow_unstable_dt", \
       "search", "bond_tolerance", "materials", "pairs", "particles", "loads", "motion", "record", \
-      "analysis"
+      "analysis", "vtk"
 
 // Keys of a material that are also allowed in a pair entry.
 #define DSSI_CONTACT_KEYS                                                                  \
@@ -54,6 +54,11 @@ class SceneParser {
     parse_duration(root);
     parse_record(root["record"]);
     if (root["analysis"]) parse_analysis(root["analysis"]);
+    if (const Node v = root["vtk"]; v && in_.check_map(v, "vtk", {"every", "contacts"})) {
+      const double every = in_.positive(v, "vtk", "every", in_.number(v, "vtk", "every", true).value_or(1));
+      spec_.vtk_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(every / (spec_.scene.dt > 0 ? spec_.scene.dt : 1))));
+      spec_.vtk_contacts = in_.boolean(v, "vtk", "contacts").value_or(false);
+    }
     in_.throw_if_errors();
     return std::move(spec_);
   }

@@ -31,6 +31,8 @@ struct RunSpec {
   std::vector<Quantity> quantities;
   std::string dt_location;  // "file:line:col" of the dt key, for messages about dt
   AnalysisSpec analysis;
+  std::uint64_t vtk_every = 0;  // steps between VTK frames (0: none)
+  bool vtk_contacts = false;
 };
 
 // Parses and validates a scene file; throws InputError listing every problem.

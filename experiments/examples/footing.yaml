@@ -36,3 +36,4 @@ loads:
 record:
   every: 0.002            # s
   quantities: [kinetic_energy, contacts, bonds, group.footing.uy, group.footing.fy, group.soil.uy]
+vtk: {every: 0.05, contacts: true}

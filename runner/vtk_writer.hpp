@@ -1,0 +1,26 @@
+#pragma once
+// ParaView output: one VTK PolyData file per frame (vtk/particles_NNNNNN.vtp, and with contacts
+// vtk/contacts_NNNNNN.vtp) and a time index (particles.pvd, contacts.pvd) rewritten after every
+// frame, so an interrupted run still opens. Every file is written atomically.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "engine/world.hpp"
+
+namespace dssi::runner {
+
+class VtkWriter {
+ public:
+  VtkWriter(std::filesystem::path dir, bool contacts);
+  void write_frame(const World& w);
+
+ private:
+  void write_index(const std::string& stem, const std::vector<std::pair<double, std::string>>& frames) const;
+
+  std::filesystem::path dir_;
+  bool contacts_;
+  std::vector<std::pair<double, std::string>> particle_frames_, contact_frames_;
+};
+
+}  // namespace dssi::runner
