@@ -80,7 +80,8 @@ std::size_t BondList::remove_broken(std::size_t n) {
   return dropped;
 }
 
-BondList make_bonds(const Particles& p, const PairTable& table, double tolerance, CellGrid& grid) {
+BondList make_bonds(const Particles& p, const PairTable& table, double tolerance, CellGrid& grid,
+                    std::size_t first_new) {
   BondList bonds;
   const std::size_t n = p.size();
   double r_max = 0;
@@ -95,7 +96,7 @@ BondList make_bonds(const Particles& p, const PairTable& table, double tolerance
         const auto c = static_cast<std::size_t>(y * grid.nx + x);
         for (std::uint32_t k = grid.cell_start[c]; k < grid.cell_start[c + 1]; ++k) {
           const std::uint32_t b = grid.members[k];
-          if (b <= a || !table(p.material[a], p.material[b]).bonded) continue;
+          if (b <= a || b < first_new || !table(p.material[a], p.material[b]).bonded) continue;
           if (p.fixed[a] && p.fixed[b]) continue;
           const double gap = std::hypot(p.x[b] - p.x[a], p.y[b] - p.y[a]) - p.radius[a] - p.radius[b];
           if (gap <= tolerance * std::min(p.radius[a], p.radius[b])) found.push_back(b);

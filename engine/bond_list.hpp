@@ -38,6 +38,9 @@ class BondList {
 
 // Bonds every pair of particles whose materials form bonds and whose surface gap is at most
 // `tolerance` times the smaller radius (overlapping pairs included).
-BondList make_bonds(const Particles& p, const PairTable& table, double tolerance, CellGrid& grid);
+// With first_new > 0, only pairs with a particle at or after first_new are considered (the others
+// came bonded, or not, from a saved state).
+BondList make_bonds(const Particles& p, const PairTable& table, double tolerance, CellGrid& grid,
+                    std::size_t first_new = 0);
 
 }  // namespace dssi

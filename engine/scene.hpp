@@ -11,6 +11,16 @@
 
 namespace dssi {
 
+// Contact and bond state carried over from a saved run, so that it resumes exactly.
+struct SavedContact {
+  std::uint32_t i = 0, j = 0;  // i < j
+  double tangential = 0, rolling = 0;
+};
+struct SavedBond {
+  std::uint32_t i = 0, j = 0;  // i < j
+  double rest_gap = 0, tangential = 0, rolling = 0;
+};
+
 struct Scene {
   double thickness = 1.0;  // out-of-plane thickness (m): mass = rho * pi r^2 * thickness
   Gravity gravity;
@@ -24,6 +34,11 @@ struct Scene {
   Particles particles;
   std::vector<GroupLoad> loads;
   std::vector<GroupMotion> motions;
+  std::vector<SavedContact> contact_history;  // applied to the first contact list
+  // Particles [0, restored_particles) come from a saved state: their bonds are saved_bonds, and
+  // new bonds are made only for pairs involving a later particle.
+  std::size_t restored_particles = 0;
+  std::vector<SavedBond> saved_bonds;
 };
 
 }  // namespace dssi

@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -35,7 +36,14 @@ World::World(Scene scene) : scene_(std::move(scene)) {
                      "). Lower dt, or set allow_unstable_dt: true to run anyway.");
   }
 
-  if (features_.bonds) bonds_ = make_bonds(p_, table_, scene_.bond_tolerance, grid_);
+  if (features_.bonds) bonds_ = make_bonds(p_, table_, scene_.bond_tolerance, grid_, scene_.restored_particles);
+  for (const auto& b : scene_.saved_bonds) {
+    if (b.i >= b.j || b.j >= scene_.restored_particles) throw SceneError("saved bond between invalid particles");
+    bonds_.add(b.i, b.j, b.rest_gap);
+    bonds_.tangential.back() = b.tangential;
+    bonds_.rolling.back() = b.rolling;
+  }
+  if (!scene_.saved_bonds.empty()) bonds_.index(p_.size());
   list_options_.skin = scene_.skin;
   list_options_.tangential_history = features_.tangential;
   list_options_.rolling_history = features_.rolling == contact::RollingSet::epsd ||
@@ -47,6 +55,40 @@ World::World(Scene scene) : scene_(std::move(scene)) {
   for (const auto& m : scene_.motions)
     if (m.group >= n_groups) throw SceneError("motion group id out of range");
   rebuild_contacts();
+  restore_contact_history(scene_.contact_history);
+  scene_.contact_history.clear();
+  scene_.saved_bonds.clear();
+}
+
+void World::restore_contact_history(const std::vector<SavedContact>& saved) {
+  for (const auto& s : saved) {
+    if (s.i >= s.j || s.j >= p_.size()) throw SceneError("saved contact between invalid particles");
+    const auto first = list_.partner.begin() + list_.offset[s.i];
+    const auto last = list_.partner.begin() + list_.offset[s.i + 1];
+    const auto it = std::lower_bound(first, last, s.j);
+    if (it == last || *it != s.j) continue;  // no longer neighbours: its history has ended
+    const auto c = static_cast<std::size_t>(it - list_.partner.begin());
+    if (!list_.tangential.empty()) list_.tangential[c] = s.tangential;
+    if (!list_.rolling.empty()) list_.rolling[c] = s.rolling;
+  }
+}
+
+std::vector<SavedContact> World::saved_contacts() const {
+  std::vector<SavedContact> out;
+  for (std::uint32_t i = 0; i + 1 < list_.offset.size(); ++i)
+    for (std::uint32_t c = list_.offset[i]; c < list_.offset[i + 1]; ++c) {
+      const double t = list_.tangential.empty() ? 0.0 : list_.tangential[c];
+      const double r = list_.rolling.empty() ? 0.0 : list_.rolling[c];
+      if (t != 0.0 || r != 0.0) out.push_back({i, list_.partner[c], t, r});
+    }
+  return out;
+}
+
+std::vector<SavedBond> World::saved_bonds() const {
+  std::vector<SavedBond> out;
+  for (std::size_t b = 0; b < bonds_.size(); ++b)
+    out.push_back({bonds_.i[b], bonds_.j[b], bonds_.rest_gap[b], bonds_.tangential[b], bonds_.rolling[b]});
+  return out;
 }
 
 void World::use_generic_kernel() {

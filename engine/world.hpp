@@ -48,6 +48,10 @@ class World {
   [[nodiscard]] double time() const { return static_cast<double>(step_) * scene_.dt; }
   [[nodiscard]] double dt() const { return scene_.dt; }
 
+  // The state a later scene needs to resume exactly: every pair with history, every bond.
+  [[nodiscard]] std::vector<SavedContact> saved_contacts() const;
+  [[nodiscard]] std::vector<SavedBond> saved_bonds() const;
+
   // For benchmarks and tests: run the kernel with every slot compiled in (same physics), with
   // the history storage it needs.
   void use_generic_kernel();
@@ -56,6 +60,7 @@ class World {
 
  private:
   void rebuild_contacts();
+  void restore_contact_history(const std::vector<SavedContact>& saved);
 
   Scene scene_;
   Particles p_;

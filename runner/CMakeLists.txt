@@ -13,6 +13,7 @@ add_library(dssi_runner STATIC
   analysis/uplift.cpp
   study_analysis.cpp
   vtk_writer.cpp
+  state_file.cpp
 )
 target_include_directories(dssi_runner PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(dssi_runner PUBLIC DSSI_VERSION="${PROJECT_VERSION}")

@@ -1,6 +1,8 @@
 #include "runner/generators.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
 
 namespace dssi::runner {
@@ -46,6 +48,49 @@ std::vector<DiskGeom> make_box(double x0, double y0, double x1, double y1, doubl
   }
   if (!open_top)
     for (int i = 1; i < nx; ++i) out.push_back({left + (right - left) * i / nx, top, radius});
+  return out;
+}
+
+std::vector<DiskGeom> make_random_packing(double x0, double y0, double x1, double y1, int count,
+                                          double d_min, double d_max, std::uint64_t seed,
+                                          std::string& why) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<double> radii(static_cast<std::size_t>(count));
+  for (auto& r : radii) r = 0.5 * (d_min + (d_max - d_min) * u(rng));
+  std::sort(radii.begin(), radii.end(), std::greater<>());
+  // a grid of cells d_max wide: a new disk can only overlap disks in the 3 x 3 cells around it
+  const double cell = d_max;
+  const auto nx = static_cast<std::size_t>((x1 - x0) / cell) + 1, ny = static_cast<std::size_t>((y1 - y0) / cell) + 1;
+  std::vector<std::vector<std::uint32_t>> cells(nx * ny);
+  std::vector<DiskGeom> out;
+  out.reserve(radii.size());
+  for (double r : radii) {
+    bool placed = false;
+    for (int attempt = 0; attempt < 2000 && !placed; ++attempt) {
+      const double x = x0 + r + (x1 - x0 - 2 * r) * u(rng), y = y0 + r + (y1 - y0 - 2 * r) * u(rng);
+      const auto cx = static_cast<std::size_t>((x - x0) / cell), cy = static_cast<std::size_t>((y - y0) / cell);
+      bool free = true;
+      for (std::size_t j = cy > 0 ? cy - 1 : 0; free && j <= std::min(cy + 1, ny - 1); ++j)
+        for (std::size_t i = cx > 0 ? cx - 1 : 0; free && i <= std::min(cx + 1, nx - 1); ++i)
+          for (auto k : cells[j * nx + i]) {
+            const double dx = out[k].x - x, dy = out[k].y - y, reach = out[k].r + r;
+            if (dx * dx + dy * dy < reach * reach) {
+              free = false;
+              break;
+            }
+          }
+      if (!free) continue;
+      cells[cy * nx + cx].push_back(static_cast<std::uint32_t>(out.size()));
+      out.push_back({x, y, r});
+      placed = true;
+    }
+    if (!placed) {
+      why = "could place only " + std::to_string(out.size()) + " of " + std::to_string(count) +
+            " disks without overlap: enlarge the region or lower the count";
+      return out;
+    }
+  }
   return out;
 }
 

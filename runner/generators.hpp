@@ -2,6 +2,7 @@
 // Geometric generators of disk sets: positions and radii only. The scene file assigns
 // material, group, mass and inertia.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace dssi::runner {
@@ -27,5 +28,12 @@ std::vector<DiskGeom> make_lattice(bool hexagonal, double x0, double y0, int col
 // (and the top unless open_top): the inner faces of the disks lie on the box's sides.
 std::vector<DiskGeom> make_box(double x0, double y0, double x1, double y1, double radius,
                                bool open_top);
+
+// `count` non-overlapping disks with diameters uniform in [d_min, d_max], placed largest first at
+// uniformly random positions inside [x0, x1] x [y0, y1] (up to 2000 tries each). On failure,
+// `why` says how many fitted.
+std::vector<DiskGeom> make_random_packing(double x0, double y0, double x1, double y1, int count,
+                                          double d_min, double d_max, std::uint64_t seed,
+                                          std::string& why);
 
 }  // namespace dssi::runner

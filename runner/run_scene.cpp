@@ -14,6 +14,7 @@
 #include "runner/atomic_file.hpp"
 #include "runner/json_writer.hpp"
 #include "runner/series_recorder.hpp"
+#include "runner/state_file.hpp"
 #include "runner/study_analysis.hpp"
 #include "runner/vtk_writer.hpp"
 #include "runner/yaml_reader.hpp"
@@ -143,6 +144,28 @@ std::string summary_json(const RunSpec& spec, const World* w, const RunOutcome& 
   return j.str();
 }
 
+// The stop criterion of the scene, if any (checked at record steps).
+bool settled(const RunSpec& spec, const World& w) {
+  if (spec.stop_ratio <= 0 && spec.stop_energy <= 0) return false;
+  if (w.time() < spec.stop_after) return false;
+  const Particles& p = w.particles();
+  const Gravity g = w.scene().gravity;
+  const double g_norm = std::hypot(g.x, g.y);
+  double ke = 0, lowest = 1e300, pe = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.fixed[i]) continue;
+    ke += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) + 0.5 * p.inertia[i] * p.omega[i] * p.omega[i];
+    if (g_norm > 0) lowest = std::min(lowest, -(g.x * p.x[i] + g.y * p.y[i]) / g_norm);
+  }
+  if (spec.stop_energy > 0 && ke < spec.stop_energy) return true;
+  if (spec.stop_ratio > 0) {
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (!p.fixed[i]) pe += p.mass[i] * (-(g.x * p.x[i] + g.y * p.y[i]) / g_norm - lowest) * g_norm;
+    return ke < spec.stop_ratio * pe;
+  }
+  return false;
+}
+
 std::shared_ptr<spdlog::logger> make_logger(const fs::path& dir) {
   auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
   auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>((dir / "run.log").string(), true);
@@ -156,7 +179,7 @@ std::shared_ptr<spdlog::logger> make_logger(const fs::path& dir) {
 RunOutcome run_scene(const RunSpec& spec, const RunOptions& opt) {
   fs::create_directories(opt.out);
   // Results of an earlier run in this directory must not survive a failed rerun.
-  for (const char* stale : {"summary.json", "series.csv", "series.csv.partial", "profile.csv", "particles.pvd", "contacts.pvd"})
+  for (const char* stale : {"summary.json", "series.csv", "series.csv.partial", "profile.csv", "particles.pvd", "contacts.pvd", "state.csv"})
     fs::remove(opt.out / stale);
   fs::remove_all(opt.out / "vtk");
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
@@ -205,6 +228,10 @@ RunOutcome run_scene(const RunSpec& spec, const RunOptions& opt) {
               "extreme load",
               s, w.time(), *bad, w.dt() / w.critical_step().dt));
         series.record(w);
+        if (settled(spec, w)) {
+          log->info("settled at t = {:.4g} s (step {}): kinetic energy below the stop criterion", w.time(), s);
+          break;
+        }
       }
       if (vtk && (s % spec.vtk_every == 0 || s == spec.steps)) vtk->write_frame(w);
       if (const double t = elapsed(); t >= next_progress) {
@@ -217,6 +244,7 @@ RunOutcome run_scene(const RunSpec& spec, const RunOptions& opt) {
       }
     }
     out.wall_seconds = elapsed();
+    if (spec.save_state) write_state(opt.out / "state.csv", w);
     results = evaluate_analyses(spec.analysis, w, series, snapshots, opt.out.string());
     series.commit();
     out.ok = true;

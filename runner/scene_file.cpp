@@ -3,10 +3,12 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <numbers>
 
 #include "runner/generators.hpp"
+#include "runner/state_file.hpp"
 #include "runner/yaml_reader.hpp"
 
 namespace dssi::runner {
@@ -17,7 +19,7 @@ using YAML::Node;
 #define DSSI_TOP_KEYS                                                                       \
   "name", "description", "thickness", "gravity", "dt", "duration", "steps", "allow_unstable_dt", \
       "search", "bond_tolerance", "materials", "pairs", "particles", "loads", "motion", "record", \
-      "analysis", "vtk"
+      "analysis", "vtk", "save_state", "stop"
 
 // Keys of a material that are also allowed in a pair entry.
 #define DSSI_CONTACT_KEYS                                                                  \
@@ -54,6 +56,16 @@ class SceneParser {
     parse_duration(root);
     parse_record(root["record"]);
     if (root["analysis"]) parse_analysis(root["analysis"]);
+    spec_.save_state = in_.boolean(root, "", "save_state").value_or(false);
+    if (const Node st = root["stop"]; st && in_.check_map(st, "stop", {"kinetic_energy_ratio", "kinetic_energy_below", "after"})) {
+      spec_.stop_ratio = in_.non_negative(st, "stop", "kinetic_energy_ratio", in_.number(st, "stop", "kinetic_energy_ratio").value_or(0));
+      spec_.stop_energy = in_.non_negative(st, "stop", "kinetic_energy_below", in_.number(st, "stop", "kinetic_energy_below").value_or(0));
+      spec_.stop_after = in_.non_negative(st, "stop", "after", in_.number(st, "stop", "after").value_or(0));
+      if (spec_.stop_ratio > 0 && spec_.scene.gravity.x == 0 && spec_.scene.gravity.y == 0)
+        in_.error(st, "stop.kinetic_energy_ratio", "needs gravity (it compares with the potential energy); use kinetic_energy_below");
+      if (spec_.stop_ratio == 0 && spec_.stop_energy == 0)
+        in_.error(st, "stop", "give kinetic_energy_ratio or kinetic_energy_below");
+    }
     if (const Node v = root["vtk"]; v && in_.check_map(v, "vtk", {"every", "contacts"})) {
       const double every = in_.positive(v, "vtk", "every", in_.number(v, "vtk", "every", true).value_or(1));
       spec_.vtk_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(every / (spec_.scene.dt > 0 ? spec_.scene.dt : 1))));
@@ -213,7 +225,7 @@ class SceneParser {
       const std::string path = "particles[" + std::to_string(k) + "]";
       const Node item = list[k];
       if (!item.IsMap() || item.size() != 1) {
-        in_.error(item, path, "expected one of row:, lattice:, box:, disk:, disks:");
+        in_.error(item, path, "expected one of row:, lattice:, box:, disk:, disks:, random:, state:");
         continue;
       }
       const std::string kind = item.begin()->first.as<std::string>();
@@ -224,7 +236,9 @@ class SceneParser {
       else if (kind == "box") box(g, gp);
       else if (kind == "disk") single(g, gp);
       else if (kind == "disks") many(g, gp);
-      else in_.error(item.begin()->first, path, "unknown generator '" + kind + "' (row, lattice, box, disk, disks)");
+      else if (kind == "random") random(g, gp);
+      else if (kind == "state") state(g, gp);
+      else in_.error(item.begin()->first, path, "unknown generator '" + kind + "' (row, lattice, box, disk, disks, random, state)");
     }
   }
 
@@ -291,7 +305,7 @@ class SceneParser {
 
   void lattice(const Node& g, const std::string& path) {
     if (!in_.check_map(g, path, {DSSI_COMMON_KEYS, "kind", "origin", "columns", "rows", "radius",
-                                 "spacing", "radius_jitter", "seed", "shift_first_row"}))
+                                 "spacing", "radius_jitter", "seed", "shift_first_row", "place_on"}))
       return;
     const Common c = common(g, path, false);
     const std::string kind = in_.text(g, path, "kind").value_or("hexagonal");
@@ -305,10 +319,11 @@ class SceneParser {
     if (jitter < 0 || jitter >= 1) in_.error(g["radius_jitter"], join(path, "radius_jitter"), "must be in [0, 1)");
     const auto seed = in_.integer(g, path, "seed").value_or(1);
     const bool shifted = in_.boolean(g, path, "shift_first_row").value_or(false);
-    add(make_lattice(kind == "hexagonal", origin[0], origin[1], count(g, path, "columns"),
-                     count(g, path, "rows"), r, spacing, jitter, static_cast<std::uint64_t>(seed),
-                     shifted),
-        c);
+    auto geom = make_lattice(kind == "hexagonal", origin[0], origin[1], count(g, path, "columns"),
+                             count(g, path, "rows"), r, spacing, jitter, static_cast<std::uint64_t>(seed),
+                             shifted);
+    if (const Node on = g["place_on"]) place_on(on, join(path, "place_on"), geom);
+    add(geom, c);
   }
 
   void box(const Node& g, const std::string& path) {
@@ -364,6 +379,92 @@ class SceneParser {
       }
     }
     add(geom, c);
+  }
+
+  // Random sequential addition of non-overlapping disks with diameters uniform in [d_min, d_max],
+  // largest first, in the box [lower, upper]; the loose packing is then deposited by gravity.
+  void random(const Node& g, const std::string& path) {
+    if (!in_.check_map(g, path, {DSSI_COMMON_KEYS, "lower", "upper", "count", "diameter", "seed"})) return;
+    const Common c = common(g, path, false);
+    const auto lo = in_.vec2(g, path, "lower", true).value_or(std::array<double, 2>{0, 0});
+    const auto hi = in_.vec2(g, path, "upper", true).value_or(std::array<double, 2>{1, 1});
+    const auto d = in_.vec2(g, path, "diameter", true).value_or(std::array<double, 2>{1, 1});
+    if (!(d[0] > 0) || d[1] < d[0]) {
+      in_.error(g["diameter"], join(path, "diameter"), "expected [d_min, d_max] with 0 < d_min <= d_max");
+      return;
+    }
+    const int n = count(g, path, "count");
+    const auto seed = static_cast<std::uint64_t>(in_.integer(g, path, "seed").value_or(1));
+    std::string why;
+    auto geom = make_random_packing(lo[0], lo[1], hi[0], hi[1], n, d[0], d[1], seed, why);
+    if (!why.empty()) {
+      in_.error(g, path, why);
+      return;
+    }
+    add(geom, c);
+  }
+
+  // Lifts (or lowers) a generated block so that it rests on the particles of a group already in
+  // the scene, `gap` above their surface.
+  void place_on(const Node& on, const std::string& path, std::vector<DiskGeom>& geom) {
+    if (!in_.check_map(on, path, {"group", "gap"})) return;
+    const auto gid = named_group(on, path, "group");
+    const double gap = in_.number(on, path, "gap").value_or(0);
+    if (!gid) return;
+    const Particles& p = spec_.scene.particles;
+    double lift = -1e300;
+    for (const auto& d : geom)
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.group[i] != *gid) continue;
+        const double reach = d.r + p.radius[i] + gap, dx = d.x - p.x[i];
+        if (std::abs(dx) >= reach) continue;
+        lift = std::max(lift, p.y[i] + std::sqrt(reach * reach - dx * dx) - d.y);
+      }
+    if (lift == -1e300) {
+      in_.error(on, path, "no particle of that group lies under the block");
+      return;
+    }
+    for (auto& d : geom) d.y += lift;
+  }
+
+  // Particles, contact history and bonds of a saved run (runner/state_file.hpp).
+  void state(const Node& g, const std::string& path) {
+    if (!in_.check_map(g, path, {"file"})) return;
+    const auto file = in_.text(g, path, "file", true);
+    if (!file) return;
+    if (state_loaded_) {
+      in_.error(g, path, "only one state: entry per scene");
+      return;
+    }
+    if (spec_.scene.particles.size() > 0) {
+      in_.error(g, path, "a state: entry must come first in the particle list (its indices start at 0)");
+      return;
+    }
+    const std::filesystem::path f = std::filesystem::path(in_.file()).parent_path() / *file;
+    LoadedState st;
+    try {
+      st = read_state(f);
+    } catch (const std::exception& e) {
+      in_.error(g["file"], join(path, "file"), e.what());
+      return;
+    }
+    state_loaded_ = true;
+    for (std::size_t k = 0; k < st.particles.size(); ++k) {
+      auto it = material_ids_.find(st.materials[k]);
+      if (it == material_ids_.end()) {
+        in_.error(g["file"], join(path, "file"), "the state uses material '" + st.materials[k] + "', which this scene does not define");
+        return;
+      }
+      ParticleSpec ps = st.particles[k];
+      ps.material = it->second;
+      ps.group = group_id(st.groups[k]);
+      spec_.scene.particles.add(ps);
+    }
+    spec_.scene.contact_history = st.contacts;
+    spec_.scene.saved_bonds = st.bonds;
+    spec_.scene.restored_particles = st.particles.size();
+    if (st.thickness != spec_.scene.thickness)
+      in_.error(g["file"], join(path, "file"), fmt::format("the state was made with thickness {} m, this scene has {} m", st.thickness, spec_.scene.thickness));
   }
 
   // ---- loads and motion ----
@@ -686,6 +787,7 @@ class SceneParser {
   YamlReader in_;
   RunSpec spec_;
   std::map<std::string, std::uint16_t> material_ids_, group_ids_;
+  bool state_loaded_ = false;
 };
 
 }  // namespace

@@ -32,6 +32,10 @@ struct RunSpec {
   std::string dt_location;  // "file:line:col" of the dt key, for messages about dt
   AnalysisSpec analysis;
   std::uint64_t vtk_every = 0;  // steps between VTK frames (0: none)
+  bool save_state = false;      // write DIR/state.csv at the end
+  // Stop early once settled: kinetic energy below `stop_ratio` times the potential energy above
+  // the lowest free particle, or below `stop_energy` (J), checked at record steps after stop_after.
+  double stop_ratio = 0, stop_energy = 0, stop_after = 0;
   bool vtk_contacts = false;
 };
 

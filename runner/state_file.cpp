@@ -1,0 +1,114 @@
+#include "runner/state_file.hpp"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "runner/atomic_file.hpp"
+
+namespace dssi::runner {
+
+void write_state(const std::filesystem::path& path, const World& w) {
+  const Particles& p = w.particles();
+  const Scene& s = w.scene();
+  std::string out = fmt::format("# dssi state 1\n# time {} thickness {}\nparticles\n", w.time(), s.thickness);
+  out += "material,group,fixed,x,y,theta,vx,vy,omega,radius,mass,inertia\n";
+  for (std::size_t i = 0; i < p.size(); ++i)
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", s.materials[p.material[i]].name,
+                       s.groups[p.group[i]], int(p.fixed[i]), p.x[i], p.y[i], p.theta[i], p.vx[i],
+                       p.vy[i], p.omega[i], p.radius[i], p.mass[i], p.inertia[i]);
+  out += "contacts\ni,j,tangential,rolling\n";
+  for (const auto& c : w.saved_contacts()) out += fmt::format("{},{},{},{}\n", c.i, c.j, c.tangential, c.rolling);
+  out += "bonds\ni,j,rest_gap,tangential,rolling\n";
+  for (const auto& b : w.saved_bonds())
+    out += fmt::format("{},{},{},{},{}\n", b.i, b.j, b.rest_gap, b.tangential, b.rolling);
+  write_file_atomically(path, out);
+}
+
+namespace {
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> f;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) f.push_back(cell);
+  return f;
+}
+
+double num(const std::string& s, const std::string& where) {
+  std::size_t used = 0;
+  try {
+    const double v = std::stod(s, &used);
+    if (used == s.size()) return v;
+  } catch (const std::exception&) {
+  }
+  throw std::runtime_error(where + ": expected a number, got '" + s + "'");
+}
+
+}  // namespace
+
+LoadedState read_state(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path.string() + ": cannot open the state file");
+  LoadedState st;
+  std::string line, section;
+  int n = 0;
+  bool header_seen = false;
+  while (std::getline(in, line)) {
+    ++n;
+    const std::string where = fmt::format("{}:{}", path.string(), n);
+    if (n == 1) {
+      if (line != "# dssi state 1") throw std::runtime_error(where + ": not a dssi state file (version 1)");
+      continue;
+    }
+    if (line.rfind("# time", 0) == 0) {
+      std::istringstream ss(line);
+      std::string hash, tkey, tval, thk, thv;
+      ss >> hash >> tkey >> tval >> thk >> thv;
+      st.thickness = num(thv, where);
+      continue;
+    }
+    if (line == "particles" || line == "contacts" || line == "bonds") {
+      section = line;
+      header_seen = false;
+      continue;
+    }
+    if (!header_seen) {  // the column names
+      header_seen = true;
+      continue;
+    }
+    const auto f = split(line);
+    if (section == "particles") {
+      if (f.size() != 12) throw std::runtime_error(where + ": a particle needs 12 fields");
+      ParticleSpec p;
+      st.materials.push_back(f[0]);
+      st.groups.push_back(f[1]);
+      p.fixed = f[2] == "1";
+      p.x = num(f[3], where);
+      p.y = num(f[4], where);
+      p.theta = num(f[5], where);
+      p.vx = num(f[6], where);
+      p.vy = num(f[7], where);
+      p.omega = num(f[8], where);
+      p.radius = num(f[9], where);
+      p.mass = num(f[10], where);
+      p.inertia = num(f[11], where);
+      st.particles.push_back(p);
+    } else if (section == "contacts") {
+      if (f.size() != 4) throw std::runtime_error(where + ": a contact needs 4 fields");
+      st.contacts.push_back({static_cast<std::uint32_t>(num(f[0], where)), static_cast<std::uint32_t>(num(f[1], where)),
+                             num(f[2], where), num(f[3], where)});
+    } else if (section == "bonds") {
+      if (f.size() != 5) throw std::runtime_error(where + ": a bond needs 5 fields");
+      st.bonds.push_back({static_cast<std::uint32_t>(num(f[0], where)), static_cast<std::uint32_t>(num(f[1], where)),
+                          num(f[2], where), num(f[3], where), num(f[4], where)});
+    } else {
+      throw std::runtime_error(where + ": data before a section name (particles, contacts, bonds)");
+    }
+  }
+  return st;
+}
+
+}  // namespace dssi::runner
