@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages dssi builds against. Idempotent: does nothing when all are present.
+#   tools/install-deps.sh           build and test dependencies
+#   tools/install-deps.sh --plots   also Debian's matplotlib, for tools/plot_*.py
 set -euo pipefail
 pkgs=(g++ cmake make libomp-dev libeigen3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev doctest-dev)
+[ "${1:-}" = "--plots" ] && pkgs+=(python3-matplotlib)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
