@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <utility>
 
@@ -28,12 +29,13 @@ World::World(Scene scene) : scene_(std::move(scene)) {
   if (scene_.dt > critical_.dt && !scene_.allow_unstable_dt) {
     const auto& a = scene_.materials[critical_.material_a].name;
     const auto& b = scene_.materials[critical_.material_b].name;
-    throw SceneError("dt = " + std::to_string(scene_.dt) + " s is above the critical time step " +
-                     std::to_string(critical_.dt) + " s (limited by " + a + "-" + b +
-                     " contacts of the lightest " + a + " particle: omega = " +
-                     std::to_string(critical_.omega) + " rad/s, zeta = " +
-                     std::to_string(critical_.zeta) +
-                     "). Lower dt, or set allow_unstable_dt: true to run anyway.");
+    std::ostringstream msg;
+    msg.precision(4);
+    msg << "dt = " << scene_.dt << " s is above the critical time step " << critical_.dt
+        << " s (limited by " << a << "-" << b << " contacts of the lightest " << a
+        << " particle: omega = " << critical_.omega << " rad/s, zeta = " << critical_.zeta
+        << "). Lower dt, or set allow_unstable_dt: true to run anyway.";
+    throw SceneError(msg.str());
   }
 
   if (features_.bonds) bonds_ = make_bonds(p_, table_, scene_.bond_tolerance, grid_, scene_.restored_particles);

@@ -25,6 +25,9 @@ struct ElasticSpec {
   double initial_time = 0;    // before the load
   double force = 0;           // N, the compressive load on the top at the end
   bool hexagonal = false;     // compare with the lattice formulas of the sample's material
+  // Biaxial tests: the height change from the platen's mean y and the width change from the
+  // walls' mean x, instead of from the sample's outer particles.
+  std::optional<std::uint16_t> top, left, right;
   std::optional<double> paper_young, paper_poisson;
 };
 struct SettlementSpec {

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -429,8 +430,13 @@ class SceneParser {
 
   // Particles, contact history and bonds of a saved run (runner/state_file.hpp).
   void state(const Node& g, const std::string& path) {
-    if (!in_.check_map(g, path, {"file"})) return;
+    if (!in_.check_map(g, path, {"file", "drop_groups"})) return;
     const auto file = in_.text(g, path, "file", true);
+    std::vector<std::string> drop;
+    if (const Node d = g["drop_groups"]) {
+      if (!d.IsSequence()) in_.error(d, join(path, "drop_groups"), "expected a list of group names");
+      else for (const auto& n : d) drop.push_back(n.as<std::string>());
+    }
     if (!file) return;
     if (state_loaded_) {
       in_.error(g, path, "only one state: entry per scene");
@@ -449,6 +455,7 @@ class SceneParser {
       return;
     }
     state_loaded_ = true;
+    if (!drop.empty()) drop_state_groups(st, drop);
     for (std::size_t k = 0; k < st.particles.size(); ++k) {
       auto it = material_ids_.find(st.materials[k]);
       if (it == material_ids_.end()) {
@@ -465,6 +472,34 @@ class SceneParser {
     spec_.scene.restored_particles = st.particles.size();
     if (st.thickness != spec_.scene.thickness)
       in_.error(g["file"], join(path, "file"), fmt::format("the state was made with thickness {} m, this scene has {} m", st.thickness, spec_.scene.thickness));
+  }
+
+  // Removes the particles of the named groups from a loaded state (a wall to be replaced, say),
+  // renumbering the contacts and bonds of the particles that stay.
+  static void drop_state_groups(LoadedState& st, const std::vector<std::string>& drop) {
+    std::vector<std::int64_t> new_index(st.particles.size(), -1);
+    LoadedState kept;
+    kept.thickness = st.thickness;
+    for (std::size_t k = 0; k < st.particles.size(); ++k) {
+      if (std::find(drop.begin(), drop.end(), st.groups[k]) != drop.end()) continue;
+      new_index[k] = static_cast<std::int64_t>(kept.particles.size());
+      kept.particles.push_back(st.particles[k]);
+      kept.materials.push_back(st.materials[k]);
+      kept.groups.push_back(st.groups[k]);
+    }
+    for (auto c : st.contacts)
+      if (new_index[c.i] >= 0 && new_index[c.j] >= 0) {
+        c.i = static_cast<std::uint32_t>(new_index[c.i]);
+        c.j = static_cast<std::uint32_t>(new_index[c.j]);
+        kept.contacts.push_back(c);
+      }
+    for (auto b : st.bonds)
+      if (new_index[b.i] >= 0 && new_index[b.j] >= 0) {
+        b.i = static_cast<std::uint32_t>(new_index[b.i]);
+        b.j = static_cast<std::uint32_t>(new_index[b.j]);
+        kept.bonds.push_back(b);
+      }
+    st = std::move(kept);
   }
 
   // ---- loads and motion ----
@@ -681,7 +716,7 @@ class SceneParser {
       u.reference_time = time_in_run(n, p, "reference_time");
       if (c) { u.column = *c; out.uplift = u; }
     }
-    if (const Node n = a["elastic"]; n && in_.check_map(n, join(path, "elastic"), {"sample", "initial_time", "force", "compare", "paper_young", "paper_poisson"})) {
+    if (const Node n = a["elastic"]; n && in_.check_map(n, join(path, "elastic"), {"sample", "initial_time", "force", "compare", "paper_young", "paper_poisson", "top", "left", "right"})) {
       const std::string p = join(path, "elastic");
       ElasticSpec e;
       const auto g = named_group(n, p, "sample");
@@ -690,6 +725,11 @@ class SceneParser {
       if (auto cmp = in_.text(n, p, "compare")) {
         if (*cmp == "hexagonal") e.hexagonal = true;
         else in_.error(n["compare"], join(p, "compare"), "expected hexagonal (the lattice formulas)");
+      }
+      if (n["top"]) e.top = named_group(n, p, "top");
+      if (n["left"] || n["right"]) {
+        e.left = named_group(n, p, "left");
+        e.right = named_group(n, p, "right");
       }
       e.paper_young = in_.number(n, p, "paper_young");
       e.paper_poisson = in_.number(n, p, "paper_poisson");

@@ -95,8 +95,23 @@ std::vector<StudyResult> evaluate_analyses(const AnalysisSpec& a, const World& w
     const Snapshot& before = snapshot_at(snapshots, s.initial_time);
     const Extent e0 = extent_of(before.x, before.y, p.radius, m), e1 = extent_of(p.x, p.y, p.radius, m);
     const double thickness = w.scene().thickness;
+    // the changes of height and width: from the boundaries when the scene names them
+    auto mean = [&](const std::vector<double>& v, std::uint16_t g) {
+      double sum = 0;
+      std::size_t n = 0;
+      for (std::uint32_t i = 0; i < p.size(); ++i)
+        if (p.group[i] == g) {
+          sum += v[i];
+          ++n;
+        }
+      return sum / static_cast<double>(n);
+    };
+    const double dh = s.top ? mean(p.y, *s.top) - mean(before.y, *s.top) : e1.height() - e0.height();
+    const double dw = s.left && s.right ? (mean(p.x, *s.right) - mean(p.x, *s.left)) -
+                                              (mean(before.x, *s.right) - mean(before.x, *s.left))
+                                        : e1.width() - e0.width();
     const auto c = analysis::elastic_from_sample(s.force, e0.width() * thickness, e0.height(),
-                                                 e1.height(), e0.width(), e1.width());
+                                                 e0.height() + dh, e0.width(), e0.width() + dw);
     std::optional<double> e_hex, nu_hex;
     if (s.hexagonal) {
       const ContactParams& cp = w.pairs()(p.material[m.front()], p.material[m.front()]);
