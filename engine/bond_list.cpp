@@ -93,8 +93,8 @@ BondList make_bonds(const Particles& p, const PairTable& table, double tolerance
     std::vector<std::uint32_t> found;
     for (std::int64_t y = std::max<std::int64_t>(cy - 1, 0); y <= std::min(cy + 1, grid.ny - 1); ++y)
       for (std::int64_t x = std::max<std::int64_t>(cx - 1, 0); x <= std::min(cx + 1, grid.nx - 1); ++x) {
-        const auto c = static_cast<std::size_t>(y * grid.nx + x);
-        for (std::uint32_t k = grid.cell_start[c]; k < grid.cell_start[c + 1]; ++k) {
+        const CellRange cell = grid.range(x, y);
+        for (std::uint32_t k = cell.begin; k < cell.end; ++k) {
           const std::uint32_t b = grid.members[k];
           if (b <= a || b < first_new || !table(p.material[a], p.material[b]).bonded) continue;
           if (p.fixed[a] && p.fixed[b]) continue;

@@ -5,15 +5,23 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace dssi {
 
-std::int64_t CellGrid::cx(double x) const {
-  return std::clamp<std::int64_t>(static_cast<std::int64_t>((x - x0) / cell), 0, nx - 1);
+namespace {
+// Cell coordinate, clamped to [0, n - 1]; a NaN (a run blowing up) lands in cell 0 instead of
+// being cast to an integer, which is undefined.
+std::int64_t cell_coordinate(double offset, double cell, std::int64_t n) {
+  const double c = offset / cell;
+  if (!(c >= 0)) return 0;
+  if (c >= static_cast<double>(n - 1)) return n - 1;
+  return static_cast<std::int64_t>(c);
 }
-std::int64_t CellGrid::cy(double y) const {
-  return std::clamp<std::int64_t>(static_cast<std::int64_t>((y - y0) / cell), 0, ny - 1);
-}
+}  // namespace
+
+std::int64_t CellGrid::cx(double x) const { return cell_coordinate(x - x0, cell, nx); }
+std::int64_t CellGrid::cy(double y) const { return cell_coordinate(y - y0, cell, ny); }
 
 double max_diameter(const Particles& p) {
   double r = 0;
@@ -21,7 +29,20 @@ double max_diameter(const Particles& p) {
   return 2 * r;
 }
 
-void bin_particles(const Particles& p, double min_cell, CellGrid& grid) {
+CellRange CellGrid::range(std::int64_t x, std::int64_t y) const {
+  if (x < 0 || y < 0 || x >= nx || y >= ny) return {};
+  const std::int64_t key = y * nx + x;
+  if (!sparse) {
+    const auto c = static_cast<std::size_t>(key);
+    return {cell_start[c], cell_start[c + 1]};
+  }
+  const auto it = std::lower_bound(occupied.begin(), occupied.end(), key);
+  if (it == occupied.end() || *it != key) return {};
+  const auto k = static_cast<std::size_t>(it - occupied.begin());
+  return {cell_start[k], cell_start[k + 1]};
+}
+
+void bin_particles(const Particles& p, double cell, CellGrid& grid) {
   const std::size_t n = p.size();
   double xmin = std::numeric_limits<double>::max(), ymin = xmin;
   double xmax = std::numeric_limits<double>::lowest(), ymax = xmax;
@@ -35,32 +56,52 @@ void bin_particles(const Particles& p, double min_cell, CellGrid& grid) {
   if (n == 0) xmin = xmax = ymin = ymax = 0;
   grid.x0 = xmin;
   grid.y0 = ymin;
-  grid.cell = min_cell > 0 ? min_cell : 1.0;
-  const double max_cells = 8.0 * static_cast<double>(n) + 64.0;
-  for (;;) {
-    const double fx = std::floor((xmax - xmin) / grid.cell) + 1;
-    const double fy = std::floor((ymax - ymin) / grid.cell) + 1;
-    if (fx * fy <= max_cells) {
-      grid.nx = static_cast<std::int64_t>(fx);
-      grid.ny = static_cast<std::int64_t>(fy);
-      break;
-    }
-    grid.cell *= 2;
+  grid.cell = cell > 0 ? cell : 1.0;
+  double fx = std::floor((xmax - xmin) / grid.cell) + 1;
+  double fy = std::floor((ymax - ymin) / grid.cell) + 1;
+  // Keys y * nx + x must fit in 63 bits. Only a run that is blowing up (positions of 1e100 and
+  // beyond, or non-finite) gets here; it stays defined with coarser cells until the blow-up
+  // check stops it.
+  if (!std::isfinite(fx * fy)) fx = fy = 1;
+  while (fx * fy > 1e18) {
+    grid.cell *= 1e3;
+    fx = std::floor((xmax - xmin) / grid.cell) + 1;
+    fy = std::floor((ymax - ymin) / grid.cell) + 1;
   }
-  const auto ncell = static_cast<std::size_t>(grid.nx * grid.ny);
-  grid.cell_start.assign(ncell + 1, 0);
-  grid.cell_of.resize(n);
+  grid.nx = static_cast<std::int64_t>(fx);
+  grid.ny = static_cast<std::int64_t>(fy);
+  grid.sparse = fx * fy > 8.0 * static_cast<double>(n) + 64.0;
   grid.members.resize(n);
-  // Counting sort by cell, in particle order, so each cell lists its members ascending and the
-  // whole layout is independent of the thread count.
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto c = static_cast<std::uint32_t>(grid.cy(p.y[i]) * grid.nx + grid.cx(p.x[i]));
-    grid.cell_of[i] = c;
-    ++grid.cell_start[c + 1];
+  std::vector<std::int64_t> key(n);
+  for (std::size_t i = 0; i < n; ++i) key[i] = grid.cy(p.y[i]) * grid.nx + grid.cx(p.x[i]);
+
+  if (!grid.sparse) {
+    // counting sort by cell, in particle order: each cell lists its members ascending, and the
+    // layout is independent of the thread count
+    const auto ncell = static_cast<std::size_t>(grid.nx * grid.ny);
+    grid.cell_start.assign(ncell + 1, 0);
+    grid.occupied.clear();
+    for (std::size_t i = 0; i < n; ++i) ++grid.cell_start[static_cast<std::size_t>(key[i]) + 1];
+    for (std::size_t c = 0; c < ncell; ++c) grid.cell_start[c + 1] += grid.cell_start[c];
+    std::vector<std::uint32_t> fill(grid.cell_start.begin(), grid.cell_start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i)
+      grid.members[fill[static_cast<std::size_t>(key[i])]++] = static_cast<std::uint32_t>(i);
+    return;
   }
-  for (std::size_t c = 0; c < ncell; ++c) grid.cell_start[c + 1] += grid.cell_start[c];
-  std::vector<std::uint32_t> fill(grid.cell_start.begin(), grid.cell_start.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) grid.members[fill[grid.cell_of[i]]++] = static_cast<std::uint32_t>(i);
+  // sparse: particle ids sorted by (cell key, id), then one entry per occupied cell
+  std::iota(grid.members.begin(), grid.members.end(), 0u);
+  std::sort(grid.members.begin(), grid.members.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return key[a] != key[b] ? key[a] < key[b] : a < b; });
+  grid.occupied.clear();
+  grid.cell_start.clear();
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::int64_t c = key[grid.members[k]];
+    if (grid.occupied.empty() || grid.occupied.back() != c) {
+      grid.occupied.push_back(c);
+      grid.cell_start.push_back(static_cast<std::uint32_t>(k));
+    }
+  }
+  grid.cell_start.push_back(static_cast<std::uint32_t>(n));
 }
 
 }  // namespace dssi

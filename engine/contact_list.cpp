@@ -18,8 +18,8 @@ void for_each_neighbour(const Particles& p, const CellGrid& g, double skin, cons
   for (std::int64_t y = std::max<std::int64_t>(cy - 1, 0); y <= std::min(cy + 1, g.ny - 1); ++y) {
     for (std::int64_t x = std::max<std::int64_t>(cx - 1, 0); x <= std::min(cx + 1, g.nx - 1);
          ++x) {
-      const auto c = static_cast<std::size_t>(y * g.nx + x);
-      for (std::uint32_t k = g.cell_start[c]; k < g.cell_start[c + 1]; ++k) {
+      const CellRange cell = g.range(x, y);
+      for (std::uint32_t k = cell.begin; k < cell.end; ++k) {
         const std::uint32_t j = g.members[k];
         if (j <= i) continue;
         if (fixed_i && p.fixed[j]) continue;

@@ -138,3 +138,24 @@ TEST_CASE("bonded pairs are made within the tolerance and left out of the contac
   rebuild_contact_list(s.particles, {0.03 * r, false, false}, &bonds, grid, list);
   CHECK(listed(list) == std::set<std::pair<std::uint32_t, std::uint32_t>>{{2, 3}});
 }
+
+TEST_CASE("far-flung particles switch the grid to sparse cells: still exactly the brute-force set") {
+  // a grain fallen 570 m below the rest once made the bounding box 10^5 cells tall; the grid
+  // must stay exact and linear, not grow cells until everything shares a few of them
+  Particles p = random_disks(1500, 3.0, 0.1, 9);
+  for (double y : {-570.0, -570.001, 1e4}) {
+    ParticleSpec s;
+    s.x = 0.01;
+    s.y = y;
+    s.radius = 0.001;
+    s.mass = s.inertia = 1;
+    p.add(s);
+  }
+  CellGrid grid;
+  ContactList list;
+  rebuild_contact_list(p, {0.0002, true, false}, nullptr, grid, list);
+  CHECK(grid.sparse);
+  CHECK(grid.cell <= 2 * 0.003 * 2 + 0.0002 + 1e-12);  // cells keep the paper's size
+  CHECK(listed(list) == brute_force(p, 0.0002));
+  CHECK(listed(list).count({1500, 1501}) == 1);  // the two fallen grains touch each other
+}
