@@ -28,6 +28,11 @@ struct Scene {
   double skin = 0;            // neighbour-list skin (m); 0 = search every step
   double bond_tolerance = 0.01;  // bonds form where the gap <= tolerance * smaller radius
   bool allow_unstable_dt = false;
+  // Optional simulation domain: a particle that leaves it is frozen where it is (made a fixed
+  // particle) and counted, so that a grain falling away forever costs nothing (and does not force
+  // a contact search every step).
+  bool has_domain = false;
+  double domain_lower[2] = {0, 0}, domain_upper[2] = {0, 0};
   std::vector<Material> materials;
   std::vector<PairOverride> pairs;
   std::vector<std::string> groups;  // group names, indexed by Particles::group

@@ -8,7 +8,8 @@
 
 namespace dssi {
 
-CriticalStep critical_time_step(const Particles& p, const PairTable& table) {
+CriticalStep critical_time_step(const Particles& p, const PairTable& table,
+                                const std::vector<std::uint8_t>& kinematic) {
   const std::size_t nm = table.n;
   constexpr double inf = std::numeric_limits<double>::infinity();
   std::vector<double> m_min(nm, inf), q_max(nm, 0.0), r_max(nm, 0.0);
@@ -16,7 +17,7 @@ CriticalStep critical_time_step(const Particles& p, const PairTable& table) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     const auto a = p.material[i];
     present[a] = true;
-    if (p.fixed[i]) continue;
+    if (p.fixed[i] || (!kinematic.empty() && kinematic[i])) continue;
     m_min[a] = std::min(m_min[a], p.mass[i]);
     q_max[a] = std::max(q_max[a], p.radius[i] * p.radius[i] / p.inertia[i]);
   }

@@ -20,8 +20,10 @@ struct CriticalStep {
 // material b: omega^2 = 6 k_n / m + 12 k_t r^2 / I (+ the EPSD rolling spring), the sum of the
 // dense-packing translational and "gear" spin modes (verification note, section 3); damped by
 // omega dt <= 2 (sqrt(1 + zeta^2) - zeta). Exact for a hexagonal packing with k_t = 0 and
-// conservative otherwise. Fixed particles count as infinitely heavy.
-CriticalStep critical_time_step(const Particles& p, const PairTable& table);
+// conservative otherwise. Fixed particles count as infinitely heavy, and so do `kinematic` ones
+// (every component of their motion prescribed: their dynamics is never integrated).
+CriticalStep critical_time_step(const Particles& p, const PairTable& table,
+                                const std::vector<std::uint8_t>& kinematic = {});
 
 // Index of the first particle with a non-finite position or velocity, if any.
 std::optional<std::size_t> first_non_finite(const Particles& p);

@@ -25,7 +25,13 @@ World::World(Scene scene) : scene_(std::move(scene)) {
   for (auto m : p_.material) present[m] = true;
   features_ = contact::features_of(table_, present);
 
-  critical_ = critical_time_step(p_, table_);
+  // particles whose every motion component is prescribed are driven, not integrated
+  std::vector<std::uint8_t> kinematic(p_.size(), 0);
+  for (const auto& m : scene_.motions)
+    if (m.x != MotionKind::free && m.y != MotionKind::free && m.rotation != MotionKind::free)
+      for (std::size_t i = 0; i < p_.size(); ++i)
+        if (p_.group[i] == m.group) kinematic[i] = 1;
+  critical_ = critical_time_step(p_, table_, kinematic);
   if (scene_.dt > critical_.dt && !scene_.allow_unstable_dt) {
     const auto& a = scene_.materials[critical_.material_a].name;
     const auto& b = scene_.materials[critical_.material_b].name;
@@ -99,7 +105,23 @@ void World::use_generic_kernel() {
   rebuild_contacts();
 }
 
+void World::freeze_escaped() {
+  const double* lo = scene_.domain_lower;
+  const double* hi = scene_.domain_upper;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    if (p_.fixed[i]) continue;
+    const bool inside = p_.x[i] >= lo[0] && p_.x[i] <= hi[0] && p_.y[i] >= lo[1] && p_.y[i] <= hi[1];
+    if (inside) continue;
+    p_.fixed[i] = 1;
+    p_.inv_mass[i] = p_.inv_inertia[i] = 0;
+    p_.vx[i] = p_.vy[i] = p_.omega[i] = 0;
+    ++escaped_;
+  }
+}
+
 void World::rebuild_contacts() {
+  // a particle can only have left the domain if it moved far enough to trigger this rebuild
+  if (scene_.has_domain) freeze_escaped();
   rebuild_contact_list(p_, list_options_, bonds_.empty() ? nullptr : &bonds_, grid_, list_);
   rebuild_ = false;
 }

@@ -47,6 +47,8 @@ class World {
   [[nodiscard]] std::uint64_t step_count() const { return step_; }
   [[nodiscard]] double time() const { return static_cast<double>(step_) * scene_.dt; }
   [[nodiscard]] double dt() const { return scene_.dt; }
+  // Particles frozen after leaving the scene's domain.
+  [[nodiscard]] std::uint64_t escaped() const { return escaped_; }
 
   // The state a later scene needs to resume exactly: every pair with history, every bond.
   [[nodiscard]] std::vector<SavedContact> saved_contacts() const;
@@ -60,6 +62,7 @@ class World {
 
  private:
   void rebuild_contacts();
+  void freeze_escaped();
   void restore_contact_history(const std::vector<SavedContact>& saved);
 
   Scene scene_;
@@ -77,6 +80,7 @@ class World {
   StepMotion motion_;
   std::uint64_t step_ = 0;
   bool rebuild_ = true;
+  std::uint64_t escaped_ = 0;
   PhaseTimes times_;
 };
 

@@ -39,6 +39,7 @@ struct SettlementSpec {
 struct ReposeSpec {
   std::uint16_t group = 0;
   double bin_width = 0, base = 0;
+  double x_min = -1e300, x_max = 1e300;  // only the particles within this range of x
   std::optional<double> paper;
 };
 

@@ -132,6 +132,7 @@ std::string summary_json(const RunSpec& spec, const World* w, const RunOutcome& 
     j.field("search", w->phase_times().search).field("forces", w->phase_times().forces);
     j.field("update", w->phase_times().update).end_object();
     j.field("contact_list_builds", w->contacts().builds);
+    j.field("escaped_particles", w->escaped());
     j.field("bonds", static_cast<std::uint64_t>(w->bonds().size()));
     j.key("kernel").begin_object();
     j.field("tangential", w->features().tangential).field("damping", w->features().damping);
@@ -259,6 +260,8 @@ RunOutcome run_scene(const RunSpec& spec, const RunOptions& opt) {
   out.steps = world ? world->step_count() : 0;
   out.results = results;
   write_file_atomically(opt.out / "summary.json", summary_json(spec, world.get(), out, threads, opt.generic_kernel, results));
+  if (world && world->escaped() > 0)
+    log->warn("{}: {} particles left the domain and were frozen where they left it", spec.name, world->escaped());
   if (out.ok)
     log->info("{}: done, {} steps in {:.2f} s ({:.3g} M particle-steps/s); results in {}", spec.name,
               out.steps, out.wall_seconds,

@@ -20,7 +20,7 @@ using YAML::Node;
 #define DSSI_TOP_KEYS                                                                       \
   "name", "description", "thickness", "gravity", "dt", "duration", "steps", "allow_unstable_dt", \
       "search", "bond_tolerance", "materials", "pairs", "particles", "loads", "motion", "record", \
-      "analysis", "vtk", "save_state", "stop"
+      "analysis", "vtk", "save_state", "stop", "domain"
 
 // Keys of a material that are also allowed in a pair entry.
 #define DSSI_CONTACT_KEYS                                                                  \
@@ -58,6 +58,17 @@ class SceneParser {
     parse_record(root["record"]);
     if (root["analysis"]) parse_analysis(root["analysis"]);
     spec_.save_state = in_.boolean(root, "", "save_state").value_or(false);
+    if (const Node d = root["domain"]; d && in_.check_map(d, "domain", {"lower", "upper"})) {
+      const auto lo = in_.vec2(d, "domain", "lower", true), hi = in_.vec2(d, "domain", "upper", true);
+      if (lo && hi) {
+        if ((*hi)[0] <= (*lo)[0] || (*hi)[1] <= (*lo)[1]) in_.error(d["upper"], "domain.upper", "must lie above and right of lower");
+        spec_.scene.has_domain = true;
+        spec_.scene.domain_lower[0] = (*lo)[0];
+        spec_.scene.domain_lower[1] = (*lo)[1];
+        spec_.scene.domain_upper[0] = (*hi)[0];
+        spec_.scene.domain_upper[1] = (*hi)[1];
+      }
+    }
     if (const Node st = root["stop"]; st && in_.check_map(st, "stop", {"kinetic_energy_ratio", "kinetic_energy_below", "after"})) {
       spec_.stop_ratio = in_.non_negative(st, "stop", "kinetic_energy_ratio", in_.number(st, "stop", "kinetic_energy_ratio").value_or(0));
       spec_.stop_energy = in_.non_negative(st, "stop", "kinetic_energy_below", in_.number(st, "stop", "kinetic_energy_below").value_or(0));
@@ -747,13 +758,17 @@ class SceneParser {
       st.reference = in_.positive(n, p, "reference", in_.number(n, p, "reference", true).value_or(1));
       if (g) { st.group = *g; out.settlement = st; }
     }
-    if (const Node n = a["repose"]; n && in_.check_map(n, join(path, "repose"), {"group", "bin_width", "base", "paper"})) {
+    if (const Node n = a["repose"]; n && in_.check_map(n, join(path, "repose"), {"group", "bin_width", "base", "paper", "x_range"})) {
       const std::string p = join(path, "repose");
       ReposeSpec r;
       const auto g = named_group(n, p, "group");
       r.bin_width = in_.positive(n, p, "bin_width", in_.number(n, p, "bin_width", true).value_or(1));
       r.base = in_.number(n, p, "base").value_or(0);
       r.paper = in_.number(n, p, "paper");
+      if (auto xr = in_.vec2(n, p, "x_range")) {
+        r.x_min = (*xr)[0];
+        r.x_max = (*xr)[1];
+      }
       if (g) { r.group = *g; out.repose = r; }
     }
   }

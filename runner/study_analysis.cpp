@@ -187,6 +187,7 @@ std::vector<StudyResult> evaluate_analyses(const AnalysisSpec& a, const World& w
     const auto& s = *a.repose;
     std::vector<double> xs, ys, rs;
     for (auto i : members(p, s.group)) {
+      if (p.x[i] < s.x_min || p.x[i] > s.x_max) continue;
       xs.push_back(p.x[i]);
       ys.push_back(p.y[i]);
       rs.push_back(p.radius[i]);

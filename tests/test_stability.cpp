@@ -99,3 +99,27 @@ TEST_CASE("a dt above the critical one is refused with a message naming the limi
   }
   CHECK_NOTHROW(World(hex_patch(1.01 * dt_c, 0.0, 4, true)));
 }
+
+TEST_CASE("fully prescribed particles do not limit the critical dt; partly prescribed ones do") {
+  // a light, stiff disk next to a heavy soft one: it sets dt_c unless its motion is fully driven
+  test::MaterialSpec soft, stiff;
+  soft.k_n = 1e5;
+  stiff.k_n = 1e8;
+  stiff.density = 10;
+  Scene s = test::empty_scene(1e-6, {test::material(soft), test::material(stiff)});
+  s.groups = {"soil", "piston"};
+  s.particles.add(test::disk(s, 0, 0, 0.01, 0));
+  auto piston = test::disk(s, 0.05, 0, 0.01, 1);
+  piston.group = 1;
+  s.particles.add(piston);
+  const double free_dt = World(s).critical_step().dt;
+  GroupMotion drive;
+  drive.group = 1;
+  drive.x = drive.y = drive.rotation = MotionKind::velocity;
+  s.motions = {drive};
+  const double driven_dt = World(s).critical_step().dt;
+  s.motions[0].rotation = MotionKind::free;  // its spin is still integrated
+  const double partly_dt = World(s).critical_step().dt;
+  CHECK(driven_dt > 100 * free_dt);
+  CHECK(partly_dt == free_dt);
+}
