@@ -164,15 +164,23 @@ class SceneParser {
     return f;
   }
 
-  std::optional<std::uint16_t> material_id(const Node& map, const std::string& path, const char* key) {
+  // The id of the material or group that `key` names; an unknown name is an error.
+  std::optional<std::uint16_t> named(const Node& map, const std::string& path, const char* key,
+                                     const std::map<std::string, std::uint16_t>& ids, const char* what) {
     auto name = in_.text(map, path, key, true);
     if (!name) return std::nullopt;
-    auto it = material_ids_.find(*name);
-    if (it == material_ids_.end()) {
-      in_.error(map[key], join(path, key), "no material named '" + *name + "'");
+    auto it = ids.find(*name);
+    if (it == ids.end()) {
+      in_.error(map[key], join(path, key), std::string("no ") + what + " named '" + *name + "'");
       return std::nullopt;
     }
     return it->second;
+  }
+  std::optional<std::uint16_t> material_id(const Node& map, const std::string& path, const char* key) {
+    return named(map, path, key, material_ids_, "material");
+  }
+  std::optional<std::uint16_t> named_group(const Node& map, const std::string& path, const char* key) {
+    return named(map, path, key, group_ids_, "particle group");
   }
 
   void parse_pairs(const Node& pairs) {
@@ -515,21 +523,16 @@ class SceneParser {
 
   // ---- loads and motion ----
   std::optional<std::uint16_t> movable_group(const Node& e, const std::string& path) {
-    auto name = in_.text(e, path, "group", true);
-    if (!name) return std::nullopt;
-    auto it = group_ids_.find(*name);
-    if (it == group_ids_.end()) {
-      in_.error(e["group"], join(path, "group"), "no particle group named '" + *name + "'");
-      return std::nullopt;
-    }
+    const auto g = named_group(e, path, "group");
+    if (!g) return std::nullopt;
     const Particles& p = spec_.scene.particles;
     for (std::size_t i = 0; i < p.size(); ++i)
-      if (p.group[i] == it->second && p.fixed[i]) {
+      if (p.group[i] == *g && p.fixed[i]) {
         in_.error(e["group"], join(path, "group"),
-                  "group '" + *name + "' holds fixed boundary particles, which take no loads or motion");
+                  "group '" + spec_.scene.groups[*g] + "' holds fixed boundary particles, which take no loads or motion");
         return std::nullopt;
       }
-    return it->second;
+    return g;
   }
 
   TimeFunction time_function(const Node& n, const std::string& path) {
@@ -683,17 +686,6 @@ class SceneParser {
     const double end = static_cast<double>(spec_.steps) * spec_.scene.dt;
     if (t < 0 || t > end) in_.error(map[key], join(path, key), fmt::format("must lie within the run, 0 to {} s", end));
     return t;
-  }
-
-  std::optional<std::uint16_t> named_group(const Node& map, const std::string& path, const char* key) {
-    auto name = in_.text(map, path, key, true);
-    if (!name) return std::nullopt;
-    auto it = group_ids_.find(*name);
-    if (it == group_ids_.end()) {
-      in_.error(map[key], join(path, key), "no particle group named '" + *name + "'");
-      return std::nullopt;
-    }
-    return it->second;
   }
 
   void parse_analysis(const Node& a) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "runner/analysis/line_fit.hpp"
 #include "scene_builder.hpp"
 
 using namespace dssi;
@@ -41,19 +42,6 @@ World floor_scene(const Setup& u) {
   return World(std::move(s));
 }
 
-// Least-squares slope of v(t).
-double slope(const std::vector<double>& t, const std::vector<double>& v) {
-  const double n = static_cast<double>(t.size());
-  double st = 0, sv = 0, stt = 0, stv = 0;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    st += t[i];
-    sv += v[i];
-    stt += t[i] * t[i];
-    stv += t[i] * v[i];
-  }
-  return (n * stv - st * sv) / (n * stt - st * st);
-}
-
 double r_eff() { return kR * kFloor / (kR + kFloor); }
 
 }  // namespace
@@ -74,7 +62,7 @@ TEST_CASE("constant rolling torque decelerates a rolling disk at (2/3) mu_r g R*
       }
     }
     // No transient is left in the window, and the floor's tilt is < 1e-5 rad: 1e-4 relative.
-    CHECK(-slope(ts, vs) == doctest::Approx(a).epsilon(1e-4));
+    CHECK(-analysis::least_squares_slope(ts, vs) == doctest::Approx(a).epsilon(1e-4));
   }
 }
 
@@ -131,7 +119,7 @@ TEST_CASE("disk on an incline stays or rolls as tan(theta) against min(mu_t, mu_
           vs.push_back(w.particles().vx[1]);
         }
       }
-      CHECK(slope(ts, vs) == doctest::Approx(a).epsilon(1e-3));
+      CHECK(analysis::least_squares_slope(ts, vs) == doctest::Approx(a).epsilon(1e-3));
     }
   }
   SUBCASE("sliding friction below the rolling threshold: slides above tan(theta) = mu_t") {

@@ -1,27 +1,13 @@
 #include "runner/analysis/repose.hpp"
 
+#include "runner/analysis/line_fit.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 
 namespace dssi::analysis {
-namespace {
-
-// Slope of the least-squares line through (xs, ys).
-double slope(const std::vector<double>& xs, const std::vector<double>& ys) {
-  const double n = static_cast<double>(xs.size());
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (std::size_t i = 0; i < xs.size(); ++i) {
-    sx += xs[i];
-    sy += ys[i];
-    sxx += xs[i] * xs[i];
-    sxy += xs[i] * ys[i];
-  }
-  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
-}
-
-}  // namespace
 
 ReposeAngle angle_of_repose(const std::vector<double>& x, const std::vector<double>& y,
                             const std::vector<double>& r, double bin_width, double base) {
@@ -48,7 +34,7 @@ ReposeAngle angle_of_repose(const std::vector<double>& x, const std::vector<doub
         ys.push_back(top[b]);
       }
     if (xs.size() < 3) return std::numeric_limits<double>::quiet_NaN();
-    return std::atan(std::abs(slope(xs, ys))) * 180 / std::numbers::pi;
+    return std::atan(std::abs(least_squares_slope(xs, ys))) * 180 / std::numbers::pi;
   };
   out.left_deg = flank(0, peak);
   out.right_deg = flank(peak + 1, nbins);
