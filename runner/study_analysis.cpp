@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "runner/analysis/elastic.hpp"
 #include "runner/analysis/frequency.hpp"
@@ -186,13 +187,16 @@ std::vector<StudyResult> evaluate_analyses(const AnalysisSpec& a, const World& w
   if (a.repose) {
     const auto& s = *a.repose;
     std::vector<double> xs, ys, rs;
+    // only grains above the base can be on the heap's surface: a grain fallen away below it
+    // would otherwise move where the bins start (the bin phase moved the angle by 1 degree)
     for (auto i : members(p, s.group)) {
-      if (p.x[i] < s.x_min || p.x[i] > s.x_max) continue;
+      if (p.x[i] < s.x_min || p.x[i] > s.x_max || p.y[i] + p.radius[i] <= s.base) continue;
       xs.push_back(p.x[i]);
       ys.push_back(p.y[i]);
       rs.push_back(p.radius[i]);
     }
-    const auto r = analysis::angle_of_repose(xs, ys, rs, s.bin_width, s.base);
+    const double anchor = s.x_min > -1e299 ? s.x_min : std::numeric_limits<double>::quiet_NaN();
+    const auto r = analysis::angle_of_repose(xs, ys, rs, s.bin_width, s.base, anchor);
     out.push_back({"repose_angle", "deg", r.mean_deg, s.paper, std::nullopt});
     out.push_back({"repose_left", "deg", r.left_deg, s.paper, std::nullopt});
     out.push_back({"repose_right", "deg", r.right_deg, s.paper, std::nullopt});

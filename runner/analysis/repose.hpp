@@ -1,7 +1,7 @@
 #pragma once
 // Angle of repose of a heap's free surface (verification note 9): surface height per x bin,
 // flank points between 20 % and 80 % of the heap height, a least-squares line per flank.
-#include <optional>
+#include <limits>
 #include <vector>
 
 namespace dssi::analysis {
@@ -13,7 +13,10 @@ struct ReposeAngle {
 };
 
 // x, y, r of the heap's particles; bin width about two diameters; heights measured from `base`.
+// Bins start at `x_anchor` (default: the smallest x), so that the binning does not depend on
+// which particles happen to lie at the edge.
 ReposeAngle angle_of_repose(const std::vector<double>& x, const std::vector<double>& y,
-                            const std::vector<double>& r, double bin_width, double base);
+                            const std::vector<double>& r, double bin_width, double base,
+                            double x_anchor = std::numeric_limits<double>::quiet_NaN());
 
 }  // namespace dssi::analysis
