@@ -31,4 +31,10 @@ record:
 analysis:
   # the window opens after the foundation has punched into the soft bed (about 0.25 s)
   natural_frequency: {quantity: group.foundation.uy, from: 0.3, to: 1.5, paper: 9.6}
+  # fig. 11: the top layer under the rigid foundation, against the flexible-strip solution of the
+  # same load (1650 N + the foundation's 279.6 N). E_2D = 7.5e5 Pa: study 2's 1.5e7 Pa scaled by
+  # the ratio of contact stiffnesses (9e5 / 1.8e7), since a linear-contact assembly's modulus
+  # scales with k_n at a given fabric: an estimate, not a measurement of this bed.
+  settlement: {group: soil, initial_time: 0.0, center: 0.3, half_width: 0.05, force: 1929.6,
+               young_2d: 7.5e5, reference: 0.16}
 vtk: {every: 0.05, contacts: true}
