@@ -55,7 +55,8 @@ void VtkWriter::write_frame(const World& w) {
   write_index("particles", particle_frames_);
 
   if (!contacts_) return;
-  // touching contacts and bonds as lines between the centres, with the normal force magnitude
+  // touching contacts (by geometry, as the recorder counts them) and bonds, as lines between the
+  // centres with the magnitude of the force of the last step (0 before the first)
   const ContactList& l = w.contacts();
   const BondList& b = w.bonds();
   std::vector<std::uint32_t> a, c;
@@ -63,11 +64,12 @@ void VtkWriter::write_frame(const World& w) {
   std::vector<int> bonded;
   for (std::uint32_t i = 0; i + 1 < l.offset.size(); ++i)
     for (std::uint32_t k = l.offset[i]; k < l.offset[i + 1]; ++k) {
-      const double f = std::hypot(l.fj_x[k], l.fj_y[k]);
-      if (f == 0) continue;
+      const std::uint32_t j = l.partner[k];
+      const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], reach = p.radius[i] + p.radius[j];
+      if (dx * dx + dy * dy >= reach * reach) continue;
       a.push_back(i);
-      c.push_back(l.partner[k]);
-      force.push_back(f);
+      c.push_back(j);
+      force.push_back(std::hypot(l.fj_x[k], l.fj_y[k]));
       bonded.push_back(0);
     }
   for (std::size_t k = 0; k < b.size(); ++k) {

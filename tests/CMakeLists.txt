@@ -16,6 +16,7 @@ add_executable(dssi_tests
   test_analysis.cpp
   test_studies_fast.cpp
   test_state_file.cpp
+  test_scene_features.cpp
 )
 target_link_libraries(dssi_tests PRIVATE dssi_engine dssi_runner dssi_flags doctest::doctest)
 target_compile_definitions(dssi_tests PRIVATE DSSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

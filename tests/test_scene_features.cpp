@@ -1,0 +1,181 @@
+// Scene features the studies rely on: the domain freeze, VTK frames, place_on, drop_groups.
+#include <doctest/doctest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "runner/run_scene.hpp"
+#include "runner/scene_file.hpp"
+#include "runner/state_file.hpp"
+#include "scene_builder.hpp"
+
+using namespace dssi;
+using namespace dssi::runner;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path dir_for(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("dssi_feat_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+RunSpec spec_from(const fs::path& dir, const std::string& yaml) {
+  std::ofstream(dir / "scene.yaml") << yaml;
+  return load_scene_file((dir / "scene.yaml").string());
+}
+
+}  // namespace
+
+TEST_CASE("a particle leaving the domain is frozen where it left and counted; the rest go on") {
+  test::MaterialSpec spec;
+  Scene s = test::empty_scene(1e-4, {test::material(spec)});
+  s.has_domain = true;
+  s.domain_lower[0] = -1;
+  s.domain_lower[1] = -1;
+  s.domain_upper[0] = 1;
+  s.domain_upper[1] = 1;
+  s.skin = 0.001;
+  auto runaway = test::disk(s, 0.9, 0, 0.01), stay = test::disk(s, 0, 0, 0.01);
+  runaway.vx = 2.0;  // leaves through x = 1 after 0.05 s
+  stay.vx = 0.1;
+  s.particles.add(runaway);
+  s.particles.add(stay);
+  World w(std::move(s));
+  w.run(1000);  // 0.1 s
+  const auto& p = w.particles();
+  CHECK(w.escaped() == 1);
+  CHECK(p.fixed[0] == 1);
+  CHECK(p.vx[0] == 0.0);
+  // frozen at the rebuild after it crossed: beyond the boundary by less than skin / 2 + one step
+  CHECK(p.x[0] > 1.0);
+  CHECK(p.x[0] <= 1.0 + 0.0005 + 2.0 * 1e-4);
+  const double frozen_at = p.x[0];
+  w.run(100);
+  CHECK(w.particles().x[0] == frozen_at);
+  // the other disk moved freely all along: x = 0.1 m/s * t
+  CHECK(w.particles().x[1] == doctest::Approx(0.1 * w.time()).epsilon(1e-9));
+}
+
+TEST_CASE("VTK output: a .pvd per kind listing every frame, frames with every particle and contact") {
+  const auto dir = dir_for("vtk");
+  const RunSpec spec = spec_from(dir, R"(dt: 1.0e-5
+steps: 1000
+gravity: [0, -9.81]
+materials:
+  sand: {density: 2500, k_n: 1.0e6, c_n: 20}
+  glue: {density: 2500, k_n: 1.0e6, bonded: true}
+particles:
+  - row: {material: sand, start: [0, 0], count: 5, radius: 0.01, fixed: true}
+  - row: {material: glue, start: [0.01, 0.0173], count: 3, radius: 0.01}
+record: {every: 2.5e-3, quantities: [contacts]}
+vtk: {every: 2.5e-3, contacts: true}
+)");
+  RunOptions opt;
+  opt.out = dir / "out";
+  opt.progress_seconds = 1e9;
+  REQUIRE(run_scene(spec, opt).ok);
+  const std::string pvd = slurp(opt.out / "particles.pvd");
+  // frames at t = 0 and every 250 steps: 0, 250, 500, 750, 1000
+  std::regex frame("<DataSet timestep=\"[^\"]+\" file=\"vtk/particles_(\\d{6}).vtp\"/>");
+  CHECK(std::distance(std::sregex_iterator(pvd.begin(), pvd.end(), frame), std::sregex_iterator()) == 5);
+  const std::string last = slurp(opt.out / "vtk" / "particles_000004.vtp");
+  CHECK(last.find("NumberOfPoints=\"8\"") != std::string::npos);
+  for (const char* name : {"radius", "velocity", "displacement", "omega", "force", "material", "group", "fixed"})
+    CHECK(last.find(std::string("Name=\"") + name + "\"") != std::string::npos);
+  // contact lines: the glued row's 2 bonds plus the touching contacts the recorder counted at the
+  // same time; at t = 0 each glued disk overlaps the two fixed disks below it (6 contacts)
+  std::vector<int> recorded;
+  {
+    std::istringstream rows(slurp(opt.out / "series.csv"));
+    std::string row;
+    std::getline(rows, row);  // header
+    while (std::getline(rows, row)) recorded.push_back(std::stoi(row.substr(row.find(',') + 1)));
+  }
+  REQUIRE(recorded.size() == 5);
+  CHECK(recorded[0] == 6);
+  for (int k = 0; k < 5; ++k) {
+    const std::string contacts = slurp(opt.out / "vtk" / ("contacts_00000" + std::to_string(k) + ".vtp"));
+    std::smatch m;
+    REQUIRE(std::regex_search(contacts, m, std::regex("NumberOfLines=\"(\\d+)\"")));
+    CHECK(std::stoi(m[1]) == 2 + recorded[static_cast<std::size_t>(k)]);
+  }
+  CHECK(fs::exists(opt.out / "contacts.pvd"));
+  CHECK_FALSE(fs::exists(opt.out / "vtk" / "particles_000004.vtp.partial"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("place_on rests a block on a group: touching, not overlapping") {
+  const auto dir = dir_for("place");
+  const RunSpec spec = spec_from(dir, R"(dt: 1.0e-5
+steps: 1
+materials:
+  sand: {density: 2500, k_n: 1.0e6}
+particles:
+  - lattice: {material: sand, group: bed, kind: hexagonal, origin: [0, 0], columns: 10, rows: 3, radius: 0.005,
+              spacing: 0.0101, radius_jitter: 0.3, seed: 2}
+  - lattice: {material: sand, group: block, kind: rectangular, origin: [0.02, 0.5], columns: 4, rows: 2,
+              radius: 0.004, spacing: 0.008, place_on: {group: bed}}
+)");
+  const Particles& p = spec.scene.particles;
+  double closest = 1e9;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = 0; j < p.size(); ++j)
+      if (p.group[i] == 1 && p.group[j] == 0)
+        closest = std::min(closest, std::hypot(p.x[i] - p.x[j], p.y[i] - p.y[j]) - p.radius[i] - p.radius[j]);
+  CHECK(std::abs(closest) < 1e-12);  // one contact exactly touching, none overlapping
+  fs::remove_all(dir);
+}
+
+TEST_CASE("drop_groups removes a group from a state and renumbers the contacts and bonds that stay") {
+  LoadedState st;
+  for (int k = 0; k < 4; ++k) {
+    ParticleSpec ps;
+    ps.x = 0.02 * k;
+    ps.radius = 0.01;
+    ps.mass = ps.inertia = 1;
+    st.particles.push_back(ps);
+    st.materials.push_back("m");
+    st.groups.push_back(k == 1 ? "wall" : "soil");
+  }
+  st.contacts = {{0, 1, 0.5, 0}, {2, 3, 0.25, 0}};
+  st.bonds = {{0, 2, 0, 0.1, 0}, {1, 3, 0, 0.2, 0}};
+  const auto dir = dir_for("drop");
+  // write the state file through the reader's format and load it with drop_groups
+  std::ofstream(dir / "state.csv") << "# dssi state 1\n# time 0 thickness 1\nparticles\n"
+                                      "material,group,fixed,x,y,theta,vx,vy,omega,radius,mass,inertia\n"
+                                      "m,soil,0,0,0,0,0,0,0,0.01,1,1\nm,wall,0,0.02,0,0,0,0,0,0.01,1,1\n"
+                                      "m,soil,0,0.04,0,0,0,0,0,0.01,1,1\nm,soil,0,0.06,0,0,0,0,0,0.01,1,1\n"
+                                      "contacts\ni,j,tangential,rolling\n0,1,0.5,0\n2,3,0.25,0\n"
+                                      "bonds\ni,j,rest_gap,tangential,rolling\n0,2,0,0.1,0\n1,3,0,0.2,0\n";
+  const RunSpec spec = spec_from(dir, R"(dt: 1.0e-5
+steps: 1
+materials:
+  m: {density: 2500, k_n: 1.0e6}
+particles:
+  - state: {file: state.csv, drop_groups: [wall]}
+)");
+  CHECK(spec.scene.particles.size() == 3);
+  REQUIRE(spec.scene.contact_history.size() == 1);  // 0-1 went with the wall
+  CHECK(spec.scene.contact_history[0].i == 1);       // old 2 -> new 1
+  CHECK(spec.scene.contact_history[0].j == 2);       // old 3 -> new 2
+  CHECK(spec.scene.contact_history[0].tangential == 0.25);
+  REQUIRE(spec.scene.saved_bonds.size() == 1);       // 1-3 went with the wall
+  CHECK(spec.scene.saved_bonds[0].i == 0);
+  CHECK(spec.scene.saved_bonds[0].j == 1);
+  CHECK(spec.scene.saved_bonds[0].tangential == 0.1);
+  fs::remove_all(dir);
+}
