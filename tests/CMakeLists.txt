@@ -20,7 +20,10 @@ add_executable(dssi_tests
 )
 target_link_libraries(dssi_tests PRIVATE dssi_engine dssi_runner dssi_flags doctest::doctest)
 target_compile_definitions(dssi_tests PRIVATE DSSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-doctest_discover_tests(dssi_tests)
+# One OpenMP thread per test: ctest already runs two tests side by side on the 2 cores, and
+# spinning threads of two multi-threaded tests made a 0.35 s test take 7.7 s. Tests that compare
+# thread counts set them explicitly (omp_set_num_threads), which overrides this.
+doctest_discover_tests(dssi_tests PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 
 # Thread-count determinism: its own executable so the ThreadSanitizer preset can run just it.
 add_executable(dssi_thread_tests main.cpp test_threads.cpp)
