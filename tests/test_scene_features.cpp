@@ -12,6 +12,7 @@
 #include "runner/scene_file.hpp"
 #include "runner/state_file.hpp"
 #include "scene_builder.hpp"
+#include "temp_files.hpp"
 
 using namespace dssi;
 using namespace dssi::runner;
@@ -19,23 +20,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path dir_for(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("dssi_feat_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 RunSpec spec_from(const fs::path& dir, const std::string& yaml) {
-  std::ofstream(dir / "scene.yaml") << yaml;
-  return load_scene_file((dir / "scene.yaml").string());
+  return load_scene_file(test::write_file(dir, "scene.yaml", yaml).string());
 }
 
 }  // namespace
@@ -71,7 +57,7 @@ TEST_CASE("a particle leaving the domain is frozen where it left and counted; th
 }
 
 TEST_CASE("VTK output: a .pvd per kind listing every frame, frames with every particle and contact") {
-  const auto dir = dir_for("vtk");
+  const auto dir = test::fresh_dir("vtk");
   const RunSpec spec = spec_from(dir, R"(dt: 1.0e-5
 steps: 1000
 gravity: [0, -9.81]
@@ -88,11 +74,11 @@ vtk: {every: 2.5e-3, contacts: true}
   opt.out = dir / "out";
   opt.progress_seconds = 1e9;
   REQUIRE(run_scene(spec, opt).ok);
-  const std::string pvd = slurp(opt.out / "particles.pvd");
+  const std::string pvd = test::read_file(opt.out / "particles.pvd");
   // frames at t = 0 and every 250 steps: 0, 250, 500, 750, 1000
   std::regex frame("<DataSet timestep=\"[^\"]+\" file=\"vtk/particles_(\\d{6}).vtp\"/>");
   CHECK(std::distance(std::sregex_iterator(pvd.begin(), pvd.end(), frame), std::sregex_iterator()) == 5);
-  const std::string last = slurp(opt.out / "vtk" / "particles_000004.vtp");
+  const std::string last = test::read_file(opt.out / "vtk" / "particles_000004.vtp");
   CHECK(last.find("NumberOfPoints=\"8\"") != std::string::npos);
   for (const char* name : {"radius", "velocity", "displacement", "omega", "force", "material", "group", "fixed"})
     CHECK(last.find(std::string("Name=\"") + name + "\"") != std::string::npos);
@@ -100,7 +86,7 @@ vtk: {every: 2.5e-3, contacts: true}
   // same time; at t = 0 each glued disk overlaps the two fixed disks below it (6 contacts)
   std::vector<int> recorded;
   {
-    std::istringstream rows(slurp(opt.out / "series.csv"));
+    std::istringstream rows(test::read_file(opt.out / "series.csv"));
     std::string row;
     std::getline(rows, row);  // header
     while (std::getline(rows, row)) recorded.push_back(std::stoi(row.substr(row.find(',') + 1)));
@@ -108,7 +94,7 @@ vtk: {every: 2.5e-3, contacts: true}
   REQUIRE(recorded.size() == 5);
   CHECK(recorded[0] == 6);
   for (int k = 0; k < 5; ++k) {
-    const std::string contacts = slurp(opt.out / "vtk" / ("contacts_00000" + std::to_string(k) + ".vtp"));
+    const std::string contacts = test::read_file(opt.out / "vtk" / ("contacts_00000" + std::to_string(k) + ".vtp"));
     std::smatch m;
     REQUIRE(std::regex_search(contacts, m, std::regex("NumberOfLines=\"(\\d+)\"")));
     CHECK(std::stoi(m[1]) == 2 + recorded[static_cast<std::size_t>(k)]);
@@ -119,7 +105,7 @@ vtk: {every: 2.5e-3, contacts: true}
 }
 
 TEST_CASE("place_on rests a block on a group: touching, not overlapping") {
-  const auto dir = dir_for("place");
+  const auto dir = test::fresh_dir("place");
   const RunSpec spec = spec_from(dir, R"(dt: 1.0e-5
 steps: 1
 materials:
@@ -153,14 +139,14 @@ TEST_CASE("drop_groups removes a group from a state and renumbers the contacts a
   }
   st.contacts = {{0, 1, 0.5, 0}, {2, 3, 0.25, 0}};
   st.bonds = {{0, 2, 0, 0.1, 0}, {1, 3, 0, 0.2, 0}};
-  const auto dir = dir_for("drop");
+  const auto dir = test::fresh_dir("drop");
   // write the state file through the reader's format and load it with drop_groups
-  std::ofstream(dir / "state.csv") << "# dssi state 1\n# time 0 thickness 1\nparticles\n"
+  test::write_file(dir, "state.csv", "# dssi state 1\n# time 0 thickness 1\nparticles\n"
                                       "material,group,fixed,x,y,theta,vx,vy,omega,radius,mass,inertia\n"
                                       "m,soil,0,0,0,0,0,0,0,0.01,1,1\nm,wall,0,0.02,0,0,0,0,0,0.01,1,1\n"
                                       "m,soil,0,0.04,0,0,0,0,0,0.01,1,1\nm,soil,0,0.06,0,0,0,0,0,0.01,1,1\n"
                                       "contacts\ni,j,tangential,rolling\n0,1,0.5,0\n2,3,0.25,0\n"
-                                      "bonds\ni,j,rest_gap,tangential,rolling\n0,2,0,0.1,0\n1,3,0,0.2,0\n";
+                                      "bonds\ni,j,rest_gap,tangential,rolling\n0,2,0,0.1,0\n1,3,0,0.2,0\n");
   const RunSpec spec = spec_from(dir, R"(dt: 1.0e-5
 steps: 1
 materials:

@@ -12,32 +12,13 @@
 #include "runner/run_scene.hpp"
 #include "runner/scene_file.hpp"
 #include "runner/yaml_reader.hpp"
+#include "temp_files.hpp"
 
 using namespace dssi;
 using namespace dssi::runner;
 namespace fs = std::filesystem;
 
 namespace {
-
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("dssi_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-fs::path write(const fs::path& dir, const std::string& name, const std::string& text) {
-  const fs::path p = dir / name;
-  std::ofstream(p) << text;
-  return p;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 const std::string kGood = R"(name: two-disks
 dt: 1.0e-5
@@ -65,8 +46,8 @@ std::string error_of(const fs::path& file) {
 }  // namespace
 
 TEST_CASE("a valid scene file loads into the scene it describes") {
-  const auto dir = temp_dir("good");
-  const RunSpec spec = load_scene_file(write(dir, "s.yaml", kGood).string());
+  const auto dir = test::fresh_dir("good");
+  const RunSpec spec = load_scene_file(test::write_file(dir, "s.yaml", kGood).string());
   CHECK(spec.scene.particles.size() == 6);
   CHECK(spec.steps == 2000);
   CHECK(spec.record_every == 10);
@@ -80,13 +61,13 @@ TEST_CASE("a valid scene file loads into the scene it describes") {
 }
 
 TEST_CASE("errors name the file, the line and the key, and all of them are reported at once") {
-  const auto dir = temp_dir("bad");
+  const auto dir = test::fresh_dir("bad");
   std::string bad = kGood;
   bad.replace(bad.find("k_n: 1.0e6"), 10, "k_n: stiff");          // wrong type, line 6
   bad.replace(bad.find("mu_t: 0.5"), 9, "mu_tt: 0.5");             // unknown key, line 6
   bad.replace(bad.find("group.sand.uy"), 13, "group.clay.uy");     // unknown group
   bad += "loads:\n  - group: floor\n    fy: 10\n";                  // load on fixed particles
-  const auto file = write(dir, "bad.yaml", bad);
+  const auto file = test::write_file(dir, "bad.yaml", bad);
   const std::string msg = error_of(file);
   CAPTURE(msg);
   CHECK(msg.find("4 errors") != std::string::npos);
@@ -99,26 +80,26 @@ TEST_CASE("errors name the file, the line and the key, and all of them are repor
 }
 
 TEST_CASE("syntax errors, missing keys and bad values are reported with their place") {
-  const auto dir = temp_dir("bad2");
-  CHECK(error_of(write(dir, "a.yaml", "dt: [1\n")).find("a.yaml:") != std::string::npos);
-  CHECK(error_of(write(dir, "a.yaml", "dt: [1\n")).find("YAML syntax error") != std::string::npos);
+  const auto dir = test::fresh_dir("bad2");
+  CHECK(error_of(test::write_file(dir, "a.yaml", "dt: [1\n")).find("a.yaml:") != std::string::npos);
+  CHECK(error_of(test::write_file(dir, "a.yaml", "dt: [1\n")).find("YAML syntax error") != std::string::npos);
   std::string no_dt = kGood;
   no_dt.erase(no_dt.find("dt: 1.0e-5\n"), 11);
-  CHECK(error_of(write(dir, "b.yaml", no_dt)).find("dt: missing") != std::string::npos);
+  CHECK(error_of(test::write_file(dir, "b.yaml", no_dt)).find("dt: missing") != std::string::npos);
   std::string neg = kGood;
   neg.replace(neg.find("radius: 0.01, vx"), 12, "radius: -0.01");
-  CHECK(error_of(write(dir, "c.yaml", neg)).find("particles[1].disk.radius: must be positive") != std::string::npos);
+  CHECK(error_of(test::write_file(dir, "c.yaml", neg)).find("particles[1].disk.radius: must be positive") != std::string::npos);
   std::string roll = kGood;
   roll.replace(roll.find("mu_r: 0.1"), 9, "mu_r: 0.1, rolling: sticky");
-  CHECK(error_of(write(dir, "d.yaml", roll)).find("expected none, constant or epsd, got 'sticky'") != std::string::npos);
+  CHECK(error_of(test::write_file(dir, "d.yaml", roll)).find("expected none, constant or epsd, got 'sticky'") != std::string::npos);
   fs::remove_all(dir);
 }
 
 TEST_CASE("dt above the critical step is refused before anything runs, naming where dt is set") {
-  const auto dir = temp_dir("dt");
+  const auto dir = test::fresh_dir("dt");
   std::string fast = kGood;
   fast.replace(fast.find("dt: 1.0e-5"), 10, "dt: 1.0e-3");
-  const auto file = write(dir, "fast.yaml", fast);
+  const auto file = test::write_file(dir, "fast.yaml", fast);
   const RunSpec spec = load_scene_file(file.string());
   RunOptions opt;
   opt.out = dir / "out";
@@ -136,8 +117,8 @@ TEST_CASE("dt above the critical step is refused before anything runs, naming wh
 }
 
 TEST_CASE("a run writes complete results, byte-identical for 1 and 2 threads") {
-  const auto dir = temp_dir("run");
-  const RunSpec spec = load_scene_file(write(dir, "s.yaml", kGood).string());
+  const auto dir = test::fresh_dir("run");
+  const RunSpec spec = load_scene_file(test::write_file(dir, "s.yaml", kGood).string());
   std::string series[2];
   for (int t : {1, 2}) {
     RunOptions opt;
@@ -147,8 +128,8 @@ TEST_CASE("a run writes complete results, byte-identical for 1 and 2 threads") {
     REQUIRE(o.ok);
     CHECK(fs::exists(opt.out / "summary.json"));
     CHECK_FALSE(fs::exists(opt.out / "series.csv.partial"));
-    series[t - 1] = read(opt.out / "series.csv");
-    CHECK(read(opt.out / "summary.json").find("\"status\": \"ok\"") != std::string::npos);
+    series[t - 1] = test::read_file(opt.out / "series.csv");
+    CHECK(test::read_file(opt.out / "summary.json").find("\"status\": \"ok\"") != std::string::npos);
   }
   omp_set_num_threads(2);
   CHECK(series[0] == series[1]);
@@ -159,7 +140,7 @@ TEST_CASE("a run writes complete results, byte-identical for 1 and 2 threads") {
 }
 
 TEST_CASE("a run that blows up is marked failed, names the step, and leaves no series.csv") {
-  const auto dir = temp_dir("blowup");
+  const auto dir = test::fresh_dir("blowup");
   // A bonded pair at omega dt = 5 > 2: the leapfrog amplitude grows ~23-fold per step.
   const std::string wild = R"(dt: 1.0e-3
 allow_unstable_dt: true
@@ -170,13 +151,13 @@ particles:
   - disk: {material: glue, x: 0, y: 0, radius: 0.01, vx: 0.1}
   - disk: {material: glue, x: 0.02, y: 0, radius: 0.01}
 )";
-  const RunSpec spec = load_scene_file(write(dir, "w.yaml", wild).string());
+  const RunSpec spec = load_scene_file(test::write_file(dir, "w.yaml", wild).string());
   RunOptions opt;
   opt.out = dir / "out";
   const RunOutcome o = run_scene(spec, opt);
   CHECK_FALSE(o.ok);
   CHECK(o.error.find("blow-up at step") != std::string::npos);
   CHECK_FALSE(fs::exists(opt.out / "series.csv"));
-  CHECK(read(opt.out / "summary.json").find("\"status\": \"failed\"") != std::string::npos);
+  CHECK(test::read_file(opt.out / "summary.json").find("\"status\": \"failed\"") != std::string::npos);
   fs::remove_all(dir);
 }

@@ -12,6 +12,7 @@
 #include "runner/run_scene.hpp"
 #include "runner/scene_file.hpp"
 #include "runner/state_file.hpp"
+#include "temp_files.hpp"
 
 using namespace dssi::runner;
 namespace fs = std::filesystem;
@@ -31,13 +32,6 @@ std::string settle_scene(int steps, bool save) {
   - random: {material: sand, lower: [0.002, 0.002], upper: [0.198, 0.15], count: 300, diameter: [0.006, 0.009], seed: 4}
   - lattice: {material: block, kind: rectangular, origin: [0.07, 0.2], columns: 6, rows: 2, radius: 0.004, spacing: 0.008}
 )";
-}
-
-fs::path dir_for(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("dssi_state_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
 }
 
 // The particles and contacts sections of a state file (everything after the time line).
@@ -61,7 +55,7 @@ RunOutcome run_text(const fs::path& dir, const std::string& name, const std::str
 
 TEST_CASE("a state file round-trips: save at step 8000 and run 2000 more = run 10000 straight, bit for bit") {
   // by step 8000 (0.16 s) the grains have landed: the state carries contact and rolling history
-  const fs::path dir = dir_for("roundtrip");
+  const fs::path dir = dssi::test::fresh_dir("roundtrip");
   REQUIRE(run_text(dir, "first", settle_scene(8000, true)).ok);
   REQUIRE(run_text(dir, "straight", settle_scene(10000, true)).ok);
   const std::string resumed = "gravity: [0, -9.81]\ndt: 2.0e-5\nsteps: 2000\nsearch: {skin: 0.0005}\nsave_state: true\n" +
@@ -96,7 +90,7 @@ TEST_CASE("random packing: no overlaps, diameters in range; an impossible one is
 }
 
 TEST_CASE("a settling run stops once the kinetic energy is below the criterion") {
-  const fs::path dir = dir_for("settle");
+  const fs::path dir = dssi::test::fresh_dir("settle");
   std::string yaml = settle_scene(200000, false);
   yaml.insert(0, "stop: {kinetic_energy_ratio: 1.0e-5, after: 0.05}\n");
   const RunOutcome o = run_text(dir, "settle", yaml);

@@ -2,8 +2,6 @@
 // expectations.
 #include <doctest/doctest.h>
 
-#include <unistd.h>
-
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -12,6 +10,7 @@
 
 #include "runner/run_scene.hpp"
 #include "runner/scene_file.hpp"
+#include "temp_files.hpp"
 
 using namespace dssi::runner;
 namespace fs = std::filesystem;
@@ -22,7 +21,7 @@ namespace {
 std::map<std::string, double> run_study(const std::string& relative) {
   const RunSpec spec = load_scene_file(std::string(DSSI_SOURCE_DIR) + "/" + relative);
   RunOptions opt;
-  opt.out = fs::temp_directory_path() / ("dssi_study_" + spec.name + "_" + std::to_string(::getpid()));
+  opt.out = dssi::test::fresh_dir("study_" + spec.name);
   opt.progress_seconds = 1e9;
   std::map<std::string, double> values;
   const RunOutcome o = run_scene(spec, opt);
