@@ -14,6 +14,14 @@ add_library(dssi_runner STATIC
   study_analysis.cpp
   vtk_writer.cpp
   state_file.cpp
+  matrix/expression.cpp
+  matrix/yaml_path.cpp
+  matrix/matrix_file.cpp
+  matrix/matrix_plan.cpp
+  matrix/job_summary.cpp
+  matrix/run_matrix.cpp
+  matrix/collect.cpp
+  matrix/slurm.cpp
 )
 target_include_directories(dssi_runner PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(dssi_runner PUBLIC DSSI_VERSION="${PROJECT_VERSION}")

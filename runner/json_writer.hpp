@@ -13,6 +13,8 @@ namespace dssi::runner {
 
 class JsonWriter {
  public:
+  // compact: everything on one line (JSON lines files)
+  explicit JsonWriter(bool compact = false) : compact_(compact) {}
   JsonWriter& begin_object() { return open('{'); }
   JsonWriter& end_object() { return close('}'); }
   JsonWriter& begin_array() { return open('['); }
@@ -84,6 +86,7 @@ class JsonWriter {
     newline();
   }
   void newline() {
+    if (compact_) return;
     out_ += '\n';
     out_.append(2 * first_.size(), ' ');
   }
@@ -106,6 +109,7 @@ class JsonWriter {
   std::string out_;
   std::vector<bool> first_;
   bool after_key_ = false;
+  bool compact_ = false;
 };
 
 }  // namespace dssi::runner

@@ -3,11 +3,46 @@
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
+#include "runner/matrix/collect.hpp"
+#include "runner/matrix/matrix_file.hpp"
+#include "runner/matrix/matrix_plan.hpp"
+#include "runner/matrix/run_matrix.hpp"
+#include "runner/matrix/slurm.hpp"
 #include "runner/run_scene.hpp"
 #include "runner/scene_file.hpp"
 #include "runner/yaml_reader.hpp"
+
+namespace {
+
+namespace mx = dssi::runner::matrix;
+
+// The running executable: matrix jobs run as child processes of this same dssi.
+std::filesystem::path self_exe() {
+  std::error_code ec;
+  auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::filesystem::path("dssi") : p;
+}
+
+void print_plan(const mx::Plan& plan) {
+  std::size_t needs = 0;
+  for (const auto& j : plan.jobs) needs += !j.need.empty();
+  fmt::print("matrix {}: {} jobs{}\n", plan.spec->name, plan.jobs.size() - needs,
+             needs ? fmt::format(" and {} prerequisite runs", needs) : "");
+  for (const auto& j : plan.jobs) {
+    std::string params;
+    for (const auto& [k, v] : j.params) params += (params.empty() ? "" : ", ") + k + " = " + v;
+    for (const auto& [k, v] : j.derived) params += (params.empty() ? "" : ", ") + k + " = " + v;
+    for (const auto* d : j.waiting) params += (params.empty() ? "" : ", ") + d->name + " = " + d->expr;
+    std::string after;
+    for (const auto& d : j.depends) after += (after.empty() ? "  after " : ", ") + d;
+    fmt::print("  {:<24} {:<10} {}{}\n", j.id, j.need.empty() ? "job" : j.need, params, after);
+  }
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"dssi: discrete element simulation of dynamic soil-structure interaction"};
@@ -23,12 +58,88 @@ int main(int argc, char** argv) {
   run->add_flag("--generic-kernel", opt.generic_kernel,
                 "run the contact kernel with every slot compiled in (for benchmarks)");
 
+  auto* matrix = app.add_subcommand("matrix", "experiment matrices: many runs of one scene, collected into tables");
+  matrix->require_subcommand(1);
+  std::string mfile, mdir, shard = "0/1", stage = "all";
+  mx::MatrixRunOptions mopt;
+  mx::SlurmOptions sopt;
+  auto* plan_cmd = matrix->add_subcommand("plan", "list the jobs of a matrix file, with their ids");
+  plan_cmd->add_option("matrix", mfile, "matrix file (YAML)")->required()->check(CLI::ExistingFile);
+  auto* mrun = matrix->add_subcommand("run", "run the jobs of a matrix (finished ones are skipped)");
+  mrun->add_option("matrix", mfile, "matrix file (YAML)")->required()->check(CLI::ExistingFile);
+  mrun->add_option("-o,--out", mopt.out, "output directory")->required();
+  mrun->add_option("-j,--jobs", mopt.jobs, "jobs at once (default: the cores / threads)")->check(CLI::PositiveNumber);
+  mrun->add_option("-t,--threads", mopt.threads, "engine threads per job (default: 1 per job when all cores have "
+                                                 "one; the free cores when fewer jobs are ready)")->check(CLI::PositiveNumber);
+  mrun->add_option("--shard", shard, "run only share i of n of the jobs (i/n, 0 <= i < n)");
+  mrun->add_option("--stage", stage, "all, needs (prerequisites only) or jobs (the matrix's jobs only)")
+      ->check(CLI::IsMember({"all", "needs", "jobs"}));
+  mrun->add_flag("--retry-failed", mopt.retry_failed, "run failed jobs again (by default they count as finished)");
+  auto* status = matrix->add_subcommand("status", "which jobs of a matrix run are finished, failed or left");
+  status->add_option("dir", mdir, "output directory of `dssi matrix run`")->required()->check(CLI::ExistingDirectory);
+  auto* collect = matrix->add_subcommand("collect", "build results.csv, results.jsonl and the summary tables");
+  collect->add_option("dir", mdir, "output directory of `dssi matrix run` (all shards)")->required()->check(CLI::ExistingDirectory);
+  auto* submit = matrix->add_subcommand("submit", "run a matrix on a cluster as Slurm job arrays");
+  submit->add_option("matrix", mfile, "matrix file (YAML)")->required()->check(CLI::ExistingFile);
+  submit->add_option("-o,--out", mopt.out, "output directory, on a file system every node sees")->required();
+  bool slurm = false;
+  submit->add_flag("--slurm", slurm, "submit with sbatch (the only scheduler supported)")->required();
+  submit->add_option("--cpus-per-task", sopt.cpus_per_task, "cores (engine threads) per array task")->check(CLI::PositiveNumber);
+  submit->add_option("--max-tasks", sopt.max_tasks, "array tasks per stage (default: one per job)")->check(CLI::PositiveNumber);
+  submit->add_option("--partition", sopt.partition, "Slurm partition");
+  submit->add_option("--time", sopt.time, "time limit per array task (sbatch --time)");
+  submit->add_option("--account", sopt.account, "Slurm account");
+  submit->add_option("--sbatch", sopt.extra, "a further sbatch option, e.g. --sbatch=--mem=4G (repeatable)");
+  submit->add_flag("--dry-run", sopt.dry_run, "write the sbatch scripts without submitting them");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*run) {
       const auto spec = dssi::runner::load_scene_file(scene);
       const auto outcome = dssi::runner::run_scene(spec, opt);
       return outcome.ok ? 0 : 1;
+    }
+    if (*status) {
+      fmt::print("{}", mx::matrix_status(mdir));
+      return 0;
+    }
+    if (*collect) {
+      const auto rep = mx::collect_matrix(mdir);
+      fmt::print("{}", rep.tables_markdown);
+      fmt::print("wrote {0}/results.csv, {0}/results.jsonl and {0}/tables.md\n", mdir);
+      return rep.pending > 0 ? 3 : 0;
+    }
+    const auto spec = mx::load_matrix_file(mfile);
+    auto plan = mx::make_plan(spec);
+    mx::check_job_scenes(plan);
+    if (*plan_cmd) {
+      print_plan(plan);
+      return 0;
+    }
+    if (*submit) {
+      const auto rep = mx::submit_slurm(plan, mfile, mopt.out, self_exe(), sopt);
+      for (const auto& f : rep.scripts) fmt::print("wrote {}\n", f.string());
+      if (!rep.slurm_ids.empty()) {
+        std::string ids;
+        for (const auto& id : rep.slurm_ids) ids += (ids.empty() ? "" : " ") + id;
+        fmt::print("submitted Slurm jobs {} (the last collects the tables into {})\n", ids, mopt.out.string());
+      }
+      return 0;
+    }
+    if (*mrun) {
+      mopt.exe = self_exe();
+      mopt.shard = mx::parse_shard(shard);
+      mopt.stage = stage == "needs" ? mx::Stage::needs : stage == "jobs" ? mx::Stage::jobs : mx::Stage::all;
+      const auto rep = mx::run_matrix(plan, mopt);
+      if (rep.interrupted) return 130;
+      if (mx::plan_finished(plan, mopt.out)) {
+        const auto c = mx::collect_matrix(mopt.out);
+        fmt::print("{}", c.tables_markdown);
+        fmt::print("results: {0}/results.csv ({1} ok, {2} failed)\n", mopt.out.string(), c.ok, c.failed);
+      } else if (mopt.shard.count > 1 || mopt.stage != mx::Stage::all) {
+        fmt::print("this share is done; run `dssi matrix collect {}` when every shard has finished\n", mopt.out.string());
+      }
+      return rep.failed > 0 ? 1 : 0;
     }
   } catch (const dssi::runner::InputError& e) {
     std::cerr << "dssi: " << e.what() << "\n";

@@ -31,8 +31,8 @@ class SceneParser {
  public:
   explicit SceneParser(const std::string& path) : in_(path) { spec_.source = path; }
 
-  RunSpec parse() {
-    const Node root = in_.load();
+  RunSpec parse(const std::string* text = nullptr) {
+    const Node root = text ? in_.load_text(*text) : in_.load();
     in_.throw_if_errors();
     if (!in_.check_map(root, "", {DSSI_TOP_KEYS})) in_.throw_if_errors();
     Scene& s = spec_.scene;
@@ -840,5 +840,9 @@ class SceneParser {
 }  // namespace
 
 RunSpec load_scene_file(const std::string& path) { return SceneParser(path).parse(); }
+
+RunSpec load_scene_text(const std::string& text, const std::string& path) {
+  return SceneParser(path).parse(&text);
+}
 
 }  // namespace dssi::runner

@@ -41,5 +41,7 @@ struct RunSpec {
 
 // Parses and validates a scene file; throws InputError listing every problem.
 RunSpec load_scene_file(const std::string& path);
+// The same for a scene held in memory; `path` names it in messages and anchors relative paths.
+RunSpec load_scene_text(const std::string& text, const std::string& path);
 
 }  // namespace dssi::runner

@@ -23,6 +23,16 @@ YAML::Node YamlReader::load() {
   }
 }
 
+YAML::Node YamlReader::load_text(const std::string& text) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    errors_.push_back(file_ + ":" + std::to_string(e.mark.line + 1) + ":" +
+                      std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
+    return YAML::Node(YAML::NodeType::Undefined);
+  }
+}
+
 void YamlReader::error(const YAML::Node& at, const std::string& path, const std::string& message) {
   std::string where = file_;
   if (at.IsDefined() && !at.Mark().is_null())

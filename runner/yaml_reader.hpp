@@ -24,6 +24,8 @@ class YamlReader {
 
   // Loads a file; syntax errors are reported and an invalid node returned.
   YAML::Node load();
+  // Parses `text` as if it were the file (for scenes made in memory, such as a matrix's jobs).
+  YAML::Node load_text(const std::string& text);
 
   void error(const YAML::Node& at, const std::string& path, const std::string& message);
   [[nodiscard]] bool ok() const { return errors_.empty(); }

@@ -1,0 +1,35 @@
+#include "runner/matrix/job_summary.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+
+#include "runner/matrix/matrix_file.hpp"
+
+namespace dssi::runner::matrix {
+
+std::optional<JobSummary> read_job_summary(const std::filesystem::path& dir) {
+  const auto file = dir / "summary.json";
+  if (!std::filesystem::exists(file)) return std::nullopt;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file.string());  // JSON is YAML
+  } catch (const YAML::Exception&) {
+    return std::nullopt;
+  }
+  if (!root.IsMap() || !root["status"]) return std::nullopt;
+  JobSummary s;
+  s.status = root["status"].as<std::string>();
+  if (root["error"] && root["error"].IsScalar()) s.error = root["error"].as<std::string>();
+  auto number = [](const YAML::Node& n) {
+    return n.IsScalar() && is_number(n.Scalar()) ? std::stod(n.Scalar()) : NAN;
+  };
+  if (const auto r = root["results"]; r && r.IsMap())
+    for (const auto& kv : r) s.results[kv.first.as<std::string>()] = number(kv.second["value"]);
+  for (const auto& kv : root)
+    if (kv.second.IsScalar() && is_number(kv.second.Scalar()))
+      s.numbers[kv.first.as<std::string>()] = std::stod(kv.second.Scalar());
+  return s;
+}
+
+}  // namespace dssi::runner::matrix

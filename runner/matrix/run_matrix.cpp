@@ -1,0 +1,369 @@
+#include "runner/matrix/run_matrix.hpp"
+
+#include <fcntl.h>
+#include <omp.h>
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "runner/atomic_file.hpp"
+#include "runner/json_writer.hpp"
+#include "runner/matrix/job_summary.hpp"
+
+namespace dssi::runner::matrix {
+namespace fs = std::filesystem;
+
+Shard parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  Shard s;
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument(text);
+    s.index = std::stoi(text.substr(0, slash));
+    s.count = std::stoi(text.substr(slash + 1));
+  } catch (const std::exception&) {
+    throw std::invalid_argument("--shard: expected i/n, got '" + text + "'");
+  }
+  if (s.count < 1 || s.index < 0 || s.index >= s.count)
+    throw std::invalid_argument("--shard " + text + ": need 0 <= i < n");
+  return s;
+}
+
+bool plan_finished(const Plan& plan, const fs::path& out) {
+  return std::all_of(plan.jobs.begin(), plan.jobs.end(),
+                     [&](const Job& j) { return read_job_summary(job_dir(out, j.id)).has_value(); });
+}
+
+namespace {
+
+std::atomic<int> g_signal{0};
+extern "C" void on_signal(int sig) { g_signal = sig; }
+
+std::string tail_of(const fs::path& file, std::size_t max_chars) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  std::string t = s.str();
+  while (!t.empty() && (t.back() == '\n' || t.back() == ' ')) t.pop_back();
+  return t.size() > max_chars ? "..." + t.substr(t.size() - max_chars) : t;
+}
+
+// A job the runner itself marks failed (it never ran, or died without a summary).
+void record_failure(const fs::path& dir, const Job& job, const std::string& error) {
+  fs::create_directories(dir);
+  JsonWriter j;
+  j.begin_object().field("name", job.id).field("status", "failed").field("error", error)
+      .field("recorded_by", "dssi matrix").end_object();
+  write_file_atomically(dir / "summary.json", j.str());
+}
+
+void write_job_json(const fs::path& dir, const Job& job) {
+  JsonWriter j;
+  j.begin_object().field("id", job.id).field("need", job.need);
+  j.key("params").begin_object();
+  for (const auto& [k, v] : job.params) j.field(k, v);
+  j.end_object().key("derived").begin_object();
+  for (const auto& [k, v] : job.derived) j.field(k, v);
+  j.end_object().key("depends").begin_array();
+  for (const auto& d : job.depends) j.value(d);
+  j.end_array().end_object();
+  write_file_atomically(dir / "job.json", j.str());
+}
+
+std::string format_duration(double s) {
+  if (!(s >= 0) || s > 1e8) return "?";
+  const auto t = static_cast<long long>(s + 0.5);
+  if (t >= 3600) return fmt::format("{}h{:02}m", t / 3600, (t / 60) % 60);
+  if (t >= 60) return fmt::format("{}m{:02}s", t / 60, t % 60);
+  return fmt::format("{}s", t);
+}
+
+class Pool {
+ public:
+  Pool(Plan& plan, const MatrixRunOptions& opt) : plan_(plan), opt_(opt) {
+    cores_ = std::max(1, omp_get_num_procs());
+    if (opt.jobs > 0 && opt.threads > 0) jobs_ = opt.jobs, threads_ = opt.threads;
+    else if (opt.jobs > 0) jobs_ = opt.jobs, threads_ = std::max(1, cores_ / opt.jobs);
+    else if (opt.threads > 0) threads_ = opt.threads, jobs_ = std::max(1, cores_ / opt.threads);
+    else jobs_ = cores_, threads_ = 0;  // threads chosen per job from the free cores
+    fs::create_directories(opt.out);
+    auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>((opt.out / "matrix.log").string(), false);
+    auto err = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
+    log_ = std::make_shared<spdlog::logger>("matrix", spdlog::sinks_init_list{err, file});
+    log_->set_pattern("[%Y-%m-%d %H:%M:%S] %v");
+    tty_ = isatty(STDERR_FILENO) != 0;
+    // on a terminal the progress bar owns stderr: job lines go to matrix.log only
+    if (tty_) err->set_level(spdlog::level::warn);
+  }
+
+  MatrixRunReport run() {
+    write_file_atomically(opt_.out / "plan.json", plan_json(plan_));
+    std::vector<std::size_t> mine;
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < plan_.jobs.size(); ++i) {
+      const bool is_need = !plan_.jobs[i].need.empty();
+      if ((opt_.stage == Stage::needs && !is_need) || (opt_.stage == Stage::jobs && is_need)) continue;
+      if (static_cast<int>(k++ % static_cast<std::size_t>(opt_.shard.count)) == opt_.shard.index) mine.push_back(i);
+    }
+    for (std::size_t i = 0; i < plan_.jobs.size(); ++i) index_[plan_.jobs[i].id] = i;
+    std::vector<std::size_t> todo;
+    for (auto i : mine) {
+      const auto s = read_job_summary(dir(i));
+      if (s && (s->status == "ok" || !opt_.retry_failed)) ++report_.skipped;
+      else todo.push_back(i);
+    }
+    total_ = todo.size();
+    if (opt_.jobs > 0 && opt_.threads > 0 && opt_.jobs * opt_.threads > cores_)
+      log_->warn("{} jobs x {} threads oversubscribe the {} cores: expect each job to run many times slower",
+                 opt_.jobs, opt_.threads, cores_);
+    log_->info("matrix {}: {} jobs in the plan, {} to run here ({} already finished){}; up to {} at once, {} on {} cores",
+               plan_.spec->name, plan_.jobs.size(), todo.size(), report_.skipped,
+               opt_.shard.count > 1 ? fmt::format(", shard {}/{}", opt_.shard.index, opt_.shard.count) : "",
+               jobs_, threads_ > 0 ? fmt::format("{} threads each", threads_) : "threads shared out", cores_);
+
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    const auto t0 = std::chrono::steady_clock::now();
+    auto now = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+    double next_progress = 0, waited_since = -1;
+    while (!todo.empty() || !running_.empty()) {
+      if (g_signal != 0) break;
+      bool progressed = reap();
+      // launch what is ready, in plan order
+      std::size_t ready = 0;
+      for (auto i : todo) ready += deps_state(i) == Deps::ready;
+      for (auto it = todo.begin(); it != todo.end() && static_cast<int>(running_.size()) < jobs_;) {
+        const Deps d = deps_state(*it);
+        if (d == Deps::failed) {
+          finish_failed(*it, "a prerequisite failed: " + failed_dep(*it));
+          it = todo.erase(it);
+          progressed = true;
+        } else if (d == Deps::ready) {
+          launch(*it, ready);
+          ready = ready > 0 ? ready - 1 : 0;
+          it = todo.erase(it);
+          progressed = true;
+        } else {
+          ++it;
+        }
+      }
+      if (running_.empty() && !todo.empty() && !progressed) {
+        // every job left waits for another shard's prerequisite
+        if (waited_since < 0) {
+          waited_since = now();
+          log_->info("waiting for prerequisites run elsewhere (another shard): {}", failed_dep(todo.front(), true));
+        }
+        if (now() - waited_since > opt_.wait_seconds) {
+          for (auto i : todo) finish_failed(i, "gave up waiting for prerequisite " + failed_dep(i, true));
+          todo.clear();
+        }
+      } else if (progressed) {
+        waited_since = -1;
+      }
+      if (progressed || now() >= next_progress) {
+        progress(now(), todo.size());
+        next_progress = now() + (tty_ ? 1.0 : opt_.progress_seconds);
+      }
+      if (!progressed) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    if (g_signal != 0) {
+      report_.interrupted = true;
+      for (auto& [pid, r] : running_) kill(pid, SIGTERM);
+      while (!running_.empty()) {
+        int status = 0;
+        const pid_t pid = waitpid(-1, &status, 0);
+        if (pid <= 0) break;
+        running_.erase(pid);
+      }
+    }
+    report_.left = static_cast<int>(total_) - report_.ran;
+    if (tty_) fmt::print(stderr, "\n");
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    if (report_.interrupted) {
+      log_->warn("interrupted: {} jobs finished in this run, the others left unfinished; run the same command again to resume", report_.ran);
+    } else {
+      log_->info("matrix {}: {} ran, {} failed, {} already finished", plan_.spec->name, report_.ran - report_.failed,
+                 report_.failed, report_.skipped);
+    }
+    log_->flush();
+    return report_;
+  }
+
+ private:
+  enum class Deps { ready, waiting, failed };
+  struct Running {
+    std::size_t job;
+    int threads;
+    double started;
+  };
+
+  fs::path dir(std::size_t i) const { return job_dir(opt_.out, plan_.jobs[i].id); }
+
+  Deps deps_state(std::size_t i) const {
+    Deps d = Deps::ready;
+    for (const auto& dep : plan_.jobs[i].depends) {
+      const auto s = read_job_summary(job_dir(opt_.out, dep));
+      if (!s) d = Deps::waiting;
+      else if (s->status != "ok") return Deps::failed;
+    }
+    return d;
+  }
+
+  std::string failed_dep(std::size_t i, bool waiting = false) const {
+    for (const auto& dep : plan_.jobs[i].depends) {
+      const auto s = read_job_summary(job_dir(opt_.out, dep));
+      if (waiting ? !s : (s && s->status != "ok")) return dep + (s ? " (" + s->error + ")" : "");
+    }
+    return "?";
+  }
+
+  void finish_failed(std::size_t i, const std::string& error) {
+    record_failure(dir(i), plan_.jobs[i], error);
+    ++report_.ran;
+    ++report_.failed;
+    log_->error("job {} failed: {}", plan_.jobs[i].id, error);
+  }
+
+  int busy_threads() const {
+    int n = 0;
+    for (const auto& [pid, r] : running_) n += r.threads;
+    return n;
+  }
+
+  void launch(std::size_t i, std::size_t ready) {
+    Job& job = plan_.jobs[i];
+    const fs::path d = dir(i);
+    fs::create_directories(d);
+    fs::remove(d / "summary.json");
+    std::string text;
+    try {
+      text = resolve_scene_text(job, opt_.out);
+    } catch (const std::exception& e) {
+      finish_failed(i, e.what());
+      return;
+    }
+    write_file_atomically(d / "scene.yaml", text);
+    write_job_json(d, job);
+    int threads = threads_;
+    if (threads <= 0) {
+      const int free_cores = std::max(1, cores_ - busy_threads());
+      const int sharing = static_cast<int>(std::clamp<std::size_t>(ready, 1, static_cast<std::size_t>(jobs_ - static_cast<int>(running_.size()))));
+      threads = std::max(1, free_cores / sharing);
+    }
+    const std::string exe = opt_.exe.string(), scene = (d / "scene.yaml").string(), out = d.string();
+    const std::string threads_text = std::to_string(threads);
+    const pid_t pid = fork();
+    if (pid < 0) {
+      finish_failed(i, "fork failed");
+      return;
+    }
+    if (pid == 0) {
+      prctl(PR_SET_PDEATHSIG, SIGTERM);  // a killed runner takes its jobs with it
+      std::signal(SIGINT, SIG_DFL);
+      std::signal(SIGTERM, SIG_DFL);
+      const int fd = open((d / "output.log").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (fd >= 0) {
+        dup2(fd, STDOUT_FILENO);
+        dup2(fd, STDERR_FILENO);
+        close(fd);
+      }
+      setenv("OMP_NUM_THREADS", threads_text.c_str(), 1);
+      execl(exe.c_str(), exe.c_str(), "run", scene.c_str(), "-o", out.c_str(), "-t", threads_text.c_str(),
+            static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    running_[pid] = {i, threads, std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count()};
+    log_->info("job {} started ({} threads){}", job.id, threads, describe(job));
+  }
+
+  static std::string describe(const Job& job) {
+    std::string s;
+    for (const auto& [k, v] : job.params) s += (s.empty() ? ": " : ", ") + k + " = " + v;
+    if (!job.need.empty()) s = " [prerequisite " + job.need + "]" + s;
+    return s;
+  }
+
+  bool reap() {
+    bool any = false;
+    for (;;) {
+      int status = 0;
+      const pid_t pid = waitpid(-1, &status, WNOHANG);
+      if (pid <= 0) break;
+      const auto it = running_.find(pid);
+      if (it == running_.end()) continue;
+      const Running r = it->second;
+      running_.erase(it);
+      any = true;
+      const Job& job = plan_.jobs[r.job];
+      const fs::path d = dir(r.job);
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count() - r.started;
+      if (WIFSIGNALED(status) && g_signal != 0) continue;  // interrupted: left for the next run
+      const auto s = read_job_summary(d);
+      if (!s) {
+        const std::string why = WIFSIGNALED(status)
+                                    ? fmt::format("killed by signal {}", WTERMSIG(status))
+                                    : fmt::format("exit code {}: {}", WEXITSTATUS(status), tail_of(d / "output.log", 600));
+        finish_failed(r.job, why);
+        continue;
+      }
+      ++report_.ran;
+      walls_.push_back(wall);
+      if (s->status == "ok") {
+        log_->info("job {} done in {}", job.id, format_duration(wall));
+      } else {
+        ++report_.failed;
+        log_->error("job {} failed: {}", job.id, s->error);
+      }
+    }
+    return any;
+  }
+
+  void progress(double t, std::size_t waiting) {
+    const std::size_t finished = static_cast<std::size_t>(report_.ran);
+    std::string eta = "?";
+    if (!walls_.empty()) {
+      double mean = 0;
+      for (double w : walls_) mean += w;
+      mean /= static_cast<double>(walls_.size());
+      eta = format_duration(mean * static_cast<double>(waiting + running_.size()) / std::max(1, jobs_));
+    }
+    const double frac = total_ == 0 ? 1.0 : static_cast<double>(finished) / static_cast<double>(total_);
+    const int width = 30, filled = static_cast<int>(frac * width);
+    const std::string line = fmt::format("[{}{}] {}/{} jobs, {} running, {} failed, elapsed {}, ETA {}",
+                                         std::string(static_cast<std::size_t>(filled), '#'),
+                                         std::string(static_cast<std::size_t>(width - filled), '.'), finished,
+                                         total_, running_.size(), report_.failed, format_duration(t), eta);
+    if (tty_) fmt::print(stderr, "\r{}\x1b[K", line);
+    else log_->info("{}", line);
+  }
+
+  Plan& plan_;
+  const MatrixRunOptions& opt_;
+  int cores_ = 1, jobs_ = 1, threads_ = 0;
+  bool tty_ = false;
+  std::shared_ptr<spdlog::logger> log_;
+  std::map<pid_t, Running> running_;
+  std::map<std::string, std::size_t> index_;
+  std::vector<double> walls_;
+  std::size_t total_ = 0;
+  MatrixRunReport report_;
+};
+
+}  // namespace
+
+MatrixRunReport run_matrix(Plan& plan, const MatrixRunOptions& opt) { return Pool(plan, opt).run(); }
+
+}  // namespace dssi::runner::matrix
