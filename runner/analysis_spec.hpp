@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <string>
 
 namespace dssi::runner {
 
@@ -15,6 +16,15 @@ struct NaturalFrequencySpec {
 struct SteadyResponseSpec {
   std::size_t column = 0;
   double frequency = 0, from = 0, to = 0;
+  std::optional<double> analytic;  // expected steady amplitude
+};
+// The mean of a recorded quantity over a window: a static settlement read through the residual
+// vibration about it.
+struct MeanSpec {
+  std::size_t column = 0;
+  double from = 0, to = 0;
+  std::string name;  // the result's name
+  std::optional<double> analytic;
 };
 struct UpliftSpec {
   std::size_t column = 0;  // a contacts.<a>.<b> quantity
@@ -50,8 +60,9 @@ struct AnalysisSpec {
   std::optional<ElasticSpec> elastic;
   std::optional<SettlementSpec> settlement;
   std::optional<ReposeSpec> repose;
+  std::optional<MeanSpec> mean;
   [[nodiscard]] bool empty() const {
-    return !natural_frequency && !steady_response && !uplift && !elastic && !settlement && !repose;
+    return !natural_frequency && !steady_response && !uplift && !elastic && !settlement && !repose && !mean;
   }
 };
 

@@ -690,7 +690,7 @@ class SceneParser {
 
   void parse_analysis(const Node& a) {
     const std::string path = "analysis";
-    if (!in_.check_map(a, path, {"natural_frequency", "steady_response", "uplift", "elastic", "settlement", "repose"}))
+    if (!in_.check_map(a, path, {"natural_frequency", "steady_response", "uplift", "elastic", "settlement", "repose", "mean"}))
       return;
     AnalysisSpec& out = spec_.analysis;
     if (const Node n = a["natural_frequency"]; n && in_.check_map(n, join(path, "natural_frequency"), {"quantity", "from", "to", "paper", "analytic"})) {
@@ -703,14 +703,25 @@ class SceneParser {
       f.analytic = in_.number(n, p, "analytic");
       if (c) { f.column = *c; out.natural_frequency = f; }
     }
-    if (const Node n = a["steady_response"]; n && in_.check_map(n, join(path, "steady_response"), {"quantity", "frequency", "from", "to"})) {
+    if (const Node n = a["steady_response"]; n && in_.check_map(n, join(path, "steady_response"), {"quantity", "frequency", "from", "to", "analytic"})) {
       const std::string p = join(path, "steady_response");
       SteadyResponseSpec f;
       const auto c = column(n, p, "quantity");
       f.frequency = in_.positive(n, p, "frequency", in_.number(n, p, "frequency", true).value_or(1));
       f.from = time_in_run(n, p, "from");
       f.to = time_in_run(n, p, "to");
+      f.analytic = in_.number(n, p, "analytic");
       if (c) { f.column = *c; out.steady_response = f; }
+    }
+    if (const Node n = a["mean"]; n && in_.check_map(n, join(path, "mean"), {"quantity", "from", "to", "name", "analytic"})) {
+      const std::string p = join(path, "mean");
+      MeanSpec m;
+      const auto c = column(n, p, "quantity");
+      m.from = time_in_run(n, p, "from");
+      m.to = time_in_run(n, p, "to");
+      m.name = in_.text(n, p, "name").value_or("mean");
+      m.analytic = in_.number(n, p, "analytic");
+      if (c) { m.column = *c; out.mean = m; }
     }
     if (const Node n = a["uplift"]; n && in_.check_map(n, join(path, "uplift"), {"quantity", "reference_time"})) {
       const std::string p = join(path, "uplift");

@@ -80,7 +80,14 @@ std::vector<StudyResult> evaluate_analyses(const AnalysisSpec& a, const World& w
     const auto& s = *a.steady_response;
     const auto win = analysis::window(signal(series, s.column), s.from, s.to);
     out.push_back({"steady_frequency", "Hz", analysis::dominant_frequency(win).fft_hz, s.frequency, std::nullopt});
-    out.push_back({"steady_amplitude", "m", analysis::amplitude_at(win, s.frequency), std::nullopt, std::nullopt});
+    out.push_back({"steady_amplitude", "m", analysis::amplitude_at(win, s.frequency), std::nullopt, s.analytic});
+  }
+  if (a.mean) {
+    const auto& m = *a.mean;
+    const auto win = analysis::window(signal(series, m.column), m.from, m.to);
+    double sum = 0;
+    for (double y : win.y) sum += y;
+    out.push_back({m.name, "-", win.y.empty() ? NAN : sum / static_cast<double>(win.y.size()), std::nullopt, m.analytic});
   }
   if (a.uplift) {
     const auto e = analysis::detect_uplift(series.times(), series.column(a.uplift->column), a.uplift->reference_time);

@@ -17,9 +17,12 @@ add_executable(dssi_tests
   test_studies_fast.cpp
   test_state_file.cpp
   test_scene_features.cpp
+  test_matrix_expand.cpp
+  test_matrix_run.cpp
 )
 target_link_libraries(dssi_tests PRIVATE dssi_engine dssi_runner dssi_flags doctest::doctest)
-target_compile_definitions(dssi_tests PRIVATE DSSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(dssi_tests PRIVATE DSSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DSSI_EXE="$<TARGET_FILE:dssi>")
+add_dependencies(dssi_tests dssi)  # the matrix tests run the command itself
 # One OpenMP thread per test: ctest already runs two tests side by side on the 2 cores, and
 # spinning threads of two multi-threaded tests made a 0.35 s test take 7.7 s. Tests that compare
 # thread counts set them explicitly (omp_set_num_threads), which overrides this.

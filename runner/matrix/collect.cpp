@@ -149,10 +149,7 @@ TableOut make_table(const YAML::Node& t, const std::vector<Row>& rows) {
     const double xv = as_number(value_of(r, x));
     if (!std::isfinite(xv)) continue;
     auto& cell = g[key][xv];
-    for (const auto& y : ys) {
-      auto it = r.number.find(y);
-      cell[y].push_back(it == r.number.end() ? NAN : it->second);
-    }
+    for (const auto& y : ys) cell[y].push_back(as_number(value_of(r, y)));
   }
   TableOut out;
   std::string header;
@@ -261,7 +258,10 @@ CollectReport collect_matrix(const fs::path& dir) {
       else if (col == "status") v = r.status;
       else if (col == "error") v = r.error;
       else v = value_of(r, col);
-      csv += (c ? "," : "") + csv_field(v);
+      // one line per row, for spreadsheets: a multi-line error is joined
+      std::string cell = v;
+      for (auto p = cell.find('\n'); p != std::string::npos; p = cell.find('\n', p)) cell.replace(p, 1, " | ");
+      csv += (c ? "," : "") + csv_field(cell);
       const bool numeric = r.number.count(col) || (r.text.count(col) && is_number(v));
       if (r.number.count(col)) j.field(col, r.number.at(col));
       else if (numeric) j.field(col, std::stod(v));

@@ -9,7 +9,8 @@ namespace {
 
 bool is_name_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
 bool is_name_char(char c) {
-  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.';
+  // '[' and ']' for list indices in key paths: scene.loads[0].fy.sine.frequency
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '[' || c == ']';
 }
 
 const std::map<std::string, double (*)(double)>& unary_functions() {
@@ -23,7 +24,7 @@ const std::map<std::string, double (*)(double)>& unary_functions() {
 bool is_binary_function(const std::string& n) { return n == "min" || n == "max" || n == "pow"; }
 
 // Recursive descent: sum := product (('+'|'-') product)*; product := power (('*'|'/') power)*;
-// power := unary ('^' power)?; unary := '-' unary | atom.
+// power := '-' power | atom ('^' power)?.
 class Parser {
  public:
   Parser(const std::string& text, const NameLookup* lookup) : s_(text), lookup_(lookup) {}
@@ -71,15 +72,13 @@ class Parser {
       else return v;
     }
   }
+  // unary minus binds looser than '^' (-2^2 = -4), and the exponent may carry its own sign
   Value power() {
-    Value base = unary();
+    if (eat('-')) return -num(power(), "unary '-'");
+    if (eat('+')) return num(power(), "unary '+'");
+    Value base = atom();
     if (eat('^')) return std::pow(num(base, "'^'"), num(power(), "'^'"));
     return base;
-  }
-  Value unary() {
-    if (eat('-')) return -num(unary(), "unary '-'");
-    if (eat('+')) return num(unary(), "unary '+'");
-    return atom();
   }
   Value atom() {
     skip();

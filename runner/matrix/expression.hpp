@@ -1,7 +1,7 @@
 #pragma once
 // Arithmetic expressions of a matrix's `derive:` entries, such as "0.2 * fn.natural_frequency_fft"
 // or "5e-5 * sqrt(1500 / count)". Numbers, + - * / ^, parentheses, unary minus, the functions
-// sqrt exp log log10 abs floor ceil round min max pow, and names (letters, digits, '_' and '.').
+// sqrt exp log log10 abs floor ceil round min max pow, and names (letters, digits, '_', '.', '[' and ']').
 // A bare name may also stand for text (a prerequisite's state file), which is then the value.
 #include <functional>
 #include <optional>

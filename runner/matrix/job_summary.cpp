@@ -25,7 +25,11 @@ std::optional<JobSummary> read_job_summary(const std::filesystem::path& dir) {
     return n.IsScalar() && is_number(n.Scalar()) ? std::stod(n.Scalar()) : NAN;
   };
   if (const auto r = root["results"]; r && r.IsMap())
-    for (const auto& kv : r) s.results[kv.first.as<std::string>()] = number(kv.second["value"]);
+    for (const auto& kv : r) {
+      const auto name = kv.first.as<std::string>();
+      s.results[name] = number(kv.second["value"]);
+      if (kv.second["analytic"]) s.results[name + "_analytic"] = number(kv.second["analytic"]);
+    }
   for (const auto& kv : root)
     if (kv.second.IsScalar() && is_number(kv.second.Scalar()))
       s.numbers[kv.first.as<std::string>()] = std::stod(kv.second.Scalar());

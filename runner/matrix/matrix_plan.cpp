@@ -162,12 +162,15 @@ class Planner {
     // a state file given by the matrix itself is named relative to the matrix file
     for_each_state_file(j.scene, [&](const fs::path& f) { return f.is_relative() ? (dir_ / f).lexically_normal() : f; });
     std::string waiting_text;
+    std::set<std::string> waiting_paths;  // keys whose value comes from a prerequisite
     for (const auto& d : r.derive) {
       try {
         const Value v = evaluate(d.expr, [&](const std::string& name) -> std::optional<Value> {
           if (auto it = vars.find(name); it != vars.end()) return it->second;
           if (name.rfind("scene.", 0) == 0) {
-            const Node n = find(j.scene, parse_path(name.substr(6)));
+            const Path p = parse_path(name.substr(6));
+            if (waiting_paths.count(to_string(p))) throw Waiting{};
+            const Node n = find(j.scene, p);
             if (n.IsDefined() && n.IsScalar()) return value_of(n);
             return std::nullopt;
           }
@@ -178,10 +181,13 @@ class Planner {
         j.derived.emplace_back(d.name, text_of(v));
       } catch (const Waiting&) {
         j.waiting.push_back(&d);
+        waiting_paths.insert(to_string(d.path));
         // the id sees the expression and the prerequisites it reads
         std::string refs;
-        for (const auto& n : names_in(d.expr))
+        for (const auto& n : names_in(d.expr)) {
           if (auto it = need_ids.find(n.substr(0, n.find('.'))); it != need_ids.end()) refs += " " + n + "@" + it->second;
+          if (auto it = vars.find(n); it != vars.end()) refs += " " + n + "=" + text_of(it->second);
+        }
         waiting_text += to_string(d.path) + " = " + d.expr + " |" + refs + "\n";
       } catch (const ExpressionError& e) {
         throw InputError(d.where + ": derive " + to_string(d.path) + ": " + e.what());
