@@ -684,8 +684,10 @@ class SceneParser {
   double time_in_run(const Node& map, const std::string& path, const char* key) {
     const double t = in_.number(map, path, key, true).value_or(0);
     const double end = static_cast<double>(spec_.steps) * spec_.scene.dt;
-    if (t < 0 || t > end) in_.error(map[key], join(path, key), fmt::format("must lie within the run, 0 to {} s", end));
-    return t;
+    // a duration that is not a whole number of steps ends up to half a step short of itself
+    if (t < 0 || t > end + 0.5 * spec_.scene.dt)
+      in_.error(map[key], join(path, key), fmt::format("must lie within the run, 0 to {} s", end));
+    return std::min(t, end);
   }
 
   void parse_analysis(const Node& a) {

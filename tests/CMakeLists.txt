@@ -34,3 +34,12 @@ target_link_libraries(dssi_thread_tests PRIVATE dssi_engine dssi_flags doctest::
 # RUN_SERIAL: each runs up to 3 OpenMP threads, which crawl when they share the cores with
 # another test (spinning waits on an oversubscribed machine)
 doctest_discover_tests(dssi_thread_tests PROPERTIES LABELS threads RUN_SERIAL TRUE)
+
+# The Slurm path: its own executable and label, since it waits on a scheduler (it skips where
+# no Slurm answers; .ci/run starts one with tools/slurm-ci.sh).
+add_executable(dssi_slurm_tests main.cpp test_matrix_slurm.cpp)
+target_link_libraries(dssi_slurm_tests PRIVATE dssi_flags doctest::doctest)
+target_include_directories(dssi_slurm_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(dssi_slurm_tests PRIVATE DSSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DSSI_EXE="$<TARGET_FILE:dssi>")
+add_dependencies(dssi_slurm_tests dssi)
+doctest_discover_tests(dssi_slurm_tests PROPERTIES LABELS slurm)

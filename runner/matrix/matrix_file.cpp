@@ -154,7 +154,7 @@ class MatrixParser {
       return;
     }
     const Node old = find(base, p);
-    if (!old.IsDefined()) return;  // a new optional key: the scene reader checks it per job
+    if (!old.IsDefined() || value.IsNull()) return;  // a new optional key: the scene reader checks it per job
     auto kind = [](const Node& n) {
       if (n.IsMap()) return std::string("a map");
       if (n.IsSequence()) return std::string("a list");
@@ -388,7 +388,7 @@ class MatrixParser {
       TableSpec s;
       s.name = in_.text(t, tp, "name", true).value_or("table");
       s.x = in_.text(t, tp, "x", true).value_or("");
-      if (!s.x.empty() && !column_known(s.x)) in_.error(t["x"], join(tp, "x"), "no axis or derived value named '" + s.x + "'");
+      if (!s.x.empty() && !column_known(s.x)) in_.error(t["x"], join(tp, "x"), "no axis, derived value or run figure (particles, steps) named '" + s.x + "'");
       s.y = names(t["y"], join(tp, "y"));
       if (s.y.empty()) in_.error(t, join(tp, "y"), "missing (the result columns to tabulate)");
       s.by = names(t["by"], join(tp, "by"));
@@ -408,6 +408,7 @@ class MatrixParser {
 
   bool column_known(const std::string& c) const {
     if (axis_index(c)) return true;
+    if (c == "particles" || c == "steps" || c == "simulated_time") return true;  // a job's run figures
     for (const auto& d : spec_.main.derive)
       if (d.name == c) return true;
     return false;

@@ -77,7 +77,8 @@ std::string assign(YAML::Node& root, const Path& p, const YAML::Node& value) {
   const auto& last = p.back();
   if (const auto* k = std::get_if<std::string>(&last)) {
     if (!parent.IsMap()) return "'" + to_string(parent_path) + "' is not a map of keys";
-    parent[*k] = YAML::Clone(value);
+    if (value.IsNull()) parent.remove(*k);  // null removes a key (vtk: ~ turns output off)
+    else parent[*k] = YAML::Clone(value);
   } else {
     const auto i = std::get<std::size_t>(last);
     if (!parent.IsSequence()) return "'" + to_string(parent_path) + "' is not a list";

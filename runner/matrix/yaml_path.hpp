@@ -19,7 +19,7 @@ std::string to_string(const Path& p);
 // The node at `p`, or an undefined node (nothing is created).
 YAML::Node find(const YAML::Node& root, const Path& p);
 
-// Replaces (or adds, for a new key of an existing map) the node at `p`. Returns an empty string
+// Replaces (or adds, for a new key of an existing map) the node at `p`; a null value removes the key. Returns an empty string
 // on success, else why the path does not fit the document ("'materials.sand' does not exist").
 std::string assign(YAML::Node& root, const Path& p, const YAML::Node& value);
 
