@@ -11,6 +11,7 @@ namespace dssi::runner {
 struct NaturalFrequencySpec {
   std::size_t column = 0;  // index into the recorded quantities
   double from = 0, to = 0;
+  double min_frequency = 0;  // ignore slower content (creep, drift), Hz
   std::optional<double> paper, analytic;
 };
 struct SteadyResponseSpec {

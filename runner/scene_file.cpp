@@ -695,12 +695,13 @@ class SceneParser {
     if (!in_.check_map(a, path, {"natural_frequency", "steady_response", "uplift", "elastic", "settlement", "repose", "mean"}))
       return;
     AnalysisSpec& out = spec_.analysis;
-    if (const Node n = a["natural_frequency"]; n && in_.check_map(n, join(path, "natural_frequency"), {"quantity", "from", "to", "paper", "analytic"})) {
+    if (const Node n = a["natural_frequency"]; n && in_.check_map(n, join(path, "natural_frequency"), {"quantity", "from", "to", "min_frequency", "paper", "analytic"})) {
       const std::string p = join(path, "natural_frequency");
       NaturalFrequencySpec f;
       const auto c = column(n, p, "quantity");
       f.from = time_in_run(n, p, "from");
       f.to = time_in_run(n, p, "to");
+      f.min_frequency = in_.non_negative(n, p, "min_frequency", in_.number(n, p, "min_frequency").value_or(0));
       f.paper = in_.number(n, p, "paper");
       f.analytic = in_.number(n, p, "analytic");
       if (c) { f.column = *c; out.natural_frequency = f; }

@@ -71,7 +71,7 @@ std::vector<StudyResult> evaluate_analyses(const AnalysisSpec& a, const World& w
   const Particles& p = w.particles();
   if (a.natural_frequency) {
     const auto& s = *a.natural_frequency;
-    const auto e = analysis::dominant_frequency(analysis::window(signal(series, s.column), s.from, s.to));
+    const auto e = analysis::dominant_frequency(analysis::window(signal(series, s.column), s.from, s.to), s.min_frequency);
     out.push_back({"natural_frequency_fft", "Hz", e.fft_hz, s.paper, s.analytic});
     out.push_back({"natural_frequency_zero_crossings", "Hz", e.zero_crossing_hz, s.paper, s.analytic});
     out.push_back({"damping_ratio", "-", e.damping_ratio, std::nullopt, std::nullopt});

@@ -36,6 +36,29 @@ TEST_CASE("dominant frequency of a damped oscillation on a settling trend") {
   CHECK(e.damping_ratio == doctest::Approx(zeta).epsilon(0.05));
 }
 
+TEST_CASE("dominant frequency under creep: min_frequency ignores the slow part") {
+  // a foundation still sinking under load: 7.9 Hz, 0.1 mm, on a creep of 3 mm that decelerates
+  // (exp), sampled at 2 kHz over 1.2 s
+  const double f = 7.9;
+  Signal s;
+  for (int i = 0; i <= 2400; ++i) {
+    const double t = 5e-4 * i;
+    const double creep = -3e-3 * (1 - std::exp(-t / 0.4));
+    s.t.push_back(t);
+    s.y.push_back(creep + 1e-4 * std::sin(2 * kPi * f * t));
+  }
+  // the FFT over the whole spectrum finds the creep (a linear detrend cannot remove it)
+  CHECK(dominant_frequency(s).fft_hz < 2.0);
+  // above 2 Hz the oscillation is the peak: within half a bin of 8x zero padding (1 / (32768 dt)),
+  // plus the step's spectral tail, whose slope at f is below 1 % of a bin here
+  const FrequencyEstimate e = dominant_frequency(s, 2.0);
+  CHECK(std::abs(e.fft_hz - f) <= 0.5 / (32768 * 5e-4) + 0.01);
+  // zero crossings of the high-passed signal (minus its local quadratic over 0.5 s): the creep's
+  // residual is of order T^4 y'''' / 700 = 1e-5, a tenth of the amplitude at the window's start,
+  // shifting the first crossings by up to (1/10) / (2 pi) of a period
+  CHECK(e.zero_crossing_hz == doctest::Approx(f).epsilon(0.02));
+}
+
 TEST_CASE("steady amplitude at a known frequency, and windowing") {
   Signal s;
   for (int i = 0; i <= 4000; ++i) {

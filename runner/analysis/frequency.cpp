@@ -43,9 +43,43 @@ Signal window(const Signal& s, double t0, double t1) {
   return w;
 }
 
-FrequencyEstimate dominant_frequency(const Signal& s) {
+namespace {
+
+// High-pass: the signal minus its local quadratic fit over `width` samples (a Savitzky-Golay
+// smoother, exact for any cubic trend). What varies slower than the window (creep under load, a
+// foundation still sinking) is taken out; an oscillation with four or more periods in the window
+// is nearly orthogonal to a quadratic there and passes almost unchanged. Ends: left as zero.
+std::vector<double> high_passed(const std::vector<double>& y, std::size_t width) {
+  const std::size_t n = y.size();
+  const auto m = static_cast<long long>(width / 2);
+  const double md = static_cast<double>(m);
+  std::vector<double> c(static_cast<std::size_t>(2 * m + 1));
+  for (long long j = -m; j <= m; ++j)
+    c[static_cast<std::size_t>(j + m)] = 3 * (3 * md * md + 3 * md - 1 - 5 * static_cast<double>(j * j)) /
+                                          ((4 * md * md - 1) * (2 * md + 3));
+  std::vector<double> out(n, 0.0);
+  for (std::size_t i = static_cast<std::size_t>(m); i + static_cast<std::size_t>(m) < n; ++i) {
+    double smooth = 0;
+    for (long long j = -m; j <= m; ++j) smooth += c[static_cast<std::size_t>(j + m)] * y[static_cast<std::size_t>(static_cast<long long>(i) + j)];
+    out[i] = y[i] - smooth;
+  }
+  return out;
+}
+
+}  // namespace
+
+FrequencyEstimate dominant_frequency(const Signal& s, double min_frequency) {
   const double dt = sample_interval(s);
-  const std::vector<double> y = detrended(s);
+  std::vector<double> y = detrended(s);
+  // the crossings and the decrement read only where the high-pass window is whole (its one-sided
+  // ends follow a curved trend poorly)
+  std::size_t lo = 0, hi = y.size();
+  if (min_frequency > 0) {
+    const auto width = static_cast<std::size_t>(std::llround(1.0 / (min_frequency * dt)));
+    const std::vector<double> hp = high_passed(y, width);
+    if (2 * (width / 2) + 8 < y.size()) lo = width / 2, hi = y.size() - width / 2;
+    y = hp;
+  }
   const std::size_t n = y.size();
   FrequencyEstimate out;
 
@@ -59,11 +93,12 @@ FrequencyEstimate dominant_frequency(const Signal& s) {
   Eigen::FFT<double> fft;
   std::vector<std::complex<double>> spec;
   fft.fwd(spec, padded);
-  std::size_t k_best = 1;
-  for (std::size_t k = 1; k < m / 2; ++k)
+  const auto k_min = std::max<std::size_t>(1, static_cast<std::size_t>(min_frequency * static_cast<double>(m) * dt));
+  std::size_t k_best = k_min;
+  for (std::size_t k = k_min; k < m / 2; ++k)
     if (std::abs(spec[k]) > std::abs(spec[k_best])) k_best = k;
   double k_peak = static_cast<double>(k_best);
-  if (k_best > 1 && k_best + 1 < m / 2) {
+  if (k_best > k_min && k_best + 1 < m / 2) {
     const double a = std::log(std::abs(spec[k_best - 1])), b = std::log(std::abs(spec[k_best])),
                  c = std::log(std::abs(spec[k_best + 1]));
     const double denom = a - 2 * b + c;
@@ -73,7 +108,7 @@ FrequencyEstimate dominant_frequency(const Signal& s) {
 
   // Zero crossings (upward), linearly interpolated.
   double first = -1, last = -1;
-  for (std::size_t i = 1; i < n; ++i)
+  for (std::size_t i = lo + 1; i < hi; ++i)
     if (y[i - 1] < 0 && y[i] >= 0) {
       const double tc = s.t[i - 1] + (s.t[i] - s.t[i - 1]) * (-y[i - 1]) / (y[i] - y[i - 1]);
       if (first < 0) first = tc;
@@ -86,7 +121,7 @@ FrequencyEstimate dominant_frequency(const Signal& s) {
   std::vector<double> peaks;
   double current = 0;
   bool positive = false;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = lo; i < hi; ++i) {
     if (y[i] > 0) {
       positive = true;
       current = std::max(current, y[i]);

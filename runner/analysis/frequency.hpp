@@ -22,7 +22,10 @@ struct FrequencyEstimate {
 
 // Estimates the dominant frequency of s about its mean (a linear trend is removed first, so a
 // slow settlement under the oscillation does not shift the peak).
-FrequencyEstimate dominant_frequency(const Signal& s);
+// With min_frequency > 0, content below it is ignored: the FFT peak is sought above it, and the
+// zero crossings and the decrement read the signal high-passed by a moving average 1 /
+// min_frequency wide (keep it at a third of the expected frequency or less).
+FrequencyEstimate dominant_frequency(const Signal& s, double min_frequency = 0);
 
 // Least-squares fit y = c + a sin(2 pi f t) + b cos(2 pi f t) at a known f: the steady
 // amplitude sqrt(a^2 + b^2).

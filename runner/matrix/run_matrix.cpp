@@ -15,6 +15,7 @@
 #include <csignal>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -212,19 +213,27 @@ class Pool {
 
   fs::path dir(std::size_t i) const { return job_dir(opt_.out, plan_.jobs[i].id); }
 
-  Deps deps_state(std::size_t i) const {
+  // A finished job's summary, read once: the loop asks ten times a second.
+  std::optional<JobSummary> summary_of(const std::string& id) {
+    if (auto it = finished_.find(id); it != finished_.end()) return it->second;
+    auto s = read_job_summary(job_dir(opt_.out, id));
+    if (s) finished_[id] = *s;
+    return s;
+  }
+
+  Deps deps_state(std::size_t i) {
     Deps d = Deps::ready;
     for (const auto& dep : plan_.jobs[i].depends) {
-      const auto s = read_job_summary(job_dir(opt_.out, dep));
+      const auto s = summary_of(dep);
       if (!s) d = Deps::waiting;
       else if (s->status != "ok") return Deps::failed;
     }
     return d;
   }
 
-  std::string failed_dep(std::size_t i, bool waiting = false) const {
+  std::string failed_dep(std::size_t i, bool waiting = false) {
     for (const auto& dep : plan_.jobs[i].depends) {
-      const auto s = read_job_summary(job_dir(opt_.out, dep));
+      const auto s = summary_of(dep);
       if (waiting ? !s : (s && s->status != "ok")) return dep + (s ? " (" + s->error + ")" : "");
     }
     return "?";
@@ -248,6 +257,7 @@ class Pool {
     const fs::path d = dir(i);
     fs::create_directories(d);
     fs::remove(d / "summary.json");
+    finished_.erase(job.id);
     std::string text;
     try {
       text = resolve_scene_text(job, opt_.out);
@@ -357,6 +367,7 @@ class Pool {
   std::shared_ptr<spdlog::logger> log_;
   std::map<pid_t, Running> running_;
   std::map<std::string, std::size_t> index_;
+  std::map<std::string, JobSummary> finished_;
   std::vector<double> walls_;
   std::size_t total_ = 0;
   MatrixRunReport report_;
