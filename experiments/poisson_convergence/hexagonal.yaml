@@ -27,5 +27,5 @@ derive:
 tables:
   - name: convergence
     x: particles
-    y: [poisson_ratio, young_modulus, poisson_ratio_analytic, young_modulus_analytic]
-    stabilise: {y: poisson_ratio, tolerance: 0.02}
+    y: [poisson_ratio_affine, young_modulus_affine, poisson_ratio, young_modulus, poisson_ratio_analytic, young_modulus_analytic]
+    stabilise: {y: poisson_ratio_affine, tolerance: 0.02}
