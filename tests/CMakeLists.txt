@@ -43,3 +43,9 @@ target_include_directories(dssi_slurm_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(dssi_slurm_tests PRIVATE DSSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DSSI_EXE="$<TARGET_FILE:dssi>")
 add_dependencies(dssi_slurm_tests dssi)
 doctest_discover_tests(dssi_slurm_tests PROPERTIES LABELS slurm)
+
+# doctest's filters split on commas (and CMake lists on semicolons): a test case named with
+# either matches nothing under ctest and passes without running. This check fails the suite if
+# any test name has one.
+add_test(NAME test_names_have_no_commas
+         COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_test_names.cmake)

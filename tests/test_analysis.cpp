@@ -59,7 +59,7 @@ TEST_CASE("dominant frequency under creep: min_frequency ignores the slow part")
   CHECK(e.zero_crossing_hz == doctest::Approx(f).epsilon(0.02));
 }
 
-TEST_CASE("steady amplitude at a known frequency, and windowing") {
+TEST_CASE("steady amplitude at a known frequency - and windowing") {
   Signal s;
   for (int i = 0; i <= 4000; ++i) {
     const double t = 5e-4 * i;
@@ -107,7 +107,7 @@ TEST_CASE("hexagonal lattice constants (verification note 5)") {
   CHECK(hexagonal_poisson(1e6, 1e6) == doctest::Approx(0.0));
 }
 
-TEST_CASE("flexible strip settlement: centre minus edge, symmetry, and profile comparison") {
+TEST_CASE("flexible strip settlement: centre minus edge - symmetry - and profile comparison") {
   const double a = 0.05, p = 1e4, e2d = 1e7;
   // w(0) - w(a) = 4 p a ln 2 / (pi E_2D) (the plane-strain 2 (1 - nu) p a ln 2 / (pi G))
   CHECK(strip_settlement(0, a, p, e2d, a) == doctest::Approx(4 * p * a * std::log(2.0) / (kPi * e2d)));
@@ -145,7 +145,7 @@ TEST_CASE("angle of repose of a synthetic 21 degree heap") {
   CHECK(a.right_deg == doctest::Approx(21.0).epsilon(1e-3));
 }
 
-TEST_CASE("uplift: lift-off and re-contact times, time airborne, contact fraction") {
+TEST_CASE("uplift: lift-off and re-contact times - time airborne - contact fraction") {
   std::vector<double> t, c;
   for (int i = 0; i <= 300; ++i) {
     const double ti = 0.01 * i;

@@ -41,7 +41,7 @@ double gap(const World& w) {
 
 }  // namespace
 
-TEST_CASE("bonded pair oscillates at the leapfrog frequency of sqrt(k_n / m_eff), in tension and compression") {
+TEST_CASE("bonded pair oscillates at the leapfrog frequency of sqrt(k_n / m_eff) - in tension and compression") {
   const double omega_dt = 0.05;
   World w = bonded_pair(omega_dt);
   REQUIRE(w.bonds().size() == 1);
@@ -71,7 +71,7 @@ TEST_CASE("bonded pair oscillates at the leapfrog frequency of sqrt(k_n / m_eff)
   CHECK(-g_min == doctest::Approx(1.0 / Omega).epsilon(2e-3));
 }
 
-TEST_CASE("undamped bonded pair: no energy drift, and the energy error shrinks as dt^2") {
+TEST_CASE("undamped bonded pair: no energy drift - and the energy error shrinks as dt^2") {
   const double k = 1e6, m_eff = test::disk_mass(0.01, 2500) / 2;
   std::vector<double> errors;
   for (double omega_dt : {0.1, 0.05}) {

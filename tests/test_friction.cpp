@@ -46,7 +46,7 @@ Rebound impact(double vx, double vn, double w, double mu, double c_n, double c_t
 
 }  // namespace
 
-TEST_CASE("oblique impact, gross sliding: tangential and spin rebound match impulse theory") {
+TEST_CASE("oblique impact - gross sliding: tangential and spin rebound match impulse theory") {
   // Slip velocity of the contact point (bottom of the disk): V_s = v_x + w r. Gross sliding
   // throughout iff |V_s| >= 3 mu (1 + e) V_n; then
   //   v_x' = v_x - s mu (1 + e) V_n,  w' = w - s 2 mu (1 + e) V_n / r,  s = sign(V_s).
@@ -71,7 +71,7 @@ TEST_CASE("oblique impact, gross sliding: tangential and spin rebound match impu
   }
 }
 
-TEST_CASE("oblique impact, stick regime: impulse below the Coulomb bound, angular momentum kept") {
+TEST_CASE("oblique impact - stick regime: impulse below the Coulomb bound - angular momentum kept") {
   // Below the gross-sliding threshold the result depends on k_t / k_n and C_t (compliant stick),
   // so only what holds for any tangential law is asserted:
   //  - the tangential impulse is at most mu J_n;

@@ -8,7 +8,7 @@
 
 using namespace dssi;
 
-TEST_CASE("a fixed particle never moves nor rotates, whatever hits it") {
+TEST_CASE("a fixed particle never moves nor rotates - whatever hits it") {
   test::MaterialSpec spec;
   spec.k_n = 1e6;
   spec.c_n = 50;
@@ -38,7 +38,7 @@ TEST_CASE("a fixed particle never moves nor rotates, whatever hits it") {
   CHECK(hit);  // it did take contact forces
 }
 
-TEST_CASE("prescribed velocity and displacement are followed exactly; free components stay free") {
+TEST_CASE("prescribed velocity and displacement are followed exactly - free components stay free") {
   test::MaterialSpec spec;
   Scene s = test::empty_scene(1e-4, {test::material(spec)});
   s.groups = {"free", "piston", "shaker"};

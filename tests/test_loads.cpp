@@ -8,7 +8,7 @@
 
 using namespace dssi;
 
-TEST_CASE("time functions: constant, ramp then hold, sine from its start, and their sum") {
+TEST_CASE("time functions: constant - ramp then hold - sine from its start - and their sum") {
   TimeTerm ramp{TimeTerm::Kind::ramp};
   ramp.t0 = 1.0;
   ramp.t1 = 3.0;
@@ -27,7 +27,7 @@ TEST_CASE("time functions: constant, ramp then hold, sine from its start, and th
   CHECK(f(7.0) == doctest::Approx(1.5 - 10.0));             // sine switched off after `end`
 }
 
-TEST_CASE("a group load is the group's total, shared equally; per_particle gives each the full value") {
+TEST_CASE("a group load is the group's total - shared equally - per_particle gives each the full value") {
   test::MaterialSpec spec;
   Scene s = test::empty_scene(1e-4, {test::material(spec)});
   s.groups = {"shared", "each"};

@@ -55,7 +55,7 @@ std::string matrix_error(const std::string& text, const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("matrix expressions: precedence, functions, names and their errors") {
+TEST_CASE("matrix expressions: precedence - functions - names and their errors") {
   CHECK(eval("1 + 2 * 3") == 7);
   CHECK(eval("(1 + 2) * 3") == 9);
   CHECK(eval("2 ^ 3 ^ 2") == 512);  // right-associative
@@ -75,7 +75,7 @@ TEST_CASE("matrix expressions: precedence, functions, names and their errors") {
         std::vector<std::string>{"ratio", "fn.f", "scene.loads[0].fy.sine.frequency"});
 }
 
-TEST_CASE("key paths address maps and lists, and refuse what the document lacks") {
+TEST_CASE("key paths address maps and lists - and refuse what the document lacks") {
   CHECK(to_string(parse_path("particles[3].random.count")) == "particles[3].random.count");
   CHECK(parse_path("particles.3.random.count") == parse_path("particles[3].random.count"));
   CHECK_THROWS_AS(parse_path("a..b"), std::invalid_argument);
@@ -93,7 +93,7 @@ TEST_CASE("key paths address maps and lists, and refuse what the document lacks"
   CHECK(std::stod(shortest(1.0 / 3.0)) == 1.0 / 3.0);
 }
 
-TEST_CASE("expansion: cartesian product over blocks, zip groups, ranges; stable distinct ids") {
+TEST_CASE("expansion: cartesian product over blocks - zip groups - ranges - stable distinct ids") {
   const auto d = fresh_dir("matrix_expand");
   write_file(d, "scene.yaml", kScene);
   const auto m = write_file(d, "m.yaml", R"(name: product
@@ -127,7 +127,7 @@ zip:
   for (std::size_t i = 0; i < plan.jobs.size(); ++i) CHECK(again.jobs[i].id == plan.jobs[i].id);
 }
 
-TEST_CASE("prerequisites: one job per distinct resolved scene, run before the jobs that need them") {
+TEST_CASE("prerequisites: one job per distinct resolved scene - run before the jobs that need them") {
   const auto d = fresh_dir("matrix_needs");
   write_file(d, "scene.yaml", kScene);
   const auto m = write_file(d, "m.yaml", R"(name: needs
@@ -160,7 +160,7 @@ derive:
   }
 }
 
-TEST_CASE("bad matrices are refused before any job runs, naming file, line and key") {
+TEST_CASE("bad matrices are refused before any job runs - naming file - line and key") {
   const std::string unknown = matrix_error("scene: scene.yaml\naxes:\n  k: {path: materials.sand.k_n, values: [1]}\n", "mx_unknown");
   CHECK(unknown.find("m.yaml:3:") != std::string::npos);
   CHECK(unknown.find("axes.k.path") != std::string::npos);

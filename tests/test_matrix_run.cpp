@@ -128,7 +128,7 @@ axes:
   CHECK(read_file(d / "out" / "tables.md").find("1 ok, 1 failed") != std::string::npos);
 }
 
-TEST_CASE("resume: after kill -9 or Ctrl-C, a rerun finishes with the tables of an uninterrupted run") {
+TEST_CASE("resume: after kill -9 or Ctrl-C - a rerun finishes with the tables of an uninterrupted run") {
   const std::string m = source_path("experiments/stiffness_ratio/fast.yaml");
   const auto d = fresh_dir("mx_resume");
   REQUIRE(run_dssi("matrix run " + m + " -o " + (d / "clean").string(), d / "clean.log") == 0);
@@ -150,7 +150,7 @@ TEST_CASE("resume: after kill -9 or Ctrl-C, a rerun finishes with the tables of 
   }
 }
 
-TEST_CASE("shards: two runners with --shard 0/2 and 1/2 fill one directory; collect merges them") {
+TEST_CASE("shards: two runners with --shard 0/2 and 1/2 fill one directory - collect merges them") {
   const std::string m = source_path("experiments/frequency_sweep/fast.yaml");
   const auto d = fresh_dir("mx_shard");
   REQUIRE(run_dssi("matrix run " + m + " -o " + (d / "local").string(), d / "local.log") == 0);

@@ -11,7 +11,7 @@
 
 using namespace dssi::test;
 
-TEST_CASE("matrix submit --slurm: prerequisite array, job array, collect; same table as a local run") {
+TEST_CASE("matrix submit --slurm: prerequisite array - job array - collect - same table as a local run") {
   if (std::system("command -v sbatch > /dev/null 2>&1 && sinfo -h > /dev/null 2>&1") != 0) {
     MESSAGE("skipped: no Slurm answers here (start one with tools/slurm-ci.sh start)");
     return;

@@ -85,7 +85,7 @@ double leapfrog_map_restitution(double gap0, double v0, double k, double m_eff, 
   }
 }
 
-TEST_CASE("undamped impact: restitution follows the leapfrog map; error shrinks as h^2") {
+TEST_CASE("undamped impact: restitution follows the leapfrog map - error shrinks as h^2") {
   // Sup over the contact phase of |e - 1| for the leapfrog map is 0.126 (omega h)^2 for
   // omega h <= 0.3 (swept over 400 phases at 60 step sizes; the verification note's "about
   // 0.11" is its typical size), so 0.13 (omega h)^2 bounds every start.

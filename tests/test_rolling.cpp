@@ -66,7 +66,7 @@ TEST_CASE("constant rolling torque decelerates a rolling disk at (2/3) mu_r g R*
   }
 }
 
-TEST_CASE("at rest: EPSD comes to rest, the constant torque chatters within M_r dt / I") {
+TEST_CASE("at rest: EPSD comes to rest - the constant torque chatters within M_r dt / I") {
   // Type A flips its full moment each time omega changes sign: a limit cycle of amplitude about
   // M_r dt / I that never decays. Type C (EPSD) holds the residual moment in its spring and its
   // dashpot removes the rocking, so |omega| keeps falling (rate ~ 40/s here: the rolling mode
@@ -96,7 +96,7 @@ TEST_CASE("at rest: EPSD comes to rest, the constant torque chatters within M_r 
   }
 }
 
-TEST_CASE("disk on an incline stays or rolls as tan(theta) against min(mu_t, mu_r R*/r)") {
+TEST_CASE("disk on an incline stays or rolls as tan(theta) against min(mu_t - mu_r R*/r)") {
   const double threshold = kMuR * r_eff() / kR;  // 0.1, below mu_t = 0.5
   SUBCASE("EPSD holds below the threshold") {
     World w = floor_scene({RollingModel::epsd, 0.5, std::atan(0.8 * threshold), 0.0});

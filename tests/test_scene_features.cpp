@@ -26,7 +26,7 @@ RunSpec spec_from(const fs::path& dir, const std::string& yaml) {
 
 }  // namespace
 
-TEST_CASE("a particle leaving the domain is frozen where it left and counted; the rest go on") {
+TEST_CASE("a particle leaving the domain is frozen where it left and counted - the rest go on") {
   test::MaterialSpec spec;
   Scene s = test::empty_scene(1e-4, {test::material(spec)});
   s.has_domain = true;
@@ -56,7 +56,7 @@ TEST_CASE("a particle leaving the domain is frozen where it left and counted; th
   CHECK(w.particles().x[1] == doctest::Approx(0.1 * w.time()).epsilon(1e-9));
 }
 
-TEST_CASE("VTK output: a .pvd per kind listing every frame, frames with every particle and contact") {
+TEST_CASE("VTK output: a .pvd per kind listing every frame - frames with every particle and contact") {
   const auto dir = test::fresh_dir("vtk");
   const RunSpec spec = spec_from(dir, R"(dt: 1.0e-5
 steps: 1000
@@ -104,7 +104,7 @@ vtk: {every: 2.5e-3, contacts: true}
   fs::remove_all(dir);
 }
 
-TEST_CASE("place_on rests a block on a group: touching, not overlapping") {
+TEST_CASE("place_on rests a block on a group: touching - not overlapping") {
   const auto dir = test::fresh_dir("place");
   const RunSpec spec = spec_from(dir, R"(dt: 1.0e-5
 steps: 1

@@ -60,7 +60,7 @@ TEST_CASE("a valid scene file loads into the scene it describes") {
   fs::remove_all(dir);
 }
 
-TEST_CASE("errors name the file, the line and the key, and all of them are reported at once") {
+TEST_CASE("errors name the file - the line and the key - and all of them are reported at once") {
   const auto dir = test::fresh_dir("bad");
   std::string bad = kGood;
   bad.replace(bad.find("k_n: 1.0e6"), 10, "k_n: stiff");          // wrong type, line 6
@@ -79,7 +79,7 @@ TEST_CASE("errors name the file, the line and the key, and all of them are repor
   fs::remove_all(dir);
 }
 
-TEST_CASE("syntax errors, missing keys and bad values are reported with their place") {
+TEST_CASE("syntax errors - missing keys and bad values are reported with their place") {
   const auto dir = test::fresh_dir("bad2");
   CHECK(error_of(test::write_file(dir, "a.yaml", "dt: [1\n")).find("a.yaml:") != std::string::npos);
   CHECK(error_of(test::write_file(dir, "a.yaml", "dt: [1\n")).find("YAML syntax error") != std::string::npos);
@@ -95,7 +95,7 @@ TEST_CASE("syntax errors, missing keys and bad values are reported with their pl
   fs::remove_all(dir);
 }
 
-TEST_CASE("dt above the critical step is refused before anything runs, naming where dt is set") {
+TEST_CASE("dt above the critical step is refused before anything runs - naming where dt is set") {
   const auto dir = test::fresh_dir("dt");
   std::string fast = kGood;
   fast.replace(fast.find("dt: 1.0e-5"), 10, "dt: 1.0e-3");
@@ -116,7 +116,7 @@ TEST_CASE("dt above the critical step is refused before anything runs, naming wh
   fs::remove_all(dir);
 }
 
-TEST_CASE("a run writes complete results, byte-identical for 1 and 2 threads") {
+TEST_CASE("a run writes complete results - byte-identical for 1 and 2 threads") {
   const auto dir = test::fresh_dir("run");
   const RunSpec spec = load_scene_file(test::write_file(dir, "s.yaml", kGood).string());
   std::string series[2];
@@ -139,7 +139,7 @@ TEST_CASE("a run writes complete results, byte-identical for 1 and 2 threads") {
   fs::remove_all(dir);
 }
 
-TEST_CASE("a run that blows up is marked failed, names the step, and leaves no series.csv") {
+TEST_CASE("a run that blows up is marked failed - names the step - and leaves no series.csv") {
   const auto dir = test::fresh_dir("blowup");
   // A bonded pair at omega dt = 5 > 2: the leapfrog amplitude grows ~23-fold per step.
   const std::string wild = R"(dt: 1.0e-3

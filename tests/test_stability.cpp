@@ -46,7 +46,7 @@ double kinetic_energy(const Particles& p) {
 
 }  // namespace
 
-TEST_CASE("critical dt: exact for a hexagonal packing with k_t = 0, conservative with k_t > 0") {
+TEST_CASE("critical dt: exact for a hexagonal packing with k_t = 0 - conservative with k_t > 0") {
   // verification note 3: dt_c / sqrt(m / k_n) = 0.8165 (k_t = 0), 0.7845 (0.25), 0.5774 (0.5),
   // 0.4082 (k_t = k_n) for a dense hexagonal packing
   const double m = test::disk_mass(0.01, 2500);
@@ -100,7 +100,7 @@ TEST_CASE("a dt above the critical one is refused with a message naming the limi
   CHECK_NOTHROW(World(hex_patch(1.01 * dt_c, 0.0, 4, true)));
 }
 
-TEST_CASE("fully prescribed particles do not limit the critical dt; partly prescribed ones do") {
+TEST_CASE("fully prescribed particles do not limit the critical dt - partly prescribed ones do") {
   // a light, stiff disk next to a heavy soft one: it sets dt_c unless its motion is fully driven
   test::MaterialSpec soft, stiff;
   soft.k_n = 1e5;

@@ -53,7 +53,7 @@ RunOutcome run_text(const fs::path& dir, const std::string& name, const std::str
 
 }  // namespace
 
-TEST_CASE("a state file round-trips: save at step 8000 and run 2000 more = run 10000 straight, bit for bit") {
+TEST_CASE("a state file round-trips: save at step 8000 and run 2000 more = run 10000 straight - bit for bit") {
   // by step 8000 (0.16 s) the grains have landed: the state carries contact and rolling history
   const fs::path dir = dssi::test::fresh_dir("roundtrip");
   REQUIRE(run_text(dir, "first", settle_scene(8000, true)).ok);
@@ -72,7 +72,7 @@ TEST_CASE("a state file round-trips: save at step 8000 and run 2000 more = run 1
   fs::remove_all(dir);
 }
 
-TEST_CASE("random packing: no overlaps, diameters in range; an impossible one is an input error") {
+TEST_CASE("random packing: no overlaps - diameters in range - an impossible one is an input error") {
   std::string why;
   const auto g = make_random_packing(0, 0, 0.2, 0.1, 200, 0.006, 0.009, 3, why);
   CHECK(why.empty());
