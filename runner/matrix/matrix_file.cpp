@@ -126,13 +126,20 @@ class MatrixParser {
             in_.error(kv.second, kp, "expected an expression, or {expr: ..., name: ...}");
             continue;
           }
-          if (!find(r.base, Path(s.path.begin(), s.path.end() - 1)).IsDefined())
+          if (!find(with_set(r), Path(s.path.begin(), s.path.end() - 1)).IsDefined())
             in_.error(kv.first, kp, "'" + to_string(Path(s.path.begin(), s.path.end() - 1)) + "' does not exist in the scene");
           pending_exprs_.push_back({kv.second, kp, s.expr});
           r.derive.push_back(std::move(s));
         }
     }
     return r;
+  }
+
+  // The base scene with the recipe's fixed settings: what axes and derived keys change.
+  static Node with_set(const SceneRecipe& r) {
+    Node n = YAML::Clone(r.base);
+    for (const auto& s : r.set) (void)assign(n, s.path, s.value);
+    return n;
   }
 
   bool path_of(const Node& at, const std::string& parent, const std::string& key, Path& out) {
@@ -161,7 +168,9 @@ class MatrixParser {
       return is_number(n.Scalar()) ? std::string("a number") : std::string("text");
     };
     const std::string was = kind(old), now = kind(value);
-    if (was != now)
+    // a map may become a list (one load becoming a sum of loads); a scalar must stay its kind
+    const bool collections = (old.IsMap() || old.IsSequence()) && (value.IsMap() || value.IsSequence());
+    if (was != now && !collections)
       in_.error(at, key, fmt::format("type mismatch: the scene has {} at '{}', this gives {}{}", was,
                                      to_string(p), now, value.IsScalar() ? " ('" + value.Scalar() + "')" : ""));
   }
@@ -368,11 +377,12 @@ class MatrixParser {
     }
     spec_.needs = std::move(ordered);
     // every axis with a path must fit the main scene
+    const Node main_scene = with_set(spec_.main);
     for (std::size_t a = 0; a < spec_.axes.size(); ++a) {
       const Axis& ax = spec_.axes[a];
       if (!ax.path) continue;
       for (const auto& v : ax.values)
-        check_fits(spec_.main.base, *ax.path, v, axis_nodes_[a], join(join("axes", ax.name), "path"));
+        check_fits(main_scene, *ax.path, v, axis_nodes_[a], join(join("axes", ax.name), "path"));
     }
   }
 
