@@ -32,9 +32,9 @@ analysis:
   # the window opens after the foundation has punched into the soft bed (about 0.25 s)
   natural_frequency: {quantity: group.foundation.uy, from: 0.3, to: 1.5, paper: 9.6}
   # fig. 11: the top layer under the rigid foundation, against the flexible-strip solution of the
-  # same load (1650 N + the foundation's 279.6 N). E_2D = 7.5e5 Pa: study 2's 1.5e7 Pa scaled by
-  # the ratio of contact stiffnesses (9e5 / 1.8e7), since a linear-contact assembly's modulus
-  # scales with k_n at a given fabric: an estimate, not a measurement of this bed.
+  # same load (1650 N + the foundation's 279.6 N). E_2D = 6.9e5 Pa: the Table 3 soil's own
+  # modulus, measured by study 2's biaxial test at this stiffness (experiments/elastic/
+  # stiffness_scaling.yaml: 6.76e5 from the walls, 7.09e5 from the affine fit).
   settlement: {group: soil, initial_time: 0.0, center: 0.3, half_width: 0.05, force: 1929.6,
-               young_2d: 7.5e5, reference: 0.16}
+               young_2d: 6.9e5, reference: 0.16}
 vtk: {every: 0.05, contacts: true}
