@@ -1,5 +1,6 @@
 #include "engine/stability.hpp"
 
+#include "engine/contact_list.hpp"
 #include "engine/parallel.hpp"
 
 #include <algorithm>
@@ -46,6 +47,20 @@ CriticalStep critical_time_step(const Particles& p, const PairTable& table,
     }
   }
   return best;
+}
+
+Overlap deepest_overlap(const Particles& p, const ContactList& list) {
+  Overlap worst;
+  const std::size_t n = p.size();
+  for (std::size_t i = 0; i + 1 < list.offset.size() && i < n; ++i)
+    for (std::uint32_t k = list.offset[i]; k < list.offset[i + 1]; ++k) {
+      const std::size_t j = list.partner[k];
+      const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
+      const double depth = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy);
+      const double ratio = depth / std::min(p.radius[i], p.radius[j]);
+      if (ratio > worst.ratio) worst = {i, j, ratio};
+    }
+  return worst;
 }
 
 std::optional<std::size_t> first_non_finite(const Particles& p) {

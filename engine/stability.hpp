@@ -25,6 +25,17 @@ struct CriticalStep {
 CriticalStep critical_time_step(const Particles& p, const PairTable& table,
                                 const std::vector<std::uint8_t>& kinematic = {});
 
+struct ContactList;
+
+// The deepest overlap among the listed contact pairs, relative to the smaller radius:
+// (r_i + r_j - |x_i - x_j|) / min(r_i, r_j). Bonded pairs are not in the list (their gap is an
+// elastic state, not a penetration). ratio = 0 with no overlap.
+struct Overlap {
+  std::size_t i = 0, j = 0;
+  double ratio = 0;
+};
+Overlap deepest_overlap(const Particles& p, const ContactList& list);
+
 // Index of the first particle with a non-finite position or velocity, if any.
 std::optional<std::size_t> first_non_finite(const Particles& p);
 

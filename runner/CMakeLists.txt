@@ -6,6 +6,7 @@ add_library(dssi_runner STATIC
   atomic_file.cpp
   series_recorder.cpp
   run_scene.cpp
+  blow_up_watch.cpp
   analysis/frequency.cpp
   analysis/elastic.cpp
   analysis/settlement.cpp

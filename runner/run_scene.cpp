@@ -12,6 +12,7 @@
 #include "engine/stability.hpp"
 #include "engine/world.hpp"
 #include "runner/atomic_file.hpp"
+#include "runner/blow_up_watch.hpp"
 #include "runner/json_writer.hpp"
 #include "runner/series_recorder.hpp"
 #include "runner/state_file.hpp"
@@ -217,17 +218,13 @@ RunOutcome run_scene(const RunSpec& spec, const RunOptions& opt) {
         if (!snapshots.count(t) && w.time() >= t - 0.5 * w.dt()) snapshots[t] = take_snapshot(w);
     };
     take_due_snapshots();
+    BlowUpWatch watch(spec.blow_up);
     double next_progress = opt.progress_seconds;
     for (std::uint64_t s = 1; s <= spec.steps; ++s) {
       world->step();
       if (!pending.empty()) take_due_snapshots();
       if (s % spec.record_every == 0 || s == spec.steps) {
-        if (auto bad = first_non_finite(w.particles()))
-          throw std::runtime_error(fmt::format(
-              "blow-up at step {} (t = {:.6g} s): particle {} has a non-finite position or velocity; "
-              "likely cause: dt too large for the stiffest contact (dt / critical = {:.3f}) or an "
-              "extreme load",
-              s, w.time(), *bad, w.dt() / w.critical_step().dt));
+        if (auto why = watch.check(w)) throw std::runtime_error(*why);
         series.record(w);
         if (settled(spec, w)) {
           log->info("settled at t = {:.4g} s (step {}): kinetic energy below the stop criterion", w.time(), s);

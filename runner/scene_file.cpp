@@ -69,13 +69,14 @@ class SceneParser {
         spec_.scene.domain_upper[1] = (*hi)[1];
       }
     }
-    if (const Node st = root["stop"]; st && in_.check_map(st, "stop", {"kinetic_energy_ratio", "kinetic_energy_below", "after"})) {
+    if (const Node st = root["stop"]; st && in_.check_map(st, "stop", {"kinetic_energy_ratio", "kinetic_energy_below", "after", "max_overlap"})) {
+      if (auto m = in_.number(st, "stop", "max_overlap")) spec_.blow_up.max_overlap = in_.positive(st, "stop", "max_overlap", *m);
       spec_.stop_ratio = in_.non_negative(st, "stop", "kinetic_energy_ratio", in_.number(st, "stop", "kinetic_energy_ratio").value_or(0));
       spec_.stop_energy = in_.non_negative(st, "stop", "kinetic_energy_below", in_.number(st, "stop", "kinetic_energy_below").value_or(0));
       spec_.stop_after = in_.non_negative(st, "stop", "after", in_.number(st, "stop", "after").value_or(0));
       if (spec_.stop_ratio > 0 && spec_.scene.gravity.x == 0 && spec_.scene.gravity.y == 0)
         in_.error(st, "stop.kinetic_energy_ratio", "needs gravity (it compares with the potential energy); use kinetic_energy_below");
-      if (spec_.stop_ratio == 0 && spec_.stop_energy == 0)
+      if (spec_.stop_ratio == 0 && spec_.stop_energy == 0 && !st["max_overlap"])
         in_.error(st, "stop", "give kinetic_energy_ratio or kinetic_energy_below");
     }
     if (const Node v = root["vtk"]; v && in_.check_map(v, "vtk", {"every", "contacts"})) {

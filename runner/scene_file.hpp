@@ -6,6 +6,7 @@
 
 #include "engine/scene.hpp"
 #include "runner/analysis_spec.hpp"
+#include "runner/blow_up_watch.hpp"
 
 namespace dssi::runner {
 
@@ -37,6 +38,7 @@ struct RunSpec {
   // the lowest free particle, or below `stop_energy` (J), checked at record steps after stop_after.
   double stop_ratio = 0, stop_energy = 0, stop_after = 0;
   bool vtk_contacts = false;
+  BlowUpLimits blow_up;  // `stop: {max_overlap: ...}`
 };
 
 // Parses and validates a scene file; throws InputError listing every problem.

@@ -381,8 +381,11 @@ class MatrixParser {
     for (std::size_t a = 0; a < spec_.axes.size(); ++a) {
       const Axis& ax = spec_.axes[a];
       if (!ax.path) continue;
-      for (const auto& v : ax.values)
+      for (const auto& v : ax.values) {
+        const std::size_t before = in_.errors().size();
         check_fits(main_scene, *ax.path, v, axis_nodes_[a], join(join("axes", ax.name), "path"));
+        if (in_.errors().size() > before) break;  // one message per axis
+      }
     }
   }
 

@@ -1,0 +1,12 @@
+# Study 1 over packing seeds: the angle of repose of three more random packings of the same grains
+# (the scene's own seed is 5), so that the paper's 21 deg is compared with a mean and a spread
+# rather than one heap.
+#   dssi matrix run experiments/barrier/seeds.yaml -o out/barrier_seeds --jobs 2 --threads 1
+name: barrier-seeds
+scene: scene.yaml
+set:
+  vtk: null
+axes:
+  seed: {path: "particles[4].random.seed", values: [1, 2, 3]}
+tables:
+  - {name: repose, x: seed, y: [repose_angle, repose_left, repose_right]}

@@ -1,0 +1,43 @@
+#include "runner/blow_up_watch.hpp"
+
+#include <fmt/format.h>
+
+namespace dssi::runner {
+
+double kinetic_energy(const Particles& p) {
+  double ke = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!p.fixed[i])
+      ke += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) + 0.5 * p.inertia[i] * p.omega[i] * p.omega[i];
+  return ke;
+}
+
+std::optional<std::string> BlowUpWatch::check(const World& w) {
+  const double ratio_dt = w.dt() / w.critical_step().dt;
+  const std::string where = fmt::format("blow-up at step {} (t = {:.6g} s)", w.step_count(), w.time());
+  const std::string cause_dt = fmt::format("dt too large for the stiffest contact (dt / critical = {:.3f})", ratio_dt);
+  if (auto bad = first_non_finite(w.particles()))
+    return fmt::format("{}: particle {} has a non-finite position or velocity; likely cause: {} or an extreme load",
+                       where, *bad, cause_dt);
+  const Overlap o = deepest_overlap(w.particles(), w.contacts());
+  if (o.ratio > limits_.max_overlap) {
+    const Particles& p = w.particles();
+    return fmt::format(
+        "{}: particles {} and {} overlap by {:.3g} of the smaller radius (limit {}); likely cause: a contact "
+        "too soft for its load (overlap = force / k_n), {}, or a prescribed motion driving a particle into "
+        "another (radii {:.4g} and {:.4g} m)",
+        where, o.i, o.j, o.ratio, limits_.max_overlap, cause_dt, p.radius[o.i], p.radius[o.j]);
+  }
+  const double ke = kinetic_energy(w.particles());
+  growing_ = (last_ke_ > 0 && ke > limits_.growth * last_ke_) ? growing_ + 1 : 0;
+  last_ke_ = ke;
+  if (growing_ >= limits_.intervals)
+    return fmt::format(
+        "{}: kinetic energy grew more than {}x in each of the last {} record intervals (now {:.4g} J): an "
+        "unstable integration; likely cause: {}, or a contact much stiffer than the one the critical step "
+        "was estimated for",
+        where, limits_.growth, limits_.intervals, ke, cause_dt);
+  return std::nullopt;
+}
+
+}  // namespace dssi::runner

@@ -1,0 +1,35 @@
+#pragma once
+// Run-time blow-up detection, checked at every record step: a non-finite state, an overlap
+// deeper than a fraction of the smaller radius, or kinetic energy growing tenfold in each of three
+// record intervals in a row (the exponential growth of an unstable integration, which no load
+// or release of the scenes here produces). The run then stops as failed, with a message naming
+// the step, the particles and the likely cause.
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "engine/world.hpp"
+
+namespace dssi::runner {
+
+struct BlowUpLimits {
+  double max_overlap = 0.5;  // of the smaller radius of the pair
+  double growth = 10;        // kinetic-energy factor per record interval...
+  int intervals = 3;         // ...for this many intervals in a row
+};
+
+class BlowUpWatch {
+ public:
+  explicit BlowUpWatch(BlowUpLimits limits) : limits_(limits) {}
+  // The reason to stop, if any.
+  std::optional<std::string> check(const World& w);
+
+ private:
+  BlowUpLimits limits_;
+  double last_ke_ = -1;
+  int growing_ = 0;
+};
+
+double kinetic_energy(const Particles& p);
+
+}  // namespace dssi::runner
