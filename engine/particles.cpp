@@ -35,4 +35,12 @@ std::size_t Particles::add(const ParticleSpec& s) {
   return x.size() - 1;
 }
 
+void Particles::shrink_to_fit() {
+  for (auto* v : {&x, &y, &theta, &vx, &vy, &omega, &fx, &fy, &torque, &radius, &inv_mass, &inv_inertia, &mass, &x0, &y0, &inertia})
+    v->shrink_to_fit();
+  material.shrink_to_fit();
+  group.shrink_to_fit();
+  fixed.shrink_to_fit();
+}
+
 }  // namespace dssi

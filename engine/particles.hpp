@@ -44,6 +44,8 @@ struct Particles {
 
   [[nodiscard]] std::size_t size() const { return x.size(); }
   void reserve(std::size_t n);
+  // Drops the spare capacity that growing by add() leaves (up to half of every array).
+  void shrink_to_fit();
   // Returns the index of the new particle. Fixed particles get zero velocity.
   std::size_t add(const ParticleSpec& s);
 };

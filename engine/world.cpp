@@ -12,6 +12,7 @@ namespace dssi {
 
 World::World(Scene scene) : scene_(std::move(scene)) {
   p_ = std::move(scene_.particles);
+  p_.shrink_to_fit();
   scene_.particles = Particles{};
   if (!(scene_.dt > 0)) throw SceneError("dt must be positive");
   const std::size_t n_groups = std::max<std::size_t>(scene_.groups.size(), 1);

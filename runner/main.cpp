@@ -95,8 +95,8 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     if (*run) {
-      const auto spec = dssi::runner::load_scene_file(scene);
-      const auto outcome = dssi::runner::run_scene(spec, opt);
+      auto spec = dssi::runner::load_scene_file(scene);
+      const auto outcome = dssi::runner::run_scene(std::move(spec), opt);
       return outcome.ok ? 0 : 1;
     }
     if (*status) {

@@ -5,7 +5,10 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <unistd.h>
+
 #include <chrono>
+#include <cstdio>
 #include <map>
 #include <sstream>
 
@@ -98,6 +101,17 @@ void write_inputs(JsonWriter& j, const RunSpec& spec, const World& w) {
   j.end_object();
 }
 
+// The process's resident memory now (Linux /proc/self/statm), 0 where unknown: at the end of a
+// run it is the steady footprint, without the transient peaks of parsing and list rebuilds.
+double resident_memory_bytes() {
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if (!f) return 0;
+  unsigned long pages_total = 0, pages_resident = 0;
+  const int got = std::fscanf(f, "%lu %lu", &pages_total, &pages_resident);
+  std::fclose(f);
+  return got == 2 ? static_cast<double>(pages_resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) : 0.0;
+}
+
 std::string summary_json(const RunSpec& spec, const World* w, const RunOutcome& out, int threads,
                          bool generic, const std::vector<StudyResult>& results) {
   JsonWriter j;
@@ -117,6 +131,7 @@ std::string summary_json(const RunSpec& spec, const World* w, const RunOutcome& 
     j.end_object();
   }
   j.field("thickness_m", spec.scene.thickness);
+  j.field("resident_memory_bytes", resident_memory_bytes());
   j.field("threads", threads);
   if (w) {
     const double n = static_cast<double>(w->particles().size());
@@ -178,7 +193,7 @@ std::shared_ptr<spdlog::logger> make_logger(const fs::path& dir) {
 
 }  // namespace
 
-RunOutcome run_scene(const RunSpec& spec, const RunOptions& opt) {
+RunOutcome run_scene(RunSpec spec, const RunOptions& opt) {
   fs::create_directories(opt.out);
   // Results of an earlier run in this directory must not survive a failed rerun.
   for (const char* stale : {"summary.json", "series.csv", "series.csv.partial", "profile.csv", "particles.pvd", "contacts.pvd", "state.csv"})
@@ -194,7 +209,13 @@ RunOutcome run_scene(const RunSpec& spec, const RunOptions& opt) {
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   try {
     try {
-      world = std::make_unique<World>(spec.scene);
+      // the particles move into the world rather than being copied: one copy of a million-disk
+      // bed is 130 MB
+      Scene scene;
+      std::swap(scene.particles, spec.scene.particles);
+      Scene rest = spec.scene;
+      rest.particles = std::move(scene.particles);
+      world = std::make_unique<World>(std::move(rest));
     } catch (const SceneError& e) {
       throw InputError(spec.dt_location + ": dt: " + e.what());
     }

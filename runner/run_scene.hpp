@@ -25,6 +25,7 @@ struct RunOutcome {
 
 // Runs the scene; never throws for a failure inside the run (it is recorded in summary.json
 // with status "failed"). Input errors (bad scene) are thrown before anything is written.
-RunOutcome run_scene(const RunSpec& spec, const RunOptions& opt);
+// The spec is taken by value: its particles move into the engine.
+RunOutcome run_scene(RunSpec spec, const RunOptions& opt);
 
 }  // namespace dssi::runner

@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <numbers>
 
+#include "engine/world.hpp"
 #include "runner/generators.hpp"
 #include "runner/state_file.hpp"
 #include "runner/yaml_reader.hpp"
@@ -20,7 +22,7 @@ using YAML::Node;
 #define DSSI_TOP_KEYS                                                                       \
   "name", "description", "thickness", "gravity", "dt", "duration", "steps", "allow_unstable_dt", \
       "search", "bond_tolerance", "materials", "pairs", "particles", "loads", "motion", "record", \
-      "analysis", "vtk", "save_state", "stop", "domain"
+      "analysis", "vtk", "save_state", "stop", "domain", "accuracy"
 
 // Keys of a material that are also allowed in a pair entry.
 #define DSSI_CONTACT_KEYS                                                                  \
@@ -39,8 +41,11 @@ class SceneParser {
     spec_.name = in_.text(root, "", "name").value_or("scene");
     s.thickness = in_.positive(root, "", "thickness", in_.number(root, "", "thickness").value_or(1.0));
     if (auto g = in_.vec2(root, "", "gravity")) s.gravity = {(*g)[0], (*g)[1]};
-    if (auto dt = in_.number(root, "", "dt", true)) s.dt = in_.positive(root, "", "dt", *dt);
+    if (root["dt"] && root["accuracy"]) in_.error(root["accuracy"], "accuracy", "give dt or accuracy, not both");
+    if (!root["accuracy"])
+      if (auto dt = in_.number(root, "", "dt", true)) s.dt = in_.positive(root, "", "dt", *dt);
     if (root["dt"]) spec_.dt_location = location(root["dt"]);
+    if (root["accuracy"]) spec_.dt_location = location(root["accuracy"]);
     s.allow_unstable_dt = in_.boolean(root, "", "allow_unstable_dt").value_or(false);
     s.bond_tolerance = in_.non_negative(root, "", "bond_tolerance",
                                         in_.number(root, "", "bond_tolerance").value_or(0.01));
@@ -54,6 +59,7 @@ class SceneParser {
     parse_particles(root["particles"]);
     if (root["loads"]) parse_loads(root["loads"]);
     if (root["motion"]) parse_motions(root["motion"]);
+    if (root["accuracy"]) dt_from_accuracy(root);
     parse_duration(root);
     parse_record(root["record"]);
     if (root["analysis"]) parse_analysis(root["analysis"]);
@@ -284,6 +290,8 @@ class SceneParser {
 
   void add(const std::vector<DiskGeom>& geom, const Common& c) {
     if (!c.ok) return;
+    // exact capacity: growing by doubling would leave up to half of every array unused
+    spec_.scene.particles.reserve(spec_.scene.particles.size() + geom.size());
     const double density = spec_.scene.materials[c.material].density;
     for (const auto& d : geom) {
       ParticleSpec p;
@@ -378,25 +386,95 @@ class SceneParser {
     }
   }
 
-  void many(const Node& g, const std::string& path) {
-    if (!in_.check_map(g, path, {DSSI_COMMON_KEYS, "xyr"})) return;
-    const Common c = common(g, path, false);
-    const Node list = g["xyr"];
-    if (!list || !list.IsSequence()) {
-      in_.error(list ? list : g, join(path, "xyr"), "expected a list of [x, y, radius]");
-      return;
+  // Disks from a CSV file (relative to the scene file) with a header naming x, y and radius
+  // (or diameter) columns, in any order among others.
+  std::vector<DiskGeom> disks_from_csv(const Node& g, const std::string& path) {
+    std::vector<DiskGeom> out;
+    const auto name = in_.text(g, path, "file", true);
+    if (!name) return out;
+    const std::filesystem::path f = std::filesystem::path(in_.file()).parent_path() / *name;
+    std::ifstream in(f);
+    if (!in) {
+      in_.error(g["file"], join(path, "file"), "cannot open " + f.string());
+      return out;
     }
-    std::vector<DiskGeom> geom;
-    for (std::size_t k = 0; k < list.size(); ++k) {
-      const std::string ip = join(path, "xyr") + "[" + std::to_string(k) + "]";
-      if (!list[k].IsSequence() || list[k].size() != 3) {
-        in_.error(list[k], ip, "expected [x, y, radius]");
-        continue;
+    std::string line;
+    std::getline(in, line);
+    std::vector<std::string> head;
+    for (std::size_t a = 0, b; a <= line.size(); a = b + 1) {
+      b = line.find(',', a);
+      if (b == std::string::npos) b = line.size();
+      head.push_back(line.substr(a, b - a));
+    }
+    auto col = [&](const char* n) -> int {
+      for (std::size_t i = 0; i < head.size(); ++i)
+        if (head[i] == n) return static_cast<int>(i);
+      return -1;
+    };
+    const int cx = col("x"), cy = col("y"), cr = col("radius"), cd = col("diameter");
+    if (cx < 0 || cy < 0 || (cr < 0 && cd < 0)) {
+      in_.error(g["file"], join(path, "file"), f.string() + ": the header must name x, y and radius (or diameter)");
+      return out;
+    }
+    std::vector<double> v(head.size());
+    for (std::size_t row = 2; std::getline(in, line); ++row) {
+      if (line.empty()) continue;
+      std::size_t a = 0;
+      for (std::size_t i = 0; i < head.size(); ++i) {
+        const std::size_t b = std::min(line.find(',', a), line.size());
+        v[i] = std::strtod(line.c_str() + a, nullptr);
+        a = b + 1;
       }
-      auto x = in_.as_number(list[k][0], ip), y = in_.as_number(list[k][1], ip), r = in_.as_number(list[k][2], ip);
-      if (x && y && r) {
-        if (*r <= 0) in_.error(list[k][2], ip, "radius must be positive");
-        geom.push_back({*x, *y, *r});
+      const double r = cr >= 0 ? v[static_cast<std::size_t>(cr)] : 0.5 * v[static_cast<std::size_t>(cd)];
+      if (!(r > 0)) {
+        in_.error(g["file"], join(path, "file"), fmt::format("{}:{}: radius must be positive", f.string(), row));
+        return out;
+      }
+      out.push_back({v[static_cast<std::size_t>(cx)], v[static_cast<std::size_t>(cy)], r});
+    }
+    return out;
+  }
+
+  void many(const Node& g, const std::string& path) {
+    if (!in_.check_map(g, path, {DSSI_COMMON_KEYS, "xyr", "file", "tile_x"})) return;
+    const Common c = common(g, path, false);
+    std::vector<DiskGeom> geom;
+    if (g["file"]) {
+      if (g["xyr"]) in_.error(g, path, "give xyr or file, not both");
+      geom = disks_from_csv(g, path);
+    } else {
+      const Node list = g["xyr"];
+      if (!list || !list.IsSequence()) {
+        in_.error(list ? list : g, join(path, "xyr"), "expected a list of [x, y, radius] (or file: a CSV)");
+        return;
+      }
+      for (std::size_t k = 0; k < list.size(); ++k) {
+        const std::string ip = join(path, "xyr") + "[" + std::to_string(k) + "]";
+        if (!list[k].IsSequence() || list[k].size() != 3) {
+          in_.error(list[k], ip, "expected [x, y, radius]");
+          continue;
+        }
+        auto x = in_.as_number(list[k][0], ip), y = in_.as_number(list[k][1], ip), r = in_.as_number(list[k][2], ip);
+        if (x && y && r) {
+          if (*r <= 0) in_.error(list[k][2], ip, "radius must be positive");
+          geom.push_back({*x, *y, *r});
+        }
+      }
+    }
+    // copies side by side along x (benchmark beds of 100,000 and 1,000,000 disks from one file)
+    if (const Node t = g["tile_x"]) {
+      const std::string tp = join(path, "tile_x");
+      if (!t.IsSequence() || t.size() != 2) {
+        in_.error(t, tp, "expected [copies, period in m]");
+      } else {
+        const auto copies = in_.as_number(t[0], tp), period = in_.as_number(t[1], tp);
+        if (copies && period && *copies >= 1 && *period > 0) {
+          const std::size_t n = geom.size();
+          for (int k = 1; k < static_cast<int>(*copies); ++k)
+            for (std::size_t i = 0; i < n; ++i) geom.push_back({geom[i].x + k * *period, geom[i].y, geom[i].r});
+        } else {
+          in_.error(t, tp, "copies must be at least 1 and the period positive");
+        }
       }
     }
     add(geom, c);
@@ -632,6 +710,32 @@ class SceneParser {
   }
 
   // ---- duration and recording ----
+  // `accuracy: fast | balanced | accurate` (or a number): dt as that fraction of the scene's
+  // critical step, found by building the scene once. The presets and the errors they carry are
+  // measured in docs/performance.md ("Speed against accuracy").
+  void dt_from_accuracy(const Node& root) {
+    const Node a = root["accuracy"];
+    double fraction = 0;
+    if (a.IsScalar() && a.Scalar() == "fast") fraction = kAccuracyFast;
+    else if (a.IsScalar() && a.Scalar() == "balanced") fraction = kAccuracyBalanced;
+    else if (a.IsScalar() && a.Scalar() == "accurate") fraction = kAccuracyAccurate;
+    else if (auto f = in_.as_number(a, "accuracy")) fraction = *f;
+    if (!(fraction > 0 && fraction < 1)) {
+      in_.error(a, "accuracy", "expected fast, balanced, accurate or a fraction of the critical step in (0, 1)");
+      return;
+    }
+    if (!in_.ok()) return;  // the scene must be whole to find its critical step
+    Scene probe = spec_.scene;
+    probe.dt = 1e-12;
+    probe.allow_unstable_dt = true;
+    const double critical = World(probe).critical_step().dt;
+    if (!std::isfinite(critical)) {
+      in_.error(a, "accuracy", "nothing in the scene limits the time step (no free particle touches anything): give dt");
+      return;
+    }
+    spec_.scene.dt = fraction * critical;
+  }
+
   void parse_duration(const Node& root) {
     const double dt = spec_.scene.dt > 0 ? spec_.scene.dt : 1;
     if (root["duration"] && root["steps"]) in_.error(root["steps"], "steps", "give either duration or steps, not both");

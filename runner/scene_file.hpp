@@ -10,6 +10,9 @@
 
 namespace dssi::runner {
 
+// dt as a fraction of the critical step for `accuracy: fast | balanced | accurate`.
+inline constexpr double kAccuracyFast = 0.7, kAccuracyBalanced = 0.35, kAccuracyAccurate = 0.1;
+
 enum class Field { x, y, vx, vy, omega, theta, ux, uy, fx, fy, torque, height, width };
 
 struct Quantity {

@@ -1,5 +1,5 @@
 # The hexagonal counterpart of random.yaml: study 2's bonded lattice patch (elastic/
-# hexagonal_fast.yaml, 0.24 m wide) with n = 10 to 100 disks a row (100 to 10,000 disks), whose
+# hexagonal_fast.yaml, 0.24 m wide) with n = 10 to 141 disks a row (100 to 19,881 disks), whose
 # nu and E must converge to the lattice formulas (nu = 0.2308, E = 1.3323e6 Pa) as 1/n. A
 # lattice has no randomness, so there are no seeds. The disks shrink as 1/n in the same patch;
 # the dashpots stay (their damping ratio grows as n, which keeps the patch's own modes as
@@ -8,7 +8,7 @@
 name: poisson-convergence-hexagonal
 scene: ../elastic/hexagonal_fast.yaml
 axes:
-  n: {values: [10, 17, 32, 55, 100]}
+  n: {values: [10, 17, 32, 55, 100, 141]}
 derive:
   particles[0].lattice.columns: n
   particles[0].lattice.radius: "0.12 / n"

@@ -32,14 +32,14 @@ std::string location(const YamlReader& in, const Node& n) {
   return fmt::format("{}:{}:{}", in.file(), n.Mark().line + 1, n.Mark().column + 1);
 }
 
-// State files named relative to the scene that names them; a matrix's jobs run elsewhere.
-void absolutise_state_files(Node& scene, const fs::path& dir) {
+// Generator files (state.file, disks.file) named relative to the scene that names them; a matrix's jobs run elsewhere.
+void absolutise_generator_files(Node& scene, const fs::path& dir) {
   const Node particles = scene["particles"];
   if (!particles || !particles.IsSequence()) return;
   for (std::size_t k = 0; k < particles.size(); ++k) {
     Node item = particles[k];
-    if (!item.IsMap() || !item["state"] || !item["state"].IsMap()) continue;
-    Node st = item["state"];
+    if (!item.IsMap() || item.size() != 1 || !item.begin()->second.IsMap()) continue;
+    Node st = item.begin()->second;  // state.file, disks.file: whichever generator names a file
     if (!st["file"] || !st["file"].IsScalar()) continue;
     const fs::path f = st["file"].Scalar();
     if (f.is_relative()) st["file"] = (dir / f).lexically_normal().string();
@@ -85,11 +85,11 @@ class MatrixParser {
         in_.error(scene, join(path, "scene"), "the base scene is not a map of keys");
         r.base = Node(YAML::NodeType::Map);
       }
-      absolutise_state_files(r.base, r.base_file.parent_path());
+      absolutise_generator_files(r.base, r.base_file.parent_path());
     } else if (scene.IsMap()) {
       r.base_file = spec_.source;
       r.base = YAML::Clone(scene);
-      absolutise_state_files(r.base, dir);
+      absolutise_generator_files(r.base, dir);
     } else {
       in_.error(scene, join(path, "scene"), "expected a scene file name or an inline scene");
       r.base = Node(YAML::NodeType::Map);

@@ -54,15 +54,15 @@ std::string text_of(const Value& v) {
 
 Node node_of(const Value& v) { return Node(text_of(v)); }
 
-// Applies `f` to every particles[k].state.file of a scene.
+// Applies `f` to every file a particle generator of the scene names (state.file, disks.file).
 template <class F>
-void for_each_state_file(Node& scene, F&& f) {
+void for_each_generator_file(Node& scene, F&& f) {
   Node particles = scene["particles"];
   if (!particles.IsDefined() || !particles.IsSequence()) return;
   for (std::size_t k = 0; k < particles.size(); ++k) {
     Node item = particles[k];
-    if (!item.IsMap() || !item["state"] || !item["state"].IsMap()) continue;
-    Node st = item["state"];
+    if (!item.IsMap() || item.size() != 1 || !item.begin()->second.IsMap()) continue;
+    Node st = item.begin()->second;  // state.file, disks.file: whichever generator names a file
     if (st["file"] && st["file"].IsScalar()) st["file"] = f(fs::path(st["file"].Scalar())).string();
   }
 }
@@ -160,7 +160,7 @@ class Planner {
     for (const auto& s : r.set) put(s.path, s.value, s.where, "set " + to_string(s.path));
     for (const auto& [ax, v] : chosen) put(*ax->path, *v, ax->where, "axes." + ax->name);
     // a state file given by the matrix itself is named relative to the matrix file
-    for_each_state_file(j.scene, [&](const fs::path& f) { return f.is_relative() ? (dir_ / f).lexically_normal() : f; });
+    for_each_generator_file(j.scene, [&](const fs::path& f) { return f.is_relative() ? (dir_ / f).lexically_normal() : f; });
     std::string waiting_text;
     std::set<std::string> waiting_paths;  // keys whose value comes from a prerequisite
     for (const auto& d : r.derive) {
@@ -198,7 +198,7 @@ class Planner {
     // the id: a hash of the resolved scene, with state files named relative to the matrix file
     // so that ids do not depend on where the project is checked out
     Node canon = YAML::Clone(j.scene);
-    for_each_state_file(canon, [&](const fs::path& f) { return f.lexically_relative(dir_); });
+    for_each_generator_file(canon, [&](const fs::path& f) { return f.lexically_relative(dir_); });
     const std::string hash = fmt::format("{:012x}", fnv1a(emit(canon) + "\n--\n" + waiting_text) >> 16);
     j.id = need.empty() ? hash : need + "-" + hash;
     return j;
@@ -275,7 +275,7 @@ std::string resolve_scene_text(Job& job, const fs::path& out) {
       if (name == d->name) text = text_of(v), known = true;
     if (!known) job.derived.emplace_back(d->name, text_of(v));
   }
-  for_each_state_file(scene, [&](const fs::path& f) { return f.is_absolute() ? f.lexically_relative(here) : f; });
+  for_each_generator_file(scene, [&](const fs::path& f) { return f.is_absolute() ? f.lexically_relative(here) : f; });
   return "# resolved by dssi matrix; rerun alone with: dssi run scene.yaml -o <dir>\n" + emit(scene) + "\n";
 }
 

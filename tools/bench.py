@@ -1,0 +1,208 @@
+#!/usr/bin/env python3
+"""dssi against LAMMPS on the same settled 2D bed (issue 5), side by side in one run.
+
+    tools/bench.py [--sizes 10k 100k 1m] [--physics full friction frictionless] [--threads 1 2]
+                   [--reps 3] [--no-lammps] [-o out/bench]
+    tools/bench.py --check [--steps 20000]     # same physics? Z and kinetic energy, both engines
+
+For each bed size (the settled 10,000-disk bed of experiments/bench/settled.yaml, tiled along x
+for 100,000 and 1,000,000), physics (full: friction + rolling resistance + damping; friction:
+no rolling resistance; frictionless: normal spring-dashpot only) and thread count, it runs
+`dssi run` and, with the same bed, contact law, dt and step count, Debian's LAMMPS (`lmp`, MPI
+ranks = threads). It reports particle-steps per second (stepping only: dssi's phase times,
+LAMMPS's loop time), dssi's time per step split into search / forces / update, and the peak
+memory (max RSS) of each process, as medians over --reps runs. Memory per particle is the
+marginal cost between the two largest sizes. Results: DIR/bench.json and DIR/bench.md.
+The machine is shared: quote the ratios, measured side by side, not the absolute rates.
+"""
+import argparse
+import json
+import os
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SIZES = {"10k": 1, "100k": 10, "1m": 100}
+STEPS = {"10k": 4000, "100k": 600, "1m": 60}  # about 4e7 particle-steps for the smaller two
+KN, GN = 1.0e6, 1375.2
+LAMMPS_PSTYLE = {"full": "granular_rolling", "friction": "hooke_history", "frictionless": "hooke_nofric"}
+
+
+def dssi_scene(tiles, physics, steps, csv_path):
+    with open(os.path.join(ROOT, "experiments", "bench", "settled.yaml")) as f:
+        s = f.read()
+    s = s.replace("count: 125, radius: 0.005, fixed: true", f"count: {125 * tiles}, radius: 0.005, fixed: true")
+    s = s.replace("start: [1.2605, 0.005]", f"start: [{1.25 * tiles + 0.0105}, 0.005]")
+    s = s.replace("file: settled_10k.csv}", f"file: {csv_path}, tile_x: [{tiles}, 1.25]}}")
+    s = s.replace("steps: 2000", f"steps: {steps}")
+    s = s.replace("every: 1.0e-3", f"every: {steps * 1e-5}")
+    if physics == "friction":
+        s = s.replace("mu_r: 0.1, rolling: epsd", "mu_r: 0, rolling: none")
+    elif physics == "frictionless":
+        s = s.replace("k_t: 285714.2857142857, c_t: 67.5, mu_t: 0.4,", "k_t: 0, c_t: 0, mu_t: 0,")
+        s = s.replace("mu_r: 0.1, rolling: epsd", "mu_r: 0, rolling: none")
+    return s
+
+
+def lammps_data(csv_path, tiles, path):
+    """The bed as a LAMMPS data file (atom_style sphere: id type diameter density x y z)."""
+    rows = []
+    with open(csv_path) as f:
+        next(f)
+        for line in f:
+            x, y, d = (float(v) for v in line.split(","))
+            rows.append((x, y, d))
+    with open(path, "w") as f:
+        n = len(rows) * tiles
+        f.write(f"dssi bench bed\n\n{n} atoms\n1 atom types\n\n0 {1.25 * tiles} xlo xhi\n0 1.375 ylo yhi\n"
+                "-0.005 0.005 zlo zhi\n\nAtoms # sphere\n\n")
+        k = 1
+        for t in range(tiles):
+            for x, y, d in rows:
+                # LAMMPS reads density with the sphere formula: m = rho 4/3 pi r^3; we want
+                # m = 2500 pi r^2 (a disk 1 m thick)
+                r = d / 2
+                rho = 2500 * r * r / (4.0 / 3.0 * r ** 3)
+                f.write(f"{k} 1 {d!r} {rho!r} {x + 1.25 * t!r} {y!r} 0\n")
+                k += 1
+
+
+def max_rss_kb(stderr):
+    m = re.search(r"Maximum resident set size \(kbytes\): (\d+)", stderr)
+    return int(m.group(1)) if m else None
+
+
+def run_dssi(exe, scene_path, out, threads, bed_disks):
+    cmd = ["/usr/bin/time", "-v", exe, "run", scene_path, "-o", out, "-t", str(threads)]
+    p = subprocess.run(cmd, capture_output=True, text=True, env=dict(os.environ, OMP_NUM_THREADS=str(threads)))
+    if p.returncode != 0:
+        raise SystemExit(f"dssi failed: {p.stderr[-2000:]}")
+    with open(os.path.join(out, "summary.json")) as f:
+        s = json.load(f)
+    ph = s["phase_time_s"]
+    stepping = ph["search"] + ph["forces"] + ph["update"]
+    moving = bed_disks  # the fixed floor and wall disks are not counted (LAMMPS has none)
+    with open(os.path.join(out, "series.csv")) as f:
+        last = f.read().strip().splitlines()
+    head, tail = last[0].split(","), last[-1].split(",")
+    ke, contacts = float(tail[head.index("kinetic_energy")]), float(tail[head.index("contacts")])
+    return {"Z": 2 * contacts / moving, "kinetic_energy": ke,
+            "pss": moving * s["steps"] / stepping, "search": ph["search"] / s["steps"],
+            "forces": ph["forces"] / s["steps"], "update": ph["update"] / s["steps"],
+            "rss_kb": max_rss_kb(p.stderr), "end_rss_kb": s.get("resident_memory_bytes", 0) / 1024,
+            "particles": moving, "steps": s["steps"]}
+
+
+def run_lammps(data, physics, steps, ranks, workdir):
+    deck = os.path.join(workdir, "bench.in")
+    ref = os.path.join(ROOT, "..", "shared", "reference", "lammps")
+    if not os.path.exists(deck):
+        for f in ("bench_settled2d.in", "physics2d.in"):
+            shutil.copy(os.path.join(ref, f), workdir)
+        shutil.copy(os.path.join(workdir, "bench_settled2d.in"), deck)
+    cmd = ["/usr/bin/time", "-v", "mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), "lmp",
+           "-in", deck, "-var", "D", workdir, "-var", "data", data, "-var", "rep", "1", "-var", "nwarm", "0",
+           "-var", "nrun", str(steps), "-var", "pstyle", LAMMPS_PSTYLE[physics], "-log", "none", "-echo", "none"]
+    p = subprocess.run(cmd, capture_output=True, text=True, cwd=workdir)
+    if p.returncode != 0:
+        raise SystemExit(f"lammps failed: {p.stdout[-1500:]} {p.stderr[-1500:]}")
+    z = re.search(r"BENCH_END Z=([0-9.eE+-]+)", p.stdout)
+    # the last thermo row of the measured run: step atoms ke c_erot
+    rows = re.findall(r"^\s*(\d+)\s+(\d+)\s+([0-9.eE+-]+)\s+([0-9.eE+-]+)\s*$", p.stdout, re.M)
+    loops = re.findall(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms", p.stdout)
+    # the measured segment: the run of nrun steps (the deck also runs 0-step warm-up and report runs)
+    t, n_steps, atoms = [l for l in loops if int(l[1]) == steps][-1]
+    rss = max_rss_kb(p.stderr)  # of mpirun's largest child (one rank)
+    return {"pss": int(atoms) * int(n_steps) / float(t), "rss_kb": rss, "particles": int(atoms), "steps": int(n_steps),
+            "Z": float(z.group(1)) if z else None,
+            "kinetic_energy": float(rows[-1][2]) + float(rows[-1][3]) if rows else None}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--sizes", nargs="+", default=["10k", "100k"], choices=list(SIZES))
+    ap.add_argument("--physics", nargs="+", default=["full", "friction", "frictionless"], choices=list(LAMMPS_PSTYLE))
+    ap.add_argument("--threads", nargs="+", type=int, default=[1, 2])
+    ap.add_argument("--reps", type=int, default=3)
+    ap.add_argument("--no-lammps", action="store_true")
+    ap.add_argument("--exe", default=os.path.join(ROOT, "build", "release", "dssi"))
+    ap.add_argument("-o", "--out", default=os.path.join(ROOT, "out", "bench"))
+    ap.add_argument("--check", action="store_true", help="compare the physics: Z and kinetic energy after --steps")
+    ap.add_argument("--steps", type=int, default=20000)
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    work = tempfile.mkdtemp(prefix="dssi_bench_")
+    csv_path = os.path.join(ROOT, "experiments", "bench", "settled_10k.csv")
+    if a.check:
+        data = os.path.join(work, "bed_10k.data")
+        lammps_data(csv_path, 1, data)
+        print("| physics | steps | Z dssi | Z LAMMPS | kinetic energy dssi (J) | LAMMPS (J) |\n|---|---|---|---|---|---|")
+        for physics in a.physics:
+            scene = os.path.join(work, f"check_{physics}.yaml")
+            with open(scene, "w") as f:
+                f.write(dssi_scene(1, physics, a.steps, csv_path))
+            d = run_dssi(a.exe, scene, os.path.join(work, "run"), 2, 10000)
+            l = run_lammps(data, physics, a.steps, 2, work)
+            print(f"| {physics} | {a.steps} | {d['Z']:.3f} | {l['Z']:.3f} | {d['kinetic_energy']:.3e} | {l['kinetic_energy']:.3e} |", flush=True)
+        return 0
+    results = []
+    for size in a.sizes:
+        tiles = SIZES[size]
+        data = os.path.join(work, f"bed_{size}.data")
+        if not a.no_lammps:
+            lammps_data(csv_path, tiles, data)
+        for physics in a.physics:
+            scene = os.path.join(work, f"{size}_{physics}.yaml")
+            with open(scene, "w") as f:
+                f.write(dssi_scene(tiles, physics, STEPS[size], csv_path))
+            for threads in a.threads:
+                d_runs, l_runs = [], []
+                for rep in range(a.reps):  # alternate the engines so both see the same load
+                    d_runs.append(run_dssi(a.exe, scene, os.path.join(work, "run"), threads, 10000 * tiles))
+                    if not a.no_lammps:
+                        l_runs.append(run_lammps(data, physics, STEPS[size], threads, work))
+                row = {"size": size, "physics": physics, "threads": threads,
+                       "particles": d_runs[0]["particles"], "steps": d_runs[0]["steps"]}
+                for k in ("pss", "search", "forces", "update", "rss_kb", "end_rss_kb"):
+                    row["dssi_" + k] = statistics.median(r[k] for r in d_runs)
+                if l_runs:
+                    row["lammps_pss"] = statistics.median(r["pss"] for r in l_runs)
+                    row["lammps_rss_kb"] = statistics.median(r["rss_kb"] for r in l_runs)
+                    row["ratio"] = statistics.median(d["pss"] / l["pss"] for d, l in zip(d_runs, l_runs))
+                results.append(row)
+                print(json.dumps(row), flush=True)
+    with open(os.path.join(a.out, "bench.json"), "w") as f:
+        json.dump(results, f, indent=1)
+    lines = ["| disks | physics | threads | dssi M particle-steps/s | LAMMPS M | dssi / LAMMPS | search / forces / update (us per step) | dssi max RSS (MB) | LAMMPS max RSS per rank (MB) |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for r in results:
+        lam = f"{r['lammps_pss'] / 1e6:.2f}" if "lammps_pss" in r else "-"
+        ratio = f"{r['ratio']:.1f}x" if "ratio" in r else "-"
+        lrss = f"{r['lammps_rss_kb'] / 1024:.0f}" if r.get("lammps_rss_kb") else "-"
+        lines.append(f"| {r['particles']} | {r['physics']} | {r['threads']} | {r['dssi_pss'] / 1e6:.2f} | {lam} | {ratio} | "
+                     f"{r['dssi_search'] * 1e6:.0f} / {r['dssi_forces'] * 1e6:.0f} / {r['dssi_update'] * 1e6:.0f} | "
+                     f"{r['dssi_rss_kb'] / 1024:.0f} | {lrss} |")
+    # marginal memory per particle between the two largest sizes, one thread, full physics
+    one = {r["particles"]: r for r in results if r["threads"] == min(a.threads) and r["physics"] == a.physics[0]}
+    if len(one) >= 2:
+        n1, n2 = sorted(one)[-2:]
+        per = (one[n2]["dssi_rss_kb"] - one[n1]["dssi_rss_kb"]) * 1024 / (n2 - n1)
+        steady = (one[n2]["dssi_end_rss_kb"] - one[n1]["dssi_end_rss_kb"]) * 1024 / (n2 - n1)
+        lines.append(f"\ndssi memory per extra particle ({a.physics[0]}, {n1} -> {n2} disks): {per:.0f} bytes at the peak "
+                     f"(max RSS), {steady:.0f} bytes at the end of the run (resident, contacts included)")
+        if "lammps_rss_kb" in one[n2]:
+            lper = (one[n2]["lammps_rss_kb"] - one[n1]["lammps_rss_kb"]) * 1024 / (n2 - n1)
+            lines.append(f"LAMMPS memory per extra particle (one rank): {lper:.0f} bytes")
+    text = "\n".join(lines) + "\n"
+    with open(os.path.join(a.out, "bench.md"), "w") as f:
+        f.write(text)
+    print(text)
+    shutil.rmtree(work, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
