@@ -147,6 +147,9 @@ std::string summary_json(const RunSpec& spec, const World* w, const RunOutcome& 
     j.key("phase_time_s").begin_object();
     j.field("search", w->phase_times().search).field("forces", w->phase_times().forces);
     j.field("update", w->phase_times().update).end_object();
+    // the same, flat, for the matrices' tables
+    j.field("search_time_s", w->phase_times().search).field("forces_time_s", w->phase_times().forces);
+    j.field("update_time_s", w->phase_times().update);
     j.field("contact_list_builds", w->contacts().builds);
     j.field("escaped_particles", w->escaped());
     j.field("bonds", static_cast<std::uint64_t>(w->bonds().size()));

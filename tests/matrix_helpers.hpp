@@ -54,8 +54,8 @@ inline std::vector<CsvRow> read_csv(const std::filesystem::path& p) {
 // The table without the columns that time the run (they differ between any two runs).
 inline std::vector<CsvRow> physics_columns(std::vector<CsvRow> rows) {
   for (auto& r : rows) {
-    r.erase("wall_time_s");
-    r.erase("particle_steps_per_second");
+    for (const char* timing : {"wall_time_s", "search_time_s", "forces_time_s", "update_time_s", "particle_steps_per_second"})
+      r.erase(timing);
   }
   return rows;
 }
