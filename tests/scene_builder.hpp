@@ -2,6 +2,7 @@
 // Small helpers to build engine scenes in tests without a scene file.
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "engine/scene.hpp"
 #include "engine/world.hpp"
@@ -52,6 +53,30 @@ inline Scene empty_scene(double dt, std::initializer_list<Material> mats) {
   s.dt = dt;
   s.materials = mats;
   s.groups = {"all"};
+  return s;
+}
+
+// A bonded hexagonal patch of n_side x n_side disks of radius 0.01 m (a linear spring network:
+// its top frequency is the lattice's), every mode excited by random velocities (and spins when
+// spin is set) of about 1e-3 m/s. dt is left at 1 s for the caller to set.
+inline Scene bonded_hex_patch(int n_side, double kt_ratio, std::uint64_t seed, bool spin) {
+  MaterialSpec spec;
+  spec.k_n = 1e6;
+  spec.k_t = kt_ratio * 1e6;
+  spec.mu_t = 0.5;
+  spec.bonded = true;
+  Scene s = empty_scene(1.0, {material(spec)});
+  const double r = 0.01;
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> jitter(0, 1e-3);
+  for (int row = 0; row < n_side; ++row)
+    for (int col = 0; col < n_side; ++col) {
+      auto d = disk(s, 2 * r * col + (row % 2) * r, std::sqrt(3.0) * r * row, r);
+      d.vx = jitter(rng);
+      d.vy = jitter(rng);
+      if (spin) d.omega = jitter(rng) / r;
+      s.particles.add(d);
+    }
   return s;
 }
 

@@ -39,22 +39,9 @@ RunOutcome run(const RunSpec& spec, const std::string& name) {
   return run_scene(spec, opt);
 }
 
-// A bonded hexagonal patch, k_t = 0 (its critical step is exact), every mode excited.
+// The shared bonded patch with k_t = 0: its critical step is exact.
 Scene hex_patch(int n_side) {
-  test::MaterialSpec m;
-  m.k_n = 1e6;
-  m.bonded = true;
-  Scene s = test::empty_scene(1.0, {test::material(m)});
-  const double r = 0.01;
-  std::mt19937_64 rng(7);
-  std::normal_distribution<double> jitter(0, 1e-3);
-  for (int row = 0; row < n_side; ++row)
-    for (int col = 0; col < n_side; ++col) {
-      auto d = test::disk(s, 2 * r * col + (row % 2) * r, std::sqrt(3.0) * r * row, r);
-      d.vx = jitter(rng);
-      d.vy = jitter(rng);
-      s.particles.add(d);
-    }
+  Scene s = test::bonded_hex_patch(n_side, 0.0, 7, false);
   s.allow_unstable_dt = true;
   return s;
 }

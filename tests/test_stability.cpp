@@ -11,27 +11,10 @@ using namespace dssi;
 
 namespace {
 
-// A bonded hexagonal patch (a linear spring network: its top frequency is the lattice's).
+// The shared bonded patch, with dt in units of sqrt(m / k_n).
 Scene hex_patch(double dt_factor, double kt_ratio, int n_side, bool allow) {
-  test::MaterialSpec spec;
-  spec.k_n = 1e6;
-  spec.k_t = kt_ratio * 1e6;
-  spec.mu_t = 0.5;
-  spec.bonded = true;
-  Scene s = test::empty_scene(1.0, {test::material(spec)});
-  const double r = 0.01;
-  std::mt19937_64 rng(5);
-  std::normal_distribution<double> jitter(0, 1e-3);
-  for (int row = 0; row < n_side; ++row)
-    for (int col = 0; col < n_side; ++col) {
-      auto d = test::disk(s, 2 * r * col + (row % 2) * r, std::sqrt(3.0) * r * row, r);
-      d.vx = jitter(rng);
-      d.vy = jitter(rng);
-      d.omega = jitter(rng) / r;
-      s.particles.add(d);
-    }
-  const double m = test::disk_mass(r, 2500);
-  s.dt = dt_factor * std::sqrt(m / 1e6);  // in units of sqrt(m / k_n)
+  Scene s = test::bonded_hex_patch(n_side, kt_ratio, 5, true);
+  s.dt = dt_factor * std::sqrt(test::disk_mass(0.01, 2500) / 1e6);
   s.allow_unstable_dt = allow;
   return s;
 }

@@ -279,6 +279,17 @@ std::string resolve_scene_text(Job& job, const fs::path& out) {
   return "# resolved by dssi matrix; rerun alone with: dssi run scene.yaml -o <dir>\n" + emit(scene) + "\n";
 }
 
+void write_job(JsonWriter& j, const Job& job) {
+  j.begin_object().field("id", job.id).field("need", job.need);
+  j.key("params").begin_object();
+  for (const auto& [k, v] : job.params) j.field(k, v);
+  j.end_object().key("derived").begin_object();
+  for (const auto& [k, v] : job.derived) j.field(k, v);
+  j.end_object().key("depends").begin_array();
+  for (const auto& d : job.depends) j.value(d);
+  j.end_array().end_object();
+}
+
 std::string plan_json(const Plan& plan) {
   const MatrixSpec& s = *plan.spec;
   JsonWriter j;
@@ -304,16 +315,7 @@ std::string plan_json(const Plan& plan) {
   }
   j.end_array();
   j.key("jobs").begin_array();
-  for (const auto& job : plan.jobs) {
-    j.begin_object().field("id", job.id).field("need", job.need);
-    j.key("params").begin_object();
-    for (const auto& [k, v] : job.params) j.field(k, v);
-    j.end_object().key("derived").begin_object();
-    for (const auto& [k, v] : job.derived) j.field(k, v);
-    j.end_object().key("depends").begin_array();
-    for (const auto& d : job.depends) j.value(d);
-    j.end_array().end_object();
-  }
+  for (const auto& job : plan.jobs) write_job(j, job);
   j.end_array();
   j.end_object();
   return j.str();

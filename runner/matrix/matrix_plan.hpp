@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "runner/json_writer.hpp"
 #include "runner/matrix/expression.hpp"
 #include "runner/matrix/matrix_file.hpp"
 
@@ -43,6 +44,9 @@ std::string resolve_scene_text(Job& job, const std::filesystem::path& out);
 // Reads every job scene that is already fully resolved with the scene reader, so that a bad value
 // (a negative stiffness on one axis point) is reported before any job starts. Throws InputError.
 void check_job_scenes(const Plan& plan);
+
+// A job as a JSON object: id, need, params, derived, depends (plan.json and job.json).
+void write_job(JsonWriter& j, const Job& job);
 
 // The plan as JSON (DIR/plan.json): what `status` and `collect` read.
 std::string plan_json(const Plan& plan);

@@ -72,14 +72,7 @@ void record_failure(const fs::path& dir, const Job& job, const std::string& erro
 
 void write_job_json(const fs::path& dir, const Job& job) {
   JsonWriter j;
-  j.begin_object().field("id", job.id).field("need", job.need);
-  j.key("params").begin_object();
-  for (const auto& [k, v] : job.params) j.field(k, v);
-  j.end_object().key("derived").begin_object();
-  for (const auto& [k, v] : job.derived) j.field(k, v);
-  j.end_object().key("depends").begin_array();
-  for (const auto& d : job.depends) j.value(d);
-  j.end_array().end_object();
+  write_job(j, job);
   write_file_atomically(dir / "job.json", j.str());
 }
 
