@@ -14,13 +14,9 @@ YAML::Node YamlReader::load() {
     errors_.push_back(file_ + ": cannot open the file");
     return YAML::Node(YAML::NodeType::Undefined);
   }
-  try {
-    return YAML::Load(in);
-  } catch (const YAML::ParserException& e) {
-    errors_.push_back(file_ + ":" + std::to_string(e.mark.line + 1) + ":" +
-                      std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
-    return YAML::Node(YAML::NodeType::Undefined);
-  }
+  std::stringstream text;
+  text << in.rdbuf();
+  return load_text(text.str());
 }
 
 YAML::Node YamlReader::load_text(const std::string& text) {
