@@ -1,11 +1,11 @@
 // Scene features the studies rely on: the domain freeze, VTK frames, place_on, drop_groups.
 #include <doctest/doctest.h>
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "runner/run_scene.hpp"
@@ -76,8 +76,12 @@ vtk: {every: 2.5e-3, contacts: true}
   REQUIRE(run_scene(spec, opt).ok);
   const std::string pvd = test::read_file(opt.out / "particles.pvd");
   // frames at t = 0 and every 250 steps: 0, 250, 500, 750, 1000
-  std::regex frame("<DataSet timestep=\"[^\"]+\" file=\"vtk/particles_(\\d{6}).vtp\"/>");
-  CHECK(std::distance(std::sregex_iterator(pvd.begin(), pvd.end(), frame), std::sregex_iterator()) == 5);
+  // (plain string search: std::regex trips GCC 12's maybe-uninitialized under the sanitizers)
+  int frames = 0;
+  for (int k = 0; k < 6; ++k)
+    frames += pvd.find(fmt::format("file=\"vtk/particles_{:06}.vtp\"", k)) != std::string::npos;
+  CHECK(frames == 5);
+  CHECK(pvd.find("<DataSet timestep=") != std::string::npos);
   const std::string last = test::read_file(opt.out / "vtk" / "particles_000004.vtp");
   CHECK(last.find("NumberOfPoints=\"8\"") != std::string::npos);
   for (const char* name : {"radius", "velocity", "displacement", "omega", "force", "material", "group", "fixed"})
@@ -95,9 +99,9 @@ vtk: {every: 2.5e-3, contacts: true}
   CHECK(recorded[0] == 6);
   for (int k = 0; k < 5; ++k) {
     const std::string contacts = test::read_file(opt.out / "vtk" / ("contacts_00000" + std::to_string(k) + ".vtp"));
-    std::smatch m;
-    REQUIRE(std::regex_search(contacts, m, std::regex("NumberOfLines=\"(\\d+)\"")));
-    CHECK(std::stoi(m[1]) == 2 + recorded[static_cast<std::size_t>(k)]);
+    const auto at = contacts.find("NumberOfLines=\"");
+    REQUIRE(at != std::string::npos);
+    CHECK(std::stoi(contacts.substr(at + 15)) == 2 + recorded[static_cast<std::size_t>(k)]);
   }
   CHECK(fs::exists(opt.out / "contacts.pvd"));
   CHECK_FALSE(fs::exists(opt.out / "vtk" / "particles_000004.vtp.partial"));
