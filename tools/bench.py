@@ -71,6 +71,57 @@ def lammps_data(csv_path, tiles, path):
                 k += 1
 
 
+def lammps_data_with_walls(csv_path, path):
+    """The 10,000-disk bed plus dssi's floor and walls (type 2) of experiments/bench/settled.yaml."""
+    rows = []
+    with open(csv_path) as f:
+        next(f)
+        for line in f:
+            rows.append(tuple(float(v) for v in line.split(",")))
+    walls = [(0.005 + 0.01 * i, -0.005) for i in range(125)]
+    walls += [(-0.0105, 0.005 + 0.01 * j) for j in range(100)] + [(1.2605, 0.005 + 0.01 * j) for j in range(100)]
+    with open(path, "w") as f:
+        f.write(f"dssi bench bed with walls\n\n{len(rows) + len(walls)} atoms\n2 atom types\n\n-0.03 1.28 xlo xhi\n"
+                "-0.02 1.4 ylo yhi\n-0.005 0.005 zlo zhi\n\nAtoms # sphere\n\n")
+        k = 1
+        for (x, y, d) in rows + [(x, y, 0.01) for x, y in walls]:
+            r = d / 2
+            rho = 2500 * r * r / (4.0 / 3.0 * r ** 3)
+            f.write(f"{k} {1 if k <= len(rows) else 2} {d!r} {rho!r} {x!r} {y!r} 0\n")
+            k += 1
+
+
+def check_physics(exe, csv_path, physics_list, steps, work):
+    """Both engines, one geometry: mean coordination number and kinetic energy over time."""
+    data = os.path.join(work, "walls.data")
+    lammps_data_with_walls(csv_path, data)
+    print("| physics | t (s) | kinetic energy dssi (J) | LAMMPS (J) | Z dssi | Z LAMMPS |\n|---|---|---|---|---|---|")
+    for physics in physics_list:
+        scene = os.path.join(work, f"check_{physics}.yaml")
+        with open(scene, "w") as f:
+            f.write(dssi_scene(1, physics, steps, csv_path).replace(f"every: {steps * 1e-5}", "every: 0.02"))
+        out = os.path.join(work, "run")
+        subprocess.run([exe, "run", scene, "-o", out, "-t", "2"], capture_output=True, check=True)
+        with open(os.path.join(out, "series.csv")) as f:
+            lines = f.read().strip().splitlines()
+        head = lines[0].split(",")
+        dssi = {round(float(l.split(",")[0]), 4): (float(l.split(",")[head.index("kinetic_energy")]),
+                                                   2 * float(l.split(",")[head.index("contacts")]) / 10000)
+                for l in lines[1:]}
+        p = subprocess.run(["mpirun", "--allow-run-as-root", "-np", "2", "lmp", "-in",
+                            os.path.join(ROOT, "tools", "lammps", "same_geometry.in"), "-var", "data", data,
+                            "-var", "nrun", str(steps), "-var", "pstyle", LAMMPS_PSTYLE[physics], "-log", "none",
+                            "-echo", "none"], capture_output=True, text=True, cwd=work)
+        if p.returncode != 0:
+            raise SystemExit(f"lammps failed: {p.stdout[-1500:]}")
+        rows = re.findall(r"^\s*(\d+)\s+([0-9.eE+-]+)\s+([0-9.eE+-]+)\s+([0-9.eE+-]+)\s*$", p.stdout, re.M)
+        for step, ke, erot, z in rows:
+            t = round(int(step) * 1e-5, 4)
+            if t in dssi and int(step) > 0:
+                d_ke, d_z = dssi[t]
+                print(f"| {physics} | {t:g} | {d_ke:.4g} | {float(ke) + float(erot):.4g} | {d_z:.3f} | {float(z):.3f} |", flush=True)
+
+
 def max_rss_kb(stderr):
     m = re.search(r"Maximum resident set size \(kbytes\): (\d+)", stderr)
     return int(m.group(1)) if m else None
@@ -138,16 +189,7 @@ def main():
     work = tempfile.mkdtemp(prefix="dssi_bench_")
     csv_path = os.path.join(ROOT, "experiments", "bench", "settled_10k.csv")
     if a.check:
-        data = os.path.join(work, "bed_10k.data")
-        lammps_data(csv_path, 1, data)
-        print("| physics | steps | Z dssi | Z LAMMPS | kinetic energy dssi (J) | LAMMPS (J) |\n|---|---|---|---|---|---|")
-        for physics in a.physics:
-            scene = os.path.join(work, f"check_{physics}.yaml")
-            with open(scene, "w") as f:
-                f.write(dssi_scene(1, physics, a.steps, csv_path))
-            d = run_dssi(a.exe, scene, os.path.join(work, "run"), 2, 10000)
-            l = run_lammps(data, physics, a.steps, 2, work)
-            print(f"| {physics} | {a.steps} | {d['Z']:.3f} | {l['Z']:.3f} | {d['kinetic_energy']:.3e} | {l['kinetic_energy']:.3e} |", flush=True)
+        check_physics(a.exe, csv_path, a.physics, a.steps, work)
         return 0
     results = []
     for size in a.sizes:
