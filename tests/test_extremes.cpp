@@ -10,6 +10,7 @@
 #include "engine/world.hpp"
 #include "runner/run_scene.hpp"
 #include "runner/scene_file.hpp"
+#include "runner/yaml_reader.hpp"
 #include "scene_builder.hpp"
 #include "tests/temp_files.hpp"
 
@@ -158,5 +159,43 @@ TEST_CASE("damping from none to overdamped: restitution of a disk dropped on a f
     const double wh = w0 * s.dt;
     if (zeta == 0.0) CHECK(std::abs(e - 1) <= 0.126 * wh * wh);
     previous = e;
+  }
+}
+
+TEST_CASE("the smallest scenes: one free disk falls as the leapfrog map says - a scene of fixed disks runs") {
+  // one disk, nothing to touch: y_n = y_0 - g t^2 / 2 up to the half-step start of the
+  // velocity, a drift of at most g t dt / 2
+  const double dt = 1e-3, g = 9.81;
+  RunSpec one = load_scene_text(R"(gravity: [0, -9.81]
+dt: 1.0e-3
+steps: 1000
+materials: {m: {density: 1000, k_n: 1.0e4}}
+particles:
+  - disk: {material: m, x: 0, y: 0, radius: 0.01}
+record: {every: 0.1, quantities: [particle.0.y]}
+)", "one.yaml");
+  World w(one.scene);
+  w.run(1000);
+  const double t = 1.0;
+  CHECK(std::abs(w.particles().y[0] - (-g * t * t / 2)) <= g * t * dt / 2 + 1e-12);
+  CHECK(w.contacts().size() == 0);
+  // only fixed disks: nothing limits dt, so a fixed dt runs and an accuracy preset is refused
+  const char* fixed_only = R"(dt: 1.0e-3
+steps: 10
+materials: {m: {density: 1000, k_n: 1.0e4}}
+particles:
+  - row: {material: m, start: [0, 0], count: 3, radius: 0.01, fixed: true}
+)";
+  RunSpec fixed = load_scene_text(fixed_only, "fixed.yaml");
+  World wf(fixed.scene);
+  wf.run(10);
+  CHECK(wf.particles().x[1] == doctest::Approx(0.02));
+  std::string text(fixed_only);
+  text.replace(text.find("dt: 1.0e-3"), 10, "accuracy: balanced");
+  try {
+    (void)load_scene_text(text, "fixed_accuracy.yaml");
+    FAIL("an accuracy preset on a scene without free particles must be refused");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()).find("nothing in the scene limits the time step") != std::string::npos);
   }
 }
