@@ -138,7 +138,10 @@ class Pool {
       // launch what is ready, in plan order
       std::size_t ready = 0;
       for (auto i : todo) ready += deps_state(i) == Deps::ready;
-      for (auto it = todo.begin(); it != todo.end() && static_cast<int>(running_.size()) < jobs_;) {
+      // with threads shared out, a job starts only on a free core: a job that took every core
+      // while it ran alone keeps them (oversubscribed OpenMP threads spin each other to a crawl)
+      for (auto it = todo.begin(); it != todo.end() && static_cast<int>(running_.size()) < jobs_ &&
+                                   (threads_ > 0 || busy_threads() < cores_);) {
         const Deps d = deps_state(*it);
         if (d == Deps::failed) {
           finish_failed(*it, "a prerequisite failed: " + failed_dep(*it));
