@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <map>
 #include <set>
@@ -158,4 +159,41 @@ TEST_CASE("far-flung particles switch the grid to sparse cells: still exactly th
   CHECK(grid.cell <= 2 * 0.003 * 2 + 0.0002 + 1e-12);  // cells keep the paper's size
   CHECK(listed(list) == brute_force(p, 0.0002));
   CHECK(listed(list).count({1500, 1501}) == 1);  // the two fallen grains touch each other
+}
+
+TEST_CASE("the skin changes which pairs are listed and never the physics: bit-identical runs") {
+  // a polydisperse heap with friction settling in a box: skin 0 (a new list every step, as the
+  // paper does) and two skins give the same state to the last bit, since every touching pair is
+  // listed either way, in the same order, and listed pairs that do not touch add exactly zero
+  auto run = [](double skin) {
+    test::MaterialSpec m;
+    m.k_n = 1e5;
+    m.c_n = 5;
+    m.k_t = 3e4;
+    m.c_t = 2;
+    m.mu_t = 0.4;
+    Scene s = test::empty_scene(2e-5, {test::material(m)});
+    s.gravity = {0, -9.81};
+    s.skin = skin;
+    for (int i = 0; i < 40; ++i) s.particles.add(test::disk(s, 0.01 * i, -0.005, 0.005, 0, true));
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(0.002, 0.004);
+    for (int row = 0; row < 10; ++row)
+      for (int col = 0; col < 20; ++col) s.particles.add(test::disk(s, 0.02 + 0.018 * col, 0.01 + 0.01 * row, u(rng)));
+    World w(s);
+    w.run(3000);
+    return w.particles();
+  };
+  const Particles a = run(0.0), b = run(0.001), c = run(0.004);
+  // the heap has landed, so the comparison has contacts to differ in
+  int touching = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = i + 1; j < a.size(); ++j)
+      touching += std::hypot(a.x[i] - a.x[j], a.y[i] - a.y[j]) < a.radius[i] + a.radius[j];
+  CHECK(touching >= 20);  // at least the bottom row of 20 rests on the floor
+  CHECK(a.x == b.x);
+  CHECK(a.y == b.y);
+  CHECK(a.omega == b.omega);
+  CHECK(a.x == c.x);
+  CHECK(a.vy == c.vy);
 }
