@@ -1,5 +1,6 @@
 #include "runner/atomic_file.hpp"
 
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -9,8 +10,8 @@
 
 namespace dssi::runner {
 
-AtomicFile::AtomicFile(std::filesystem::path final_path)
-    : final_(std::move(final_path)), partial_(final_.string() + ".partial") {
+AtomicFile::AtomicFile(std::filesystem::path final_path, std::string_view tag)
+    : final_(std::move(final_path)), partial_(final_.string() + std::string(tag) + ".partial") {
   f_ = std::fopen(partial_.c_str(), "wb");
   if (!f_) throw std::runtime_error("cannot write " + partial_.string() + ": " + std::strerror(errno));
 }
@@ -35,7 +36,10 @@ void AtomicFile::commit() {
 }
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view text) {
-  AtomicFile f(path);
+  // a name of its own per process: two shards of a matrix write the same plan.json, and the
+  // last shard and the collect job the same results.csv; one shared .partial would be renamed
+  // away under the other writer
+  AtomicFile f(path, fmt::format(".{}", ::getpid()));
   f.write(text);
   f.commit();
 }
