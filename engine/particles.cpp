@@ -43,4 +43,12 @@ void Particles::shrink_to_fit() {
   fixed.shrink_to_fit();
 }
 
+double kinetic_energy(const Particles& p) {
+  double e = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!p.fixed[i])
+      e += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) + 0.5 * p.inertia[i] * p.omega[i] * p.omega[i];
+  return e;
+}
+
 }  // namespace dssi

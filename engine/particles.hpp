@@ -50,4 +50,8 @@ struct Particles {
   std::size_t add(const ParticleSpec& s);
 };
 
+// Translational plus rotational kinetic energy of the free particles (fixed ones do not move),
+// summed in index order: the recorders, the stop criterion and the blow-up watch share it.
+double kinetic_energy(const Particles& p);
+
 }  // namespace dssi

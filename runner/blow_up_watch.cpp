@@ -4,14 +4,6 @@
 
 namespace dssi::runner {
 
-double kinetic_energy(const Particles& p) {
-  double ke = 0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (!p.fixed[i])
-      ke += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) + 0.5 * p.inertia[i] * p.omega[i] * p.omega[i];
-  return ke;
-}
-
 std::optional<std::string> BlowUpWatch::check(const World& w) {
   const double ratio_dt = w.dt() / w.critical_step().dt;
   const std::string where = fmt::format("blow-up at step {} (t = {:.6g} s)", w.step_count(), w.time());

@@ -30,6 +30,4 @@ class BlowUpWatch {
   int growing_ = 0;
 };
 
-double kinetic_energy(const Particles& p);
-
 }  // namespace dssi::runner

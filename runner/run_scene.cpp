@@ -171,12 +171,10 @@ bool settled(const RunSpec& spec, const World& w) {
   const Particles& p = w.particles();
   const Gravity g = w.scene().gravity;
   const double g_norm = std::hypot(g.x, g.y);
-  double ke = 0, lowest = 1e300, pe = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.fixed[i]) continue;
-    ke += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) + 0.5 * p.inertia[i] * p.omega[i] * p.omega[i];
-    if (g_norm > 0) lowest = std::min(lowest, -(g.x * p.x[i] + g.y * p.y[i]) / g_norm);
-  }
+  const double ke = kinetic_energy(p);
+  double lowest = 1e300, pe = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!p.fixed[i] && g_norm > 0) lowest = std::min(lowest, -(g.x * p.x[i] + g.y * p.y[i]) / g_norm);
   if (spec.stop_energy > 0 && ke < spec.stop_energy) return true;
   if (spec.stop_ratio > 0) {
     for (std::size_t i = 0; i < p.size(); ++i)

@@ -795,6 +795,14 @@ class SceneParser {
     return std::min(t, end);
   }
 
+  // The recorded quantity an analysis reads and its time window [from, to].
+  std::optional<std::size_t> windowed(const Node& n, const std::string& p, double& from, double& to) {
+    const auto c = column(n, p, "quantity");
+    from = time_in_run(n, p, "from");
+    to = time_in_run(n, p, "to");
+    return c;
+  }
+
   void parse_analysis(const Node& a) {
     const std::string path = "analysis";
     if (!in_.check_map(a, path, {"natural_frequency", "steady_response", "uplift", "elastic", "settlement", "repose", "mean"}))
@@ -803,9 +811,7 @@ class SceneParser {
     if (const Node n = a["natural_frequency"]; n && in_.check_map(n, join(path, "natural_frequency"), {"quantity", "from", "to", "min_frequency", "paper", "analytic"})) {
       const std::string p = join(path, "natural_frequency");
       NaturalFrequencySpec f;
-      const auto c = column(n, p, "quantity");
-      f.from = time_in_run(n, p, "from");
-      f.to = time_in_run(n, p, "to");
+      const auto c = windowed(n, p, f.from, f.to);
       f.min_frequency = in_.non_negative(n, p, "min_frequency", in_.number(n, p, "min_frequency").value_or(0));
       f.paper = in_.number(n, p, "paper");
       f.analytic = in_.number(n, p, "analytic");
@@ -814,19 +820,15 @@ class SceneParser {
     if (const Node n = a["steady_response"]; n && in_.check_map(n, join(path, "steady_response"), {"quantity", "frequency", "from", "to", "analytic"})) {
       const std::string p = join(path, "steady_response");
       SteadyResponseSpec f;
-      const auto c = column(n, p, "quantity");
+      const auto c = windowed(n, p, f.from, f.to);
       f.frequency = in_.positive(n, p, "frequency", in_.number(n, p, "frequency", true).value_or(1));
-      f.from = time_in_run(n, p, "from");
-      f.to = time_in_run(n, p, "to");
       f.analytic = in_.number(n, p, "analytic");
       if (c) { f.column = *c; out.steady_response = f; }
     }
     if (const Node n = a["mean"]; n && in_.check_map(n, join(path, "mean"), {"quantity", "from", "to", "name", "analytic"})) {
       const std::string p = join(path, "mean");
       MeanSpec m;
-      const auto c = column(n, p, "quantity");
-      m.from = time_in_run(n, p, "from");
-      m.to = time_in_run(n, p, "to");
+      const auto c = windowed(n, p, m.from, m.to);
       m.name = in_.text(n, p, "name").value_or("mean");
       m.analytic = in_.number(n, p, "analytic");
       if (c) { m.column = *c; out.mean = m; }

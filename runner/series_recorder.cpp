@@ -73,14 +73,8 @@ std::size_t touching_contacts_between(const World& w, std::size_t a, std::size_t
 double evaluate(const Quantity& q, const World& w, const std::vector<std::vector<std::uint32_t>>& members) {
   const Particles& p = w.particles();
   switch (q.kind) {
-    case Quantity::Kind::kinetic_energy: {
-      double e = 0;
-      for (std::size_t i = 0; i < p.size(); ++i)
-        if (!p.fixed[i])
-          e += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) +
-               0.5 * p.inertia[i] * p.omega[i] * p.omega[i];
-      return e;
-    }
+    case Quantity::Kind::kinetic_energy:
+      return kinetic_energy(p);
     case Quantity::Kind::potential_energy: {
       const Gravity g = w.scene().gravity;
       double e = 0;

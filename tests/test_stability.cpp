@@ -19,14 +19,6 @@ Scene hex_patch(double dt_factor, double kt_ratio, int n_side, bool allow) {
   return s;
 }
 
-double kinetic_energy(const Particles& p) {
-  double e = 0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    e += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) +
-         0.5 * p.inertia[i] * p.omega[i] * p.omega[i];
-  return e;
-}
-
 }  // namespace
 
 TEST_CASE("critical dt: exact for a hexagonal packing with k_t = 0 - conservative with k_t > 0") {

@@ -47,6 +47,13 @@ Value value_of(const Node& n) {
   return std::string(e.c_str());
 }
 
+// `scene.<key path>` in an expression: the scene's scalar there, if any.
+std::optional<Value> scene_value(const Node& scene, const Path& p) {
+  const Node n = find(scene, p);
+  if (n.IsDefined() && n.IsScalar()) return value_of(n);
+  return std::nullopt;
+}
+
 std::string text_of(const Value& v) {
   if (const double* d = std::get_if<double>(&v)) return shortest(*d);
   return std::get<std::string>(v);
@@ -170,9 +177,7 @@ class Planner {
           if (name.rfind("scene.", 0) == 0) {
             const Path p = parse_path(name.substr(6));
             if (waiting_paths.count(to_string(p))) throw Waiting{};
-            const Node n = find(j.scene, p);
-            if (n.IsDefined() && n.IsScalar()) return value_of(n);
-            return std::nullopt;
+            return scene_value(j.scene, p);
           }
           if (need_ids.count(name.substr(0, name.find('.')))) throw Waiting{};
           return std::nullopt;
@@ -243,11 +248,7 @@ std::string resolve_scene_text(Job& job, const fs::path& out) {
   for (const Setting* d : job.waiting) {
     const Value v = evaluate(d->expr, [&](const std::string& name) -> std::optional<Value> {
       if (auto it = job.vars.find(name); it != job.vars.end()) return it->second;
-      if (name.rfind("scene.", 0) == 0) {
-        const Node n = find(scene, parse_path(name.substr(6)));
-        if (n.IsDefined() && n.IsScalar()) return value_of(n);
-        return std::nullopt;
-      }
+      if (name.rfind("scene.", 0) == 0) return scene_value(scene, parse_path(name.substr(6)));
       const auto dot = name.find('.');
       const auto it = job.need_ids.find(name.substr(0, dot));
       if (it == job.need_ids.end()) return std::nullopt;
