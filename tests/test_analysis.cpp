@@ -49,14 +49,14 @@ TEST_CASE("dominant frequency under creep: min_frequency ignores the slow part")
   }
   // the FFT over the whole spectrum finds the creep (a linear detrend cannot remove it)
   CHECK(dominant_frequency(s).fft_hz < 2.0);
-  // above 2 Hz the oscillation is the peak: within half a bin of 8x zero padding (1 / (32768 dt)),
-  // plus the step's spectral tail, whose slope at f is below 1 % of a bin here
+  // above 2 Hz the oscillation is the peak: within half a bin of 8x zero padding (1 / (32768 dt))
   const FrequencyEstimate e = dominant_frequency(s, 2.0);
-  CHECK(std::abs(e.fft_hz - f) <= 0.5 / (32768 * 5e-4) + 0.01);
-  // zero crossings of the high-passed signal (minus its local quadratic over 0.5 s): the creep's
-  // residual is of order T^4 y'''' / 700 = 1e-5, a tenth of the amplitude at the window's start,
-  // shifting the first crossings by up to (1/10) / (2 pi) of a period
-  CHECK(e.zero_crossing_hz == doctest::Approx(f).epsilon(0.02));
+  CHECK(std::abs(e.fft_hz - f) <= 0.5 / (32768 * 5e-4));
+  // zero crossings of the high-passed signal (minus its local quadratic over T = 0.5 s), read
+  // from t = T/2 on: the creep's residual is about T^4 y'''' / 700 <= 5.6e-6 there (y'''' =
+  // 3e-3 / 0.4^4 e^{-0.25/0.4}), 0.056 of the amplitude. It moves a crossing by at most
+  // 0.056 / (2 pi f) = 1.1 ms, and the first and last of a 0.7 s span by that: 0.3 %
+  CHECK(e.zero_crossing_hz == doctest::Approx(f).epsilon(0.003));
 }
 
 TEST_CASE("steady amplitude at a known frequency - and windowing") {

@@ -65,11 +65,14 @@ TEST_CASE("frequency sweep (fast): steady amplitudes of the linear oscillator it
     // the only error larger than 1e-4 is the start transient left in the window:
     // exp(-zeta w_n t0) = exp(-0.1 * 100 * 0.6) = 0.25 % of an amplitude comparable to the steady one
     CHECK(num(r, "steady_amplitude") == doctest::Approx(num(r, "steady_amplitude_analytic")).epsilon(0.01));
-    CHECK(num(r, "steady_frequency") == doctest::Approx(num(r, "frequency")).epsilon(0.01));
+    // the window holds 8 forcing periods, zero-padded 8x: half a bin is 1/128 of f
+    CHECK(std::abs(num(r, "steady_frequency") / num(r, "frequency") - 1) <= 1.0 / 128);
   }
-  // the prerequisite measured the damped natural frequency: w_n sqrt(1 - zeta^2)
-  const double fd = std::sqrt(1e4) * std::sqrt(1 - 0.01) / (2 * std::numbers::pi);
-  CHECK(num(rows[2], "frequency") == doctest::Approx(fd).epsilon(0.005));
+  // the prerequisite measured the damped natural frequency w_n sqrt(1 - zeta^2), from 2,001
+  // samples at 5e-4 s zero-padded to 8 x 2048: within half a bin plus the zeta^2 f pull of the
+  // negative-frequency image on a decaying signal's peak (as in the stiffness test below)
+  const double zeta = 0.1, fd = std::sqrt(1e4) * std::sqrt(1 - zeta * zeta) / (2 * std::numbers::pi);
+  CHECK(std::abs(num(rows[2], "frequency") - fd) <= 0.5 / (8 * 2048 * 5e-4) + zeta * zeta * fd);
 }
 
 TEST_CASE("stiffness ratio (fast): frequency and settlement of the 3-disk chain") {
