@@ -32,11 +32,24 @@ void for_each_neighbour(const Particles& p, const CellGrid& g, double skin, cons
   }
 }
 
+template <class T>
+void release(std::vector<T>& v) {
+  std::vector<T>().swap(v);
+}
+
 }  // namespace
 
 void rebuild_contact_list(const Particles& p, const ContactListOptions& opt,
                           const BondList* bonds, CellGrid& grid, ContactList& list) {
   const std::size_t n = p.size();
+  // The per-step slots and the transposed index are remade below: free them first, so that the
+  // old and new lists never hold more than their histories at once (the peak stays at the steady
+  // footprint; docs/performance.md, memory).
+  release(list.fj_x);
+  release(list.fj_y);
+  release(list.tj);
+  release(list.by_partner);
+  release(list.by_partner_offset);
   bin_particles(p, max_diameter(p) + opt.skin, grid);
 
   // Pass 1: count each particle's pairs; pass 2: fill them, sorted by j.
@@ -79,20 +92,21 @@ void rebuild_contact_list(const Particles& p, const ContactListOptions& opt,
     }
   }
 
-  // Transposed index for the gather, built serially in ascending pair order.
-  std::vector<std::uint32_t> t_offset(n + 1, 0);
-  for (std::uint32_t j : partner) ++t_offset[j + 1];
-  for (std::size_t i = 0; i < n; ++i) t_offset[i + 1] += t_offset[i];
-  std::vector<std::uint32_t> by_partner(m);
-  {
-    std::vector<std::uint32_t> fill(t_offset.begin(), t_offset.end() - 1);
-    for (std::size_t c = 0; c < m; ++c) by_partner[fill[partner[c]]++] = static_cast<std::uint32_t>(c);
-  }
-
   list.offset = std::move(offset);
   list.partner = std::move(partner);
   list.tangential = std::move(tangential);
   list.rolling = std::move(rolling);
+
+  // Transposed index for the gather, built serially in ascending pair order.
+  std::vector<std::uint32_t> t_offset(n + 1, 0);
+  for (std::uint32_t j : list.partner) ++t_offset[j + 1];
+  for (std::size_t i = 0; i < n; ++i) t_offset[i + 1] += t_offset[i];
+  std::vector<std::uint32_t> by_partner(m);
+  {
+    std::vector<std::uint32_t> fill(t_offset.begin(), t_offset.end() - 1);
+    for (std::size_t c = 0; c < m; ++c) by_partner[fill[list.partner[c]]++] = static_cast<std::uint32_t>(c);
+  }
+
   list.by_partner_offset = std::move(t_offset);
   list.by_partner = std::move(by_partner);
   list.fj_x.assign(m, 0.0);

@@ -2,6 +2,8 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <malloc.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -45,6 +47,12 @@ void print_plan(const mx::Plan& plan) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // glibc raises its mmap threshold each time a large block is freed, so after the first
+  // contact-list rebuild the lists' arrays (megabytes each) come from the heap and what a rebuild
+  // frees stays resident behind live blocks. A fixed threshold keeps every large array mapped on
+  // its own and returned when freed: 1,000,000 disks held 377 B each at the end of a run with
+  // rebuilds, 294 B with this (docs/performance.md, memory).
+  mallopt(M_MMAP_THRESHOLD, 1 << 20);
   CLI::App app{"dssi: discrete element simulation of dynamic soil-structure interaction"};
   app.set_version_flag("--version", DSSI_VERSION);
   app.require_subcommand(1);

@@ -151,6 +151,7 @@ std::string summary_json(const RunSpec& spec, const World* w, const RunOutcome& 
     j.field("search_time_s", w->phase_times().search).field("forces_time_s", w->phase_times().forces);
     j.field("update_time_s", w->phase_times().update);
     j.field("contact_list_builds", w->contacts().builds);
+    j.field("listed_pairs", static_cast<std::uint64_t>(w->contacts().size()));
     j.field("escaped_particles", w->escaped());
     j.field("bonds", static_cast<std::uint64_t>(w->bonds().size()));
     j.key("kernel").begin_object();
