@@ -5,9 +5,11 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "engine/world.hpp"
+#include "runner/blow_up_watch.hpp"
 #include "runner/run_scene.hpp"
 #include "runner/scene_file.hpp"
 #include "runner/yaml_reader.hpp"
@@ -198,4 +200,176 @@ particles:
   } catch (const InputError& e) {
     CHECK(std::string(e.what()).find("nothing in the scene limits the time step") != std::string::npos);
   }
+}
+
+TEST_CASE("a load that flings the foundation off the soil: ballistic flight - landing time - rest - no false blow-up") {
+  // A 1 kg foundation disk resting on a fixed soil disk (k = 1e5 N/m, zeta 0.5) is pushed up by
+  // a half sine of 10 m g at 5 Hz. Once the pulse ends, nothing but gravity acts until it lands:
+  // leapfrog puts every position on the exact parabola through its start with the mean of the
+  // two half-step velocities (constant force), so the highest sample lies within g dt^2 / 8 of
+  // the parabola's apex and the first touching step within one dt after the analytic landing.
+  const double m = 1.0, k = 1e5, g = 9.81, r = 0.05, f = 5.0, pulse_end = 1 / (2 * f);
+  const std::string yaml = fmt::format(R"(gravity: [0, -9.81]
+dt: 1.0e-4
+steps: 1
+materials:
+  soil: {{density: 1000, k_n: {k}, c_n: {c}}}
+particles:
+  - disk: {{material: soil, group: base, x: 0, y: 0, radius: {r}, fixed: true}}
+  - disk: {{material: soil, group: foundation, x: 0, y: {y0}, radius: {r}, mass: {m}}}
+loads:
+  - {{group: foundation, fy: {{sine: {{amplitude: {a}, frequency: {f}, end: {end}}}}}}}
+)", fmt::arg("k", k), fmt::arg("c", test::damping_for(0.5, k, m)), fmt::arg("r", r), fmt::arg("m", m),
+                                       fmt::arg("y0", 2 * r - m * g / k), fmt::arg("a", 10 * m * g),
+                                       fmt::arg("f", f), fmt::arg("end", pulse_end));
+  RunSpec spec = load_scene_text(yaml, "fling.yaml");
+  spec.scene.dt = 0.1 * World(spec.scene).critical_step().dt;
+  const double dt = spec.scene.dt;
+  World w(spec.scene);
+  BlowUpWatch watch(BlowUpLimits{});
+  const Particles& p = w.particles();
+  // at rest under its own weight before the pulse, up to the rounding of its position (a few
+  // ulp of y, each worth k ulp of force)
+  w.step();
+  CHECK(std::abs(p.vy[1]) <= k * 4 * (std::nextafter(2 * r, 1.0) - 2 * r) * dt / m);
+
+  while (w.time() < pulse_end + 2 * dt) w.step();
+  const double y_start = p.y[1], t_start = w.time();
+  const double u = p.vy[1] - g * dt / 2;  // velocity at t_start on the parabola
+  REQUIRE(y_start > 2 * r);                // airborne when the pulse ends
+  REQUIRE(u > 0);
+  const double apex = y_start + u * u / (2 * g);
+  const double t_land = t_start + (u + std::sqrt(u * u + 2 * g * (y_start - 2 * r))) / g;
+  double highest = y_start, t_touch = -1;
+  std::uint64_t checks = 0;
+  while (w.time() < 4.0) {
+    w.step();
+    highest = std::max(highest, p.y[1]);
+    if (t_touch < 0 && p.y[1] < 2 * r) t_touch = w.time();
+    if (w.step_count() % 10 == 0) {
+      const auto verdict = watch.check(w);
+      CHECK_MESSAGE(!verdict, verdict.value_or(""));
+      ++checks;
+    }
+  }
+  CAPTURE(apex);
+  CHECK(checks > 1000);
+  CHECK(highest <= apex + 1e-12);
+  CHECK(highest >= apex - g * dt * dt / 8 - 1e-12);
+  CHECK(t_touch >= t_land - 1e-9);
+  CHECK(t_touch <= t_land + dt + 1e-9);
+  // landed, bounced and came to rest at the static overlap m g / k
+  CHECK(std::abs(p.vy[1]) < 1e-9);
+  CHECK((2 * r - p.y[1]) == doctest::Approx(m * g / k).epsilon(1e-6));
+}
+
+TEST_CASE("size ratio 10: a disk ten times the grains' size comes to rest on two of them at the analytic height") {
+  // A free disk of R = 0.05 m on a row of fixed disks of r = 0.005 m (spacing 2 r), centred over
+  // a gap, frictionless, zeta 0.5: it rests on the two grains at horizontal offset a = r, each
+  // pushing k delta along its normal, so 2 k delta h / D = m g with D = R + r - delta and
+  // h = sqrt(D^2 - a^2). The search cell is sized by the big disk and holds ten grains a side.
+  const double R = 0.05, r = 0.005, k = 1e6, g = 9.81;
+  std::string row;
+  for (int i = -10; i <= 10; ++i)
+    row += fmt::format("  - disk: {{material: m, group: bed, x: {}, y: 0, radius: {}, fixed: true}}\n", 2 * r * i, r);
+  const double m = 2500 * std::numbers::pi * R * R;
+  RunSpec spec = load_scene_text(fmt::format(R"(gravity: [0, -9.81]
+accuracy: 0.2
+steps: 1
+search: {{skin: 0.001}}
+materials:
+  m: {{density: 2500, k_n: {k}, c_n: {c}}}
+particles:
+{row}  - disk: {{material: m, group: big, x: {x}, y: {y}, radius: {R}}}
+)", fmt::arg("k", k), fmt::arg("c", test::damping_for(0.5, k, m)), fmt::arg("row", row),
+                                                 fmt::arg("x", r), fmt::arg("y", std::sqrt((R + r) * (R + r) - r * r)),
+                                                 fmt::arg("R", R)), "ratio10.yaml");
+  // the analytic rest: solve 2 k delta h(delta) / D(delta) = m g by Newton
+  double delta = m * g / (2 * k);
+  for (int it = 0; it < 50; ++it) {
+    const double D = R + r - delta, h = std::sqrt(D * D - r * r);
+    const double res = 2 * k * delta * h / D - m * g;
+    const double eps = 1e-12;
+    const double D2 = D - eps, h2 = std::sqrt(D2 * D2 - r * r);
+    const double slope = (2 * k * (delta + eps) * h2 / D2 - m * g - res) / eps;
+    delta -= res / slope;
+  }
+  const double D = R + r - delta, y_rest = std::sqrt(D * D - r * r);
+  World w(spec.scene);
+  // the vertical mode, omega = sqrt(2 k / m) = 319 1/s at zeta 0.5, decays as e^-160 in 1 s
+  w.run(static_cast<std::uint64_t>(1.0 / w.dt()));
+  const Particles& p = w.particles();
+  const std::size_t big = p.size() - 1;
+  CHECK(p.x[big] == doctest::Approx(r).epsilon(1e-9));
+  // what remains is rounding: an ulp of y (7e-18 m) is 1e-13 of delta; 1e-9 of delta leaves room
+  // for its accumulation over the run and nothing else
+  CHECK(std::abs(p.y[big] - y_rest) <= 1e-9 * delta);
+  CHECK(std::abs(p.vy[big]) < 1e-9);
+}
+
+TEST_CASE("a million disks: 500000 head-on elastic impacts each return the energy the leapfrog map allows") {
+  // Pairs of equal disks, 1000 rows of 500 pairs, each pair closing at 2 v0 along x with no
+  // gravity, damping or friction: every pair is the two-body impact of test_normal_impact, so
+  // each disk must leave with its velocity reversed up to the map's restitution error
+  // 0.126 (omega h)^2, no y velocity at all (every normal is exactly along x), and the rows'
+  // momentum (zero) kept to rounding. At this count every index, offset and cell count is
+  // exercised at the sizes the benchmark runs.
+  const int rows = 1000, pairs_per_row = 500;
+  const double r = 0.01, k = 1e6, v0 = 0.1;
+  test::MaterialSpec ms;
+  ms.k_n = k;
+  Scene s = test::empty_scene(1.0, {test::material(ms)});
+  const double m = test::disk_mass(r, ms.density), omega = std::sqrt(k / (m / 2));
+  s.dt = 0.1 * 2 / omega;  // a tenth of the pair's critical step: 16 steps a contact
+  s.skin = 0.002;          // one list for the whole run
+  const double gap = 3 * 2 * v0 * s.dt;  // closed in three steps
+  s.particles.reserve(2 * static_cast<std::size_t>(rows * pairs_per_row));
+  for (int row = 0; row < rows; ++row)
+    for (int c = 0; c < pairs_per_row; ++c) {
+      const double xc = 0.05 * c, y = 0.03 * row;
+      auto a = test::disk(s, xc - r - gap / 2, y, r);
+      auto b = test::disk(s, xc + r + gap / 2, y, r);
+      a.vx = v0;
+      b.vx = -v0;
+      s.particles.add(a);
+      s.particles.add(b);
+    }
+  World w(s);
+  const auto contact_steps = static_cast<std::uint64_t>(std::ceil(std::numbers::pi / omega / s.dt));
+  w.run(3 + contact_steps / 2);
+  // mid-contact: every pair touches, and no two disks of different pairs do
+  {
+    const Particles& p = w.particles();
+    const ContactList& l = w.contacts();
+    std::size_t touching = 0, within_pairs = 0;
+    for (std::uint32_t i = 0; i + 1 < l.offset.size(); ++i)
+      for (std::uint32_t c = l.offset[i]; c < l.offset[i + 1]; ++c) {
+        const std::uint32_t j = l.partner[c];
+        if (std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]) < p.radius[i] + p.radius[j]) {
+          ++touching;
+          within_pairs += (i % 2 == 0 && j == i + 1);
+        }
+      }
+    CHECK(touching == static_cast<std::size_t>(rows * pairs_per_row));
+    CHECK(within_pairs == touching);
+  }
+  w.run(contact_steps + 3);
+  const Particles& p = w.particles();
+  const double wh = omega * s.dt, bound = 0.126 * wh * wh * v0;
+  double worst = 0, momentum = 0;
+  bool no_vy = true;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double expected = (i % 2 == 0) ? -v0 : v0;
+    worst = std::max(worst, std::abs(p.vx[i] - expected));
+    momentum += p.vx[i];
+    no_vy = no_vy && p.vy[i] == 0.0;
+  }
+  CAPTURE(worst);
+  CAPTURE(bound);
+  CHECK(worst > 0);  // the map's error is there, and within its bound
+  CHECK(worst <= bound);
+  CHECK(no_vy);
+  // each pair's two velocities are opposite to rounding: the sum is a few ulp of v0 per pair
+  CHECK(std::abs(momentum) <= 1e-15 * v0 * static_cast<double>(p.size()));
+  CHECK(w.contacts().builds == 1);
 }
