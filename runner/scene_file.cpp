@@ -720,8 +720,14 @@ class SceneParser {
     else if (a.IsScalar() && a.Scalar() == "balanced") fraction = kAccuracyBalanced;
     else if (a.IsScalar() && a.Scalar() == "accurate") fraction = kAccuracyAccurate;
     else if (auto f = in_.as_number(a, "accuracy")) fraction = *f;
-    if (!(fraction > 0 && fraction < 1)) {
-      in_.error(a, "accuracy", "expected fast, balanced, accurate or a fraction of the critical step in (0, 1)");
+    // above the critical step only on request: the extreme-dt sweeps run there to show the
+    // blow-up watch stopping the run
+    const bool unstable_ok = spec_.scene.allow_unstable_dt;
+    if (!(fraction > 0 && (fraction < 1 || (unstable_ok && fraction <= 10)))) {
+      in_.error(a, "accuracy",
+                unstable_ok ? "expected fast, balanced, accurate or a fraction of the critical step in (0, 10]"
+                            : "expected fast, balanced, accurate or a fraction of the critical step in (0, 1) "
+                              "(above 1 only with allow_unstable_dt: true)");
       return;
     }
     if (!in_.ok()) return;  // the scene must be whole to find its critical step

@@ -131,6 +131,26 @@ axes:
   CHECK(read_file(d / "out" / "tables.md").find("1 ok, 1 failed") != std::string::npos);
 }
 
+TEST_CASE("a job that blows up mid-run is marked failed in the table with the watch's message") {
+  // the undamped lattice of the dt sweep at 1.2 of its critical step: it starts (the scene asks
+  // for an unstable dt) and the blow-up watch stops it; at 0.5 it runs to the end
+  const auto d = fresh_dir("mx_blowup");
+  write_file(d, "m.yaml", "name: blowup\nscene: " + source_path("experiments/accuracy/lattice.yaml") + R"(
+set: {duration: 0.05, analysis: null}
+axes:
+  fraction: {path: accuracy, values: [0.5, 1.2]}
+)");
+  CHECK(run_dssi("matrix run " + (d / "m.yaml").string() + " -o " + (d / "out").string(), d / "log") == 1);
+  const auto rows = read_csv(d / "out" / "results.csv");
+  REQUIRE(rows.size() == 2);
+  CHECK(rows[0].at("status") == "ok");
+  CHECK(rows[1].at("status") == "failed");
+  CHECK(rows[1].at("error").find("blow-up at step") != std::string::npos);
+  CHECK(rows[1].at("error").find("dt / critical = 1.200") != std::string::npos);
+  // stopped early: a full run at 1.2 would take 0.5 / 1.2 of the steps of the run at 0.5
+  CHECK(std::stod(rows[1].at("steps")) < std::stod(rows[0].at("steps")) * 0.5 / 1.2);
+}
+
 TEST_CASE("resume: after kill -9 or Ctrl-C - a rerun finishes with the tables of an uninterrupted run") {
   const std::string m = source_path("experiments/stiffness_ratio/fast.yaml");
   const auto d = fresh_dir("mx_resume");
