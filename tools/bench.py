@@ -27,7 +27,7 @@ import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SIZES = {"10k": 1, "100k": 10, "1m": 100}
-STEPS = {"10k": 4000, "100k": 600, "1m": 60}  # about 4e7 particle-steps for the smaller two
+STEPS = {"10k": 4000, "100k": 600, "1m": 200}  # 4e7 particle-steps for the smaller two; 1m long enough for list rebuilds
 KN, GN = 1.0e6, 1375.2
 LAMMPS_PSTYLE = {"full": "granular_rolling", "friction": "hooke_history", "frictionless": "hooke_nofric"}
 
@@ -145,7 +145,7 @@ def run_dssi(exe, scene_path, out, threads, bed_disks):
             "pss": moving * s["steps"] / stepping, "search": ph["search"] / s["steps"],
             "forces": ph["forces"] / s["steps"], "update": ph["update"] / s["steps"],
             "rss_kb": max_rss_kb(p.stderr), "end_rss_kb": s.get("resident_memory_bytes", 0) / 1024,
-            "particles": moving, "steps": s["steps"]}
+            "particles": moving, "steps": s["steps"], "builds": s["contact_list_builds"]}
 
 
 def run_lammps(data, physics, steps, ranks, workdir):
@@ -197,35 +197,53 @@ def main():
         data = os.path.join(work, f"bed_{size}.data")
         if not a.no_lammps:
             lammps_data(csv_path, tiles, data)
+        scenes = {}
         for physics in a.physics:
-            scene = os.path.join(work, f"{size}_{physics}.yaml")
-            with open(scene, "w") as f:
+            scenes[physics] = os.path.join(work, f"{size}_{physics}.yaml")
+            with open(scenes[physics], "w") as f:
                 f.write(dssi_scene(tiles, physics, STEPS[size], csv_path))
-            for threads in a.threads:
-                d_runs, l_runs = [], []
-                for rep in range(a.reps):  # alternate the engines so both see the same load
-                    d_runs.append(run_dssi(a.exe, scene, os.path.join(work, "run"), threads, 10000 * tiles))
+        # Each repetition runs every case in turn, both engines back to back, so that every ratio
+        # (dssi / LAMMPS, frictionless / full, 2 threads / 1) is taken between runs minutes apart
+        # at most, under the same load.
+        d_runs = {(ph, t): [] for ph in a.physics for t in a.threads}
+        l_runs = {(ph, t): [] for ph in a.physics for t in a.threads}
+        for rep in range(a.reps):
+            for physics in a.physics:
+                for threads in a.threads:
+                    d_runs[physics, threads].append(
+                        run_dssi(a.exe, scenes[physics], os.path.join(work, "run"), threads, 10000 * tiles))
                     if not a.no_lammps:
-                        l_runs.append(run_lammps(data, physics, STEPS[size], threads, work))
+                        l_runs[physics, threads].append(run_lammps(data, physics, STEPS[size], threads, work))
+        for physics in a.physics:
+            for threads in a.threads:
+                d, l = d_runs[physics, threads], l_runs[physics, threads]
                 row = {"size": size, "physics": physics, "threads": threads,
-                       "particles": d_runs[0]["particles"], "steps": d_runs[0]["steps"]}
+                       "particles": d[0]["particles"], "steps": d[0]["steps"], "dssi_builds": d[0]["builds"]}
                 for k in ("pss", "search", "forces", "update", "rss_kb", "end_rss_kb"):
-                    row["dssi_" + k] = statistics.median(r[k] for r in d_runs)
-                if l_runs:
-                    row["lammps_pss"] = statistics.median(r["pss"] for r in l_runs)
-                    row["lammps_rss_kb"] = statistics.median(r["rss_kb"] for r in l_runs)
-                    row["ratio"] = statistics.median(d["pss"] / l["pss"] for d, l in zip(d_runs, l_runs))
+                    row["dssi_" + k] = statistics.median(r[k] for r in d)
+                if l:
+                    row["lammps_pss"] = statistics.median(r["pss"] for r in l)
+                    row["lammps_rss_kb"] = statistics.median(r["rss_kb"] for r in l)
+                    row["ratio"] = statistics.median(x["pss"] / y["pss"] for x, y in zip(d, l))
+                if "full" in a.physics and physics != "full":
+                    row["over_full"] = statistics.median(
+                        x["pss"] / y["pss"] for x, y in zip(d, d_runs["full", threads]))
+                if threads != min(a.threads):
+                    row["speedup"] = statistics.median(
+                        x["pss"] / y["pss"] for x, y in zip(d, d_runs[physics, min(a.threads)]))
                 results.append(row)
                 print(json.dumps(row), flush=True)
     with open(os.path.join(a.out, "bench.json"), "w") as f:
         json.dump(results, f, indent=1)
-    lines = ["| disks | physics | threads | dssi M particle-steps/s | LAMMPS M | dssi / LAMMPS | search / forces / update (us per step) | dssi max RSS (MB) | LAMMPS max RSS per rank (MB) |",
-             "|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| disks | physics | threads | steps (dssi list builds) | dssi M particle-steps/s | LAMMPS M | dssi / LAMMPS | dssi / its full physics | dssi 2 threads / 1 | search / forces / update (us per step) | dssi max RSS (MB) | LAMMPS max RSS per rank (MB) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in results:
         lam = f"{r['lammps_pss'] / 1e6:.2f}" if "lammps_pss" in r else "-"
         ratio = f"{r['ratio']:.1f}x" if "ratio" in r else "-"
         lrss = f"{r['lammps_rss_kb'] / 1024:.0f}" if r.get("lammps_rss_kb") else "-"
-        lines.append(f"| {r['particles']} | {r['physics']} | {r['threads']} | {r['dssi_pss'] / 1e6:.2f} | {lam} | {ratio} | "
+        over = f"{r['over_full']:.2f}" if "over_full" in r else "-"
+        speedup = f"{r['speedup']:.2f}" if "speedup" in r else "-"
+        lines.append(f"| {r['particles']} | {r['physics']} | {r['threads']} | {r['steps']} ({r['dssi_builds']}) | {r['dssi_pss'] / 1e6:.2f} | {lam} | {ratio} | {over} | {speedup} | "
                      f"{r['dssi_search'] * 1e6:.0f} / {r['dssi_forces'] * 1e6:.0f} / {r['dssi_update'] * 1e6:.0f} | "
                      f"{r['dssi_rss_kb'] / 1024:.0f} | {lrss} |")
     # marginal memory per particle between the two largest sizes, one thread, full physics
