@@ -97,21 +97,38 @@ void rebuild_contact_list(const Particles& p, const ContactListOptions& opt,
   list.tangential = std::move(tangential);
   list.rolling = std::move(rolling);
 
-  // Transposed index for the gather, built serially in ascending pair order.
+  // Local pairs first within each particle's sorted partners; slots for the remote ones, in
+  // pair order. The transposed index is built serially in ascending slot order.
+  std::vector<std::uint32_t> split(n), slot_base(n);
+  std::uint32_t slots = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t block_end =
+        ((static_cast<std::uint32_t>(i) >> kPairBlockBits) + 1) << kPairBlockBits;
+    std::uint32_t c = list.offset[i];
+    while (c < list.offset[i + 1] && list.partner[c] < block_end) ++c;
+    split[i] = c;
+    slot_base[i] = slots;
+    slots += list.offset[i + 1] - c;
+  }
   std::vector<std::uint32_t> t_offset(n + 1, 0);
-  for (std::uint32_t j : list.partner) ++t_offset[j + 1];
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t c = split[i]; c < list.offset[i + 1]; ++c) ++t_offset[list.partner[c] + 1];
   for (std::size_t i = 0; i < n; ++i) t_offset[i + 1] += t_offset[i];
-  std::vector<std::uint32_t> by_partner(m);
+  std::vector<std::uint32_t> by_partner(slots);
   {
     std::vector<std::uint32_t> fill(t_offset.begin(), t_offset.end() - 1);
-    for (std::size_t c = 0; c < m; ++c) by_partner[fill[list.partner[c]]++] = static_cast<std::uint32_t>(c);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::uint32_t c = split[i]; c < list.offset[i + 1]; ++c)
+        by_partner[fill[list.partner[c]]++] = slot_base[i] + (c - split[i]);
   }
 
+  list.split = std::move(split);
+  list.slot_base = std::move(slot_base);
   list.by_partner_offset = std::move(t_offset);
   list.by_partner = std::move(by_partner);
-  list.fj_x.assign(m, 0.0);
-  list.fj_y.assign(m, 0.0);
-  list.tj.assign(m, 0.0);
+  list.fj_x.assign(slots, 0.0);
+  list.fj_y.assign(slots, 0.0);
+  list.tj.assign(slots, 0.0);
   list.x_built = p.x;
   list.y_built = p.y;
   ++list.builds;

@@ -7,10 +7,16 @@
 // zero history; history survives exactly as long as the contact does.
 //
 // Layout for a race-free, thread-count-independent force pass:
-//  - pairs are grouped by their first particle i (CSR `offset`), sorted by j within i, so the
-//    thread that owns particle i owns all of its pairs' slots;
-//  - the force on the partner j is written to the pair's slot and gathered later, per particle,
-//    through the transposed index `by_partner` in ascending pair order.
+//  - pairs are grouped by their first particle i (CSR `offset`), sorted by j within i;
+//  - particles fall into fixed blocks of kPairBlock consecutive indices, the force pass's unit
+//    of work. A pair whose j lies in i's block is "local": the block's one thread adds j's
+//    share to j's accumulators directly. A pair that reaches into a later block is "remote":
+//    j's share goes to the pair's slot, gathered later, per particle, through the transposed
+//    index `by_partner` in ascending slot order. Since j > i and partners are sorted, a
+//    particle's local pairs come first: [offset[i], split[i]) local, [split[i], offset[i+1])
+//    remote, slot = c - split[i] + slot_base[i].
+//  The blocks, not the threads, fix every sum's order, so results do not depend on the thread
+//  count; in a spatially ordered packing most pairs are local and need neither slot nor gather.
 #include <cstdint>
 #include <vector>
 
@@ -21,14 +27,20 @@ namespace dssi {
 
 class BondList;
 
+// Particles per block of the force pass (a power of two).
+inline constexpr std::uint32_t kPairBlockBits = 10;
+inline constexpr std::uint32_t kPairBlock = 1u << kPairBlockBits;
+
 struct ContactList {
   std::vector<std::uint32_t> offset;   // size n + 1
   std::vector<std::uint32_t> partner;  // j of each pair
+  std::vector<std::uint32_t> split;      // per particle: its first remote pair
+  std::vector<std::uint32_t> slot_base;  // per particle: the slot of its first remote pair
   std::vector<double> tangential;      // history xi (empty when the scene has no friction)
   std::vector<double> rolling;         // EPSD rotation history (empty unless EPSD is used)
-  // per-step outputs of the force pass: force and torque on the partner j
+  // per-step outputs of the force pass for remote pairs: force and torque on the partner j
   std::vector<double> fj_x, fj_y, tj;
-  // transposed index: pairs in which particle j is the partner, ascending
+  // transposed index: slots of the remote pairs in which particle j is the partner, ascending
   std::vector<std::uint32_t> by_partner_offset, by_partner;
   // positions at the last build, for the skin criterion
   std::vector<double> x_built, y_built;

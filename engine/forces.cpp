@@ -2,6 +2,7 @@
 
 #include "engine/parallel.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <type_traits>
 
@@ -12,63 +13,113 @@ using contact::Kinematics;
 using contact::PairForce;
 using contact::RollingSet;
 
+// What a listed pair puts on its two disks this step: the force on j (i gets its negative) and
+// each disk's torque; all zero when the disks do not touch, and then the pair's history ends.
+struct PairLoads {
+  double fx = 0, fy = 0, t_i = 0, t_j = 0;
+};
+
+template <class L>
+struct PairKernel {
+  const double* __restrict x;
+  const double* __restrict y;
+  const double* __restrict vx;
+  const double* __restrict vy;
+  const double* __restrict w;
+  const double* __restrict r;
+  const double* __restrict inv_i;
+  const std::uint16_t* __restrict mat;
+  double* __restrict xi_hist;
+  double* __restrict rot_hist;
+  const PairTable& table;
+  double dt;
+
+  // Returns false (and clears the history) when i and j do not touch.
+  bool operator()(std::size_t i, std::uint32_t j, std::uint32_t c, PairLoads& out) const {
+    const double dx = x[j] - x[i], dy = y[j] - y[i], reach = r[i] + r[j];
+    const double d2 = dx * dx + dy * dy;
+    if (d2 >= reach * reach) {
+      if constexpr (L::tangential) xi_hist[c] = 0;
+      if constexpr (L::rolling_history) rot_hist[c] = 0;
+      return false;
+    }
+    const double d = std::sqrt(d2);
+    const Kinematics k = contact::kinematics(dx, dy, d, vx[j] - vx[i], vy[j] - vy[i], w[i], w[j], r[i], r[j]);
+    const ContactParams& cp = table(mat[i], mat[j]);
+    double inertia_eff = 0;
+    if constexpr (L::rolling_history) inertia_eff = 1.0 / (inv_i[i] + inv_i[j]);
+    const PairForce f = contact::touching_contact<L>(cp, k, reach - d, inertia_eff, dt,
+                                                     L::tangential ? &xi_hist[c] : nullptr,
+                                                     L::rolling_history ? &rot_hist[c] : nullptr);
+    // force on j = f_n n + f_t t, with t = (-n_y, n_x)
+    out.fx = f.f_n * k.nx - f.f_t * k.ny;
+    out.fy = f.f_n * k.ny + f.f_t * k.nx;
+    out.t_i = -r[i] * f.f_t + f.m_roll;
+    out.t_j = -r[j] * f.f_t - f.m_roll;
+    return true;
+  }
+};
+
 template <class L>
 void contact_forces(Particles& p, const PairTable& table, ContactList& list, double dt) {
-  const auto n = static_cast<std::int64_t>(p.size());
-  const double* __restrict x = p.x.data();
-  const double* __restrict y = p.y.data();
-  const double* __restrict vx = p.vx.data();
-  const double* __restrict vy = p.vy.data();
-  const double* __restrict w = p.omega.data();
-  const double* __restrict r = p.radius.data();
-  const double* __restrict inv_i = p.inv_inertia.data();
-  const auto* __restrict mat = p.material.data();
+  const std::size_t n = p.size();
+  const PairKernel<L> pair{p.x.data(),     p.y.data(),    p.vx.data(),    p.vy.data(),
+                           p.omega.data(), p.radius.data(), p.inv_inertia.data(), p.material.data(),
+                           L::tangential ? list.tangential.data() : nullptr,
+                           L::rolling_history ? list.rolling.data() : nullptr, table, dt};
   const std::uint32_t* __restrict off = list.offset.data();
+  const std::uint32_t* __restrict split = list.split.data();
+  const std::uint32_t* __restrict slot_base = list.slot_base.data();
   const std::uint32_t* __restrict partner = list.partner.data();
-  double* __restrict xi_hist = L::tangential ? list.tangential.data() : nullptr;
-  double* __restrict rot_hist = L::rolling_history ? list.rolling.data() : nullptr;
   double* __restrict fjx = list.fj_x.data();
   double* __restrict fjy = list.fj_y.data();
   double* __restrict tj = list.tj.data();
+  double* __restrict fx = p.fx.data();
+  double* __restrict fy = p.fy.data();
+  double* __restrict torque = p.torque.data();
 
-#pragma omp parallel for schedule(static) if (worth_parallel(p.size()))
-  for (std::int64_t ii = 0; ii < n; ++ii) {
-    const auto i = static_cast<std::size_t>(ii);
-    double fxi = 0, fyi = 0, ti = 0;
-    const double xi = x[i], yi = y[i], ri = r[i];
-    for (std::uint32_t c = off[i]; c < off[i + 1]; ++c) {
-      const std::uint32_t j = partner[c];
-      const double dx = x[j] - xi, dy = y[j] - yi, reach = ri + r[j];
-      const double d2 = dx * dx + dy * dy;
-      if (d2 >= reach * reach) {
-        // not touching: no force, and the contact's history ends here
-        if constexpr (L::tangential) xi_hist[c] = 0;
-        if constexpr (L::rolling_history) rot_hist[c] = 0;
-        fjx[c] = fjy[c] = tj[c] = 0;
-        continue;
+  const auto blocks = static_cast<std::int64_t>((n + kPairBlock - 1) / kPairBlock);
+#pragma omp parallel for schedule(static) if (worth_parallel(n))
+  for (std::int64_t b = 0; b < blocks; ++b) {
+    const std::size_t begin = static_cast<std::size_t>(b) * kPairBlock;
+    const std::size_t end = std::min(n, begin + kPairBlock);
+    std::fill(fx + begin, fx + end, 0.0);
+    std::fill(fy + begin, fy + end, 0.0);
+    std::fill(torque + begin, torque + end, 0.0);
+    for (std::size_t i = begin; i < end; ++i) {
+      double fxi = 0, fyi = 0, ti = 0;
+      PairLoads l;
+      // local pairs: j is in this block, so this thread adds j's share now
+      for (std::uint32_t c = off[i]; c < split[i]; ++c) {
+        const std::uint32_t j = partner[c];
+        if (!pair(i, j, c, l)) continue;
+        fx[j] += l.fx;
+        fy[j] += l.fy;
+        torque[j] += l.t_j;
+        fxi -= l.fx;
+        fyi -= l.fy;
+        ti += l.t_i;
       }
-      const double d = std::sqrt(d2);
-      const Kinematics k =
-          contact::kinematics(dx, dy, d, vx[j] - vx[i], vy[j] - vy[i], w[i], w[j], ri, r[j]);
-      const ContactParams& cp = table(mat[i], mat[j]);
-      double inertia_eff = 0;
-      if constexpr (L::rolling_history) inertia_eff = 1.0 / (inv_i[i] + inv_i[j]);
-      const PairForce f = contact::touching_contact<L>(
-          cp, k, reach - d, inertia_eff, dt, L::tangential ? &xi_hist[c] : nullptr,
-          L::rolling_history ? &rot_hist[c] : nullptr);
-      // force on j = f_n n + f_t t, with t = (-n_y, n_x)
-      const double fx = f.f_n * k.nx - f.f_t * k.ny;
-      const double fy = f.f_n * k.ny + f.f_t * k.nx;
-      fjx[c] = fx;
-      fjy[c] = fy;
-      tj[c] = -r[j] * f.f_t - f.m_roll;
-      fxi -= fx;
-      fyi -= fy;
-      ti += -ri * f.f_t + f.m_roll;
+      // remote pairs: j's share waits in the pair's slot for the gather
+      const std::uint32_t s0 = slot_base[i] - split[i];
+      for (std::uint32_t c = split[i]; c < off[i + 1]; ++c) {
+        const std::uint32_t s = s0 + c;
+        if (!pair(i, partner[c], c, l)) {
+          fjx[s] = fjy[s] = tj[s] = 0;
+          continue;
+        }
+        fjx[s] = l.fx;
+        fjy[s] = l.fy;
+        tj[s] = l.t_j;
+        fxi -= l.fx;
+        fyi -= l.fy;
+        ti += l.t_i;
+      }
+      // i's local partner shares (from earlier particles of the block) are already in
+      fx[i] += fxi;
+      fy[i] += fyi;
+      torque[i] += ti;
     }
-    p.fx[i] = fxi;
-    p.fy[i] = fyi;
-    p.torque[i] = ti;
   }
 }
 
@@ -99,6 +150,25 @@ ContactForceFn select_contact_kernel(const contact::Features& f) {
 
 ContactForceFn generic_contact_kernel() {
   return &contact_forces<contact::Law<true, true, RollingSet::mixed>>;
+}
+
+std::vector<double> contact_force_magnitudes(const Particles& p, const PairTable& table,
+                                             const ContactList& list, double dt) {
+  using Generic = contact::Law<true, true, RollingSet::mixed>;
+  // the kernel advances the history it is given: hand it copies (zeros where the scene keeps none)
+  const std::size_t m = list.size();
+  std::vector<double> xi = list.tangential.empty() ? std::vector<double>(m, 0.0) : list.tangential;
+  std::vector<double> rot = list.rolling.empty() ? std::vector<double>(m, 0.0) : list.rolling;
+  const PairKernel<Generic> pair{p.x.data(),     p.y.data(),      p.vx.data(),          p.vy.data(),
+                                 p.omega.data(), p.radius.data(), p.inv_inertia.data(), p.material.data(),
+                                 xi.data(),      rot.data(),      table,                dt};
+  std::vector<double> out(m, 0.0);
+  for (std::size_t i = 0; i + 1 < list.offset.size(); ++i)
+    for (std::uint32_t c = list.offset[i]; c < list.offset[i + 1]; ++c) {
+      PairLoads l;
+      if (pair(i, list.partner[c], c, l)) out[c] = std::hypot(l.fx, l.fy);
+    }
+  return out;
 }
 
 void compute_bond_forces(const Particles& p, const PairTable& table, BondList& bonds, double dt) {

@@ -1,8 +1,11 @@
 #pragma once
-// The force pass: one parallel loop over particles i computing every pair (i, j) of i's list.
-// Each pair writes i's share straight into i's force accumulators (only i's thread touches
-// them) and j's share into the pair's own slot, gathered later in a fixed order. No atomics, no
-// critical sections, no dependence on the thread count.
+// The force pass: one parallel loop over fixed blocks of particles, each computing every pair
+// (i, j) of its particles' lists. i's share goes straight into i's accumulators; j's share too
+// when j is in the same block (only that block's thread touches them), and otherwise into the
+// pair's slot, gathered later in a fixed order. No atomics, no critical sections, no dependence
+// on the thread count (engine/contact_list.hpp).
+#include <vector>
+
 #include "engine/bond_list.hpp"
 #include "engine/contact/law.hpp"
 #include "engine/contact_list.hpp"
@@ -20,6 +23,11 @@ ContactForceFn select_contact_kernel(const contact::Features& f);
 // The generic kernel with every slot compiled in (run-time switches on the parameters only),
 // for measuring what the specialisation saves.
 ContactForceFn generic_contact_kernel();
+
+// The magnitude of each listed pair's contact force at the current state (0 for pairs apart), in
+// pair order, leaving the pairs' history as it is: for output, not for stepping.
+std::vector<double> contact_force_magnitudes(const Particles& p, const PairTable& table,
+                                             const ContactList& list, double dt);
 
 // Forces of tension-compression bonds; flags bonds whose strength is exceeded in `broken`.
 void compute_bond_forces(const Particles& p, const PairTable& table, BondList& bonds, double dt);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "engine/forces.hpp"
 #include "runner/atomic_file.hpp"
 
 namespace dssi::runner {
@@ -56,8 +57,10 @@ void VtkWriter::write_frame(const World& w) {
 
   if (!contacts_) return;
   // touching contacts (by geometry, as the recorder counts them) and bonds, as lines between the
-  // centres with the magnitude of the force of the last step (0 before the first)
+  // centres with the magnitude of their force: the contacts' evaluated at the frame's state, the
+  // bonds' of the last step (0 before the first)
   const ContactList& l = w.contacts();
+  const std::vector<double> contact_force = contact_force_magnitudes(p, w.pairs(), l, w.dt());
   const BondList& b = w.bonds();
   std::vector<std::uint32_t> a, c;
   std::vector<double> force;
@@ -69,7 +72,7 @@ void VtkWriter::write_frame(const World& w) {
       if (dx * dx + dy * dy >= reach * reach) continue;
       a.push_back(i);
       c.push_back(j);
-      force.push_back(std::hypot(l.fj_x[k], l.fj_y[k]));
+      force.push_back(contact_force[k]);
       bonded.push_back(0);
     }
   for (std::size_t k = 0; k < b.size(); ++k) {

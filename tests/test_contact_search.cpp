@@ -70,14 +70,28 @@ TEST_CASE("cell grid finds exactly the brute-force pair set on random polydisper
         const auto expect = brute_force(p, skin);
         CHECK(listed(list) == expect);
         CHECK(list.size() == expect.size());  // no duplicates
-        // the transposed index lists every pair once under its partner
+        // local pairs (j in i's block) first, then remote ones, each with its own slot; the
+        // transposed index lists every remote pair's slot once under its partner, ascending
+        std::vector<std::uint32_t> partner_of_slot;
+        for (std::uint32_t i = 0; i < p.size(); ++i) {
+          const std::uint32_t block_end = (i / kPairBlock + 1) * kPairBlock;
+          for (std::uint32_t c = list.offset[i]; c < list.offset[i + 1]; ++c) {
+            CHECK((c < list.split[i]) == (list.partner[c] < block_end));
+            if (c >= list.split[i]) {
+              CHECK(list.slot_base[i] + (c - list.split[i]) == partner_of_slot.size());
+              partner_of_slot.push_back(list.partner[c]);
+            }
+          }
+        }
+        CHECK(list.fj_x.size() == partner_of_slot.size());
         std::size_t t = 0;
         for (std::uint32_t j = 0; j + 1 < list.by_partner_offset.size(); ++j)
           for (std::uint32_t k = list.by_partner_offset[j]; k < list.by_partner_offset[j + 1]; ++k) {
-            CHECK(list.partner[list.by_partner[k]] == j);
+            CHECK(partner_of_slot[list.by_partner[k]] == j);
+            if (k > list.by_partner_offset[j]) CHECK(list.by_partner[k] > list.by_partner[k - 1]);
             ++t;
           }
-        CHECK(t == list.size());
+        CHECK(t == partner_of_slot.size());
       }
     }
   }
