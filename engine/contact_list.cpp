@@ -39,6 +39,12 @@ void release(std::vector<T>& v) {
 
 }  // namespace
 
+std::uint32_t pair_block_bits(std::size_t n) {
+  std::uint32_t bits = 8;
+  while (bits < 12 && (std::size_t{1} << (bits + 1)) * 64 <= n) ++bits;
+  return bits;
+}
+
 void rebuild_contact_list(const Particles& p, const ContactListOptions& opt,
                           const BondList* bonds, CellGrid& grid, ContactList& list) {
   const std::size_t n = p.size();
@@ -99,11 +105,12 @@ void rebuild_contact_list(const Particles& p, const ContactListOptions& opt,
 
   // Local pairs first within each particle's sorted partners; slots for the remote ones, in
   // pair order. The transposed index is built serially in ascending slot order.
+  const std::uint32_t bits = pair_block_bits(n);
   std::vector<std::uint32_t> split(n), slot_base(n);
   std::uint32_t slots = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t block_end =
-        ((static_cast<std::uint32_t>(i) >> kPairBlockBits) + 1) << kPairBlockBits;
+        ((static_cast<std::uint32_t>(i) >> bits) + 1) << bits;
     std::uint32_t c = list.offset[i];
     while (c < list.offset[i + 1] && list.partner[c] < block_end) ++c;
     split[i] = c;
@@ -122,6 +129,7 @@ void rebuild_contact_list(const Particles& p, const ContactListOptions& opt,
         by_partner[fill[list.partner[c]]++] = slot_base[i] + (c - split[i]);
   }
 
+  list.block_bits = bits;
   list.split = std::move(split);
   list.slot_base = std::move(slot_base);
   list.by_partner_offset = std::move(t_offset);

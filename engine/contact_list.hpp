@@ -8,8 +8,8 @@
 //
 // Layout for a race-free, thread-count-independent force pass:
 //  - pairs are grouped by their first particle i (CSR `offset`), sorted by j within i;
-//  - particles fall into fixed blocks of kPairBlock consecutive indices, the force pass's unit
-//    of work. A pair whose j lies in i's block is "local": the block's one thread adds j's
+//  - particles fall into blocks of 2^block_bits consecutive indices, the force pass's unit of
+//    work; the block size depends on the particle count only (pair_block_bits). A pair whose j lies in i's block is "local": the block's one thread adds j's
 //    share to j's accumulators directly. A pair that reaches into a later block is "remote":
 //    j's share goes to the pair's slot, gathered later, per particle, through the transposed
 //    index `by_partner` in ascending slot order. Since j > i and partners are sorted, a
@@ -27,13 +27,16 @@ namespace dssi {
 
 class BondList;
 
-// Particles per block of the force pass (a power of two).
-inline constexpr std::uint32_t kPairBlockBits = 10;
-inline constexpr std::uint32_t kPairBlock = 1u << kPairBlockBits;
+// log2 of the particles per block of the force pass for n particles: at least 64 blocks, so
+// that a static split over a few threads is even to within a few per cent, of 256 to 4096
+// particles (larger blocks keep more pairs inside one). A function of n alone: the blocks fix
+// the order of every sum, so they must not depend on the thread count.
+std::uint32_t pair_block_bits(std::size_t n);
 
 struct ContactList {
   std::vector<std::uint32_t> offset;   // size n + 1
   std::vector<std::uint32_t> partner;  // j of each pair
+  std::uint32_t block_bits = 8;          // blocks of 2^block_bits particles
   std::vector<std::uint32_t> split;      // per particle: its first remote pair
   std::vector<std::uint32_t> slot_base;  // per particle: the slot of its first remote pair
   std::vector<double> tangential;      // history xi (empty when the scene has no friction)

@@ -78,11 +78,12 @@ void contact_forces(Particles& p, const PairTable& table, ContactList& list, dou
   double* __restrict fy = p.fy.data();
   double* __restrict torque = p.torque.data();
 
-  const auto blocks = static_cast<std::int64_t>((n + kPairBlock - 1) / kPairBlock);
+  const std::size_t block = std::size_t{1} << list.block_bits;
+  const auto blocks = static_cast<std::int64_t>((n + block - 1) / block);
 #pragma omp parallel for schedule(static) if (worth_parallel(n))
   for (std::int64_t b = 0; b < blocks; ++b) {
-    const std::size_t begin = static_cast<std::size_t>(b) * kPairBlock;
-    const std::size_t end = std::min(n, begin + kPairBlock);
+    const std::size_t begin = static_cast<std::size_t>(b) * block;
+    const std::size_t end = std::min(n, begin + block);
     std::fill(fx + begin, fx + end, 0.0);
     std::fill(fy + begin, fy + end, 0.0);
     std::fill(torque + begin, torque + end, 0.0);

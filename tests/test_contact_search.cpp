@@ -74,7 +74,8 @@ TEST_CASE("cell grid finds exactly the brute-force pair set on random polydisper
         // transposed index lists every remote pair's slot once under its partner, ascending
         std::vector<std::uint32_t> partner_of_slot;
         for (std::uint32_t i = 0; i < p.size(); ++i) {
-          const std::uint32_t block_end = (i / kPairBlock + 1) * kPairBlock;
+          const std::uint32_t block = 1u << list.block_bits;
+          const std::uint32_t block_end = (i / block + 1) * block;
           for (std::uint32_t c = list.offset[i]; c < list.offset[i + 1]; ++c) {
             CHECK((c < list.split[i]) == (list.partner[c] < block_end));
             if (c >= list.split[i]) {

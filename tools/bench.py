@@ -4,6 +4,7 @@
     tools/bench.py [--sizes 10k 100k 1m] [--physics full friction frictionless] [--threads 1 2]
                    [--reps 3] [--no-lammps] [-o out/bench]
     tools/bench.py --check [--steps 20000]     # same physics? Z and kinetic energy, both engines
+    tools/bench.py --scenes-only DIR [--sizes ...]   # just write the dssi scenes (for tools/ab.sh)
 
 For each bed size (the settled 10,000-disk bed of experiments/bench/settled.yaml, tiled along x
 for 100,000 and 1,000,000), physics (full: friction + rolling resistance + damping; friction:
@@ -184,10 +185,18 @@ def main():
     ap.add_argument("-o", "--out", default=os.path.join(ROOT, "out", "bench"))
     ap.add_argument("--check", action="store_true", help="compare the physics: Z and kinetic energy after --steps")
     ap.add_argument("--steps", type=int, default=20000)
+    ap.add_argument("--scenes-only", metavar="DIR", help="write the dssi scenes (SIZE_PHYSICS.yaml) to DIR and stop")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     work = tempfile.mkdtemp(prefix="dssi_bench_")
     csv_path = os.path.join(ROOT, "experiments", "bench", "settled_10k.csv")
+    if a.scenes_only:
+        os.makedirs(a.scenes_only, exist_ok=True)
+        for size in a.sizes:
+            for physics in a.physics:
+                with open(os.path.join(a.scenes_only, f"{size}_{physics}.yaml"), "w") as f:
+                    f.write(dssi_scene(SIZES[size], physics, STEPS[size], csv_path))
+        return 0
     if a.check:
         check_physics(a.exe, csv_path, a.physics, a.steps, work)
         return 0
