@@ -109,8 +109,7 @@ void rebuild_contact_list(const Particles& p, const ContactListOptions& opt,
   std::vector<std::uint32_t> split(n), slot_base(n);
   std::uint32_t slots = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t block_end =
-        ((static_cast<std::uint32_t>(i) >> bits) + 1) << bits;
+    const std::size_t block_end = ((i >> bits) + 1) << bits;
     std::uint32_t c = list.offset[i];
     while (c < list.offset[i + 1] && list.partner[c] < block_end) ++c;
     split[i] = c;

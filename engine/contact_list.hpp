@@ -9,12 +9,13 @@
 // Layout for a race-free, thread-count-independent force pass:
 //  - pairs are grouped by their first particle i (CSR `offset`), sorted by j within i;
 //  - particles fall into blocks of 2^block_bits consecutive indices, the force pass's unit of
-//    work; the block size depends on the particle count only (pair_block_bits). A pair whose j lies in i's block is "local": the block's one thread adds j's
-//    share to j's accumulators directly. A pair that reaches into a later block is "remote":
-//    j's share goes to the pair's slot, gathered later, per particle, through the transposed
-//    index `by_partner` in ascending slot order. Since j > i and partners are sorted, a
-//    particle's local pairs come first: [offset[i], split[i]) local, [split[i], offset[i+1])
-//    remote, slot = c - split[i] + slot_base[i].
+//    work; the block size depends on the particle count only (pair_block_bits). A pair whose j
+//    lies in i's block is "local": the block's one thread adds j's share to j's accumulators
+//    directly. A pair that reaches into a later block is "remote": j's share goes to the pair's
+//    slot, gathered later, per particle, through the transposed index `by_partner` in
+//    ascending slot order. Since j > i and partners are sorted, a particle's local pairs come
+//    first: [offset[i], split[i]) local, [split[i], offset[i+1]) remote, and remote pair c has
+//    slot slot_base[i] + (c - split[i]).
 //  The blocks, not the threads, fix every sum's order, so results do not depend on the thread
 //  count; in a spatially ordered packing most pairs are local and need neither slot nor gather.
 #include <cstdint>

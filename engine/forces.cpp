@@ -102,9 +102,8 @@ void contact_forces(Particles& p, const PairTable& table, ContactList& list, dou
         ti += l.t_i;
       }
       // remote pairs: j's share waits in the pair's slot for the gather
-      const std::uint32_t s0 = slot_base[i] - split[i];
       for (std::uint32_t c = split[i]; c < off[i + 1]; ++c) {
-        const std::uint32_t s = s0 + c;
+        const std::uint32_t s = slot_base[i] + (c - split[i]);
         if (!pair(i, partner[c], c, l)) {
           fjx[s] = fjy[s] = tj[s] = 0;
           continue;

@@ -1,8 +1,9 @@
 #pragma once
 // Leapfrog Verlet (seed paper section 2, after Sullivan 2011), fused with the force gather.
 //
-// For each particle, in one pass: total force at t_n = its own pairs' share (left in fx by the
-// force pass) + its partner shares in ascending pair order + its bonds + gravity + group loads;
+// For each particle, in one pass: total force at t_n = what the force pass left in fx (its own
+// pairs' share and the shares of pairs within its block) + the slots of its pairs from earlier
+// blocks in ascending slot order + its bonds + gravity + group loads;
 // then the kick v_{n+1/2} = v_{n-1/2} + a_n dt, the prescribed velocities, and the drift
 // x_{n+1} = x_n + v_{n+1/2} dt. Returns the largest squared displacement since the contact list
 // was built, for the skin criterion (a max reduction, exact in any order).
