@@ -115,36 +115,42 @@ TEST_CASE("stiffness ratio (fast): frequency and settlement of the 3-disk chain"
   CHECK(num(rows.back(), "settlement") > num(rows.front(), "settlement"));
 }
 
+namespace {
+
+// Runs a two-job matrix on `scene` (`rest`: its set and axes) whose second job fails; returns
+// the table after checking that the runner exits 1 and that the first job still ran.
+std::vector<CsvRow> run_matrix_with_failure(const std::string& name, const std::string& scene,
+                                            const std::string& rest) {
+  const auto d = fresh_dir("mx_" + name);
+  write_file(d, "m.yaml", "name: " + name + "\nscene: " + source_path(scene) + "\n" + rest);
+  CHECK(run_dssi("matrix run " + (d / "m.yaml").string() + " -o " + (d / "out").string(), d / "log") == 1);
+  auto rows = read_csv(d / "out" / "results.csv");
+  REQUIRE(rows.size() == 2);
+  CHECK(rows[0].at("status") == "ok");
+  CHECK(rows[1].at("status") == "failed");
+  CHECK(read_file(d / "out" / "tables.md").find("1 ok, 1 failed") != std::string::npos);
+  return rows;
+}
+
+}  // namespace
+
 TEST_CASE("a failed job is recorded with its error and the others still run") {
-  const auto d = fresh_dir("mx_fail");
-  write_file(d, "m.yaml", "name: fail\nscene: " + source_path("experiments/stiffness_ratio/column.yaml") + R"(
+  const auto rows = run_matrix_with_failure("fail", "experiments/stiffness_ratio/column.yaml", R"(
 set: {duration: 0.2, analysis.mean.from: 0.1, analysis.mean.to: 0.2, analysis.natural_frequency.to: 0.2}
 axes:
   dt: {path: dt, values: [1.0e-4, 0.05]}
 )");
-  CHECK(run_dssi("matrix run " + (d / "m.yaml").string() + " -o " + (d / "out").string(), d / "log") == 1);
-  const auto rows = read_csv(d / "out" / "results.csv");
-  REQUIRE(rows.size() == 2);
-  CHECK(rows[0].at("status") == "ok");
-  CHECK(rows[1].at("status") == "failed");
   CHECK(rows[1].at("error").find("critical") != std::string::npos);
-  CHECK(read_file(d / "out" / "tables.md").find("1 ok, 1 failed") != std::string::npos);
 }
 
 TEST_CASE("a job that blows up mid-run is marked failed in the table with the watch's message") {
   // the undamped lattice of the dt sweep at 1.2 of its critical step: it starts (the scene asks
   // for an unstable dt) and the blow-up watch stops it; at 0.5 it runs to the end
-  const auto d = fresh_dir("mx_blowup");
-  write_file(d, "m.yaml", "name: blowup\nscene: " + source_path("experiments/accuracy/lattice.yaml") + R"(
+  const auto rows = run_matrix_with_failure("blowup", "experiments/accuracy/lattice.yaml", R"(
 set: {duration: 0.05, analysis: null}
 axes:
   fraction: {path: accuracy, values: [0.5, 1.2]}
 )");
-  CHECK(run_dssi("matrix run " + (d / "m.yaml").string() + " -o " + (d / "out").string(), d / "log") == 1);
-  const auto rows = read_csv(d / "out" / "results.csv");
-  REQUIRE(rows.size() == 2);
-  CHECK(rows[0].at("status") == "ok");
-  CHECK(rows[1].at("status") == "failed");
   CHECK(rows[1].at("error").find("blow-up at step") != std::string::npos);
   CHECK(rows[1].at("error").find("dt / critical = 1.200") != std::string::npos);
   // stopped early: a full run at 1.2 would take 0.5 / 1.2 of the steps of the run at 0.5

@@ -51,13 +51,8 @@ def plot_dt(out, figures):
         data = sorted(data, key=lambda r: float(r["fraction"]))
         steps = [float(r["steps"]) / float(data[-1]["steps"]) for r in data]
         labelled(ax, steps, [max(err(r), 1e-6) for r in data], [r["fraction"] for r in data], label=label)
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("cost: steps, relative to dt = 0.9 dt_c")
-    ax.set_ylabel("relative error")
-    ax.set_title("dt as a fraction of the critical step (labels)")
-    ax.legend(fontsize=8)
-    save(fig, figures, "tradeoff_dt.png")
+    finish(fig, ax, "cost: steps, relative to dt = 0.9 dt_c", "relative error",
+           "dt as a fraction of the critical step (labels)", figures, "tradeoff_dt.png")
 
 
 def plot_count(out, figures):
@@ -70,13 +65,8 @@ def plot_count(out, figures):
     for key, label in (("poisson_ratio_affine", "Poisson ratio"), ("young_modulus_affine", "Young's modulus")):
         err = [abs(float(r[key]) / float(r[key + "_analytic"]) - 1) for r in data]
         labelled(ax, wall, err, [r["particles"] for r in data], label=label)
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("wall time of one run, one thread (s)")
-    ax.set_ylabel("|error| against the hexagonal formula")
-    ax.set_title("particle count of the study-2 sample (labels: disks)")
-    ax.legend(fontsize=8)
-    save(fig, figures, "tradeoff_count.png")
+    finish(fig, ax, "wall time of one run, one thread (s)", "|error| against the hexagonal formula",
+           "particle count of the study-2 sample (labels: disks)", figures, "tradeoff_count.png")
 
 
 def plot_skin(out, figures):
@@ -113,13 +103,19 @@ def plot_settlement(out, figures):
     med_t = [statistics.median(float(r["wall_time_s"]) for r in by[c]) for c in counts]
     med_e = [statistics.median(float(r["settlement_relative_error"]) for r in by[c]) for c in counts]
     labelled(ax, med_t, med_e, [str(c) for c in counts], label="median of 3 beds (grey: each bed)")
+    finish(fig, ax, "wall time of one footing run, one thread (s)", "RMS(DEM - elastic) / elastic peak",
+           "strip footing increment: grains in the bed (labels)", figures, "tradeoff_settlement.png")
+
+
+def finish(fig, ax, xlabel, ylabel, title, figures, name):
+    """Log-log axes, labels, legend, and the PNG."""
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xlabel("wall time of one footing run, one thread (s)")
-    ax.set_ylabel("RMS(DEM - elastic) / elastic peak")
-    ax.set_title("strip footing increment: grains in the bed (labels)")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
     ax.legend(fontsize=8)
-    save(fig, figures, "tradeoff_settlement.png")
+    save(fig, figures, name)
 
 
 def save(fig, figures, name):
