@@ -253,12 +253,14 @@ loads:
     }
   }
   CAPTURE(apex);
-  CHECK(checks > 1000);
+  // the watch was consulted every 10 steps from the pulse's end to the end of the run
+  CHECK(checks + 1 >= static_cast<std::uint64_t>((4.0 - t_start) / (10 * dt)));
   CHECK(highest <= apex + 1e-12);
   CHECK(highest >= apex - g * dt * dt / 8 - 1e-12);
   CHECK(t_touch >= t_land - 1e-9);
   CHECK(t_touch <= t_land + dt + 1e-9);
-  // landed, bounced and came to rest at the static overlap m g / k
+  // landed, bounced and came to rest at the static overlap m g / k: the contact mode (zeta 0.5,
+  // 316 1/s) has decayed by e^-400 since the landing, so what is left is rounding
   CHECK(std::abs(p.vy[1]) < 1e-9);
   CHECK((2 * r - p.y[1]) == doctest::Approx(m * g / k).epsilon(1e-6));
 }
@@ -296,7 +298,9 @@ particles:
   }
   const double D = R + r - delta, y_rest = std::sqrt(D * D - r * r);
   World w(spec.scene);
-  // the vertical mode, omega = sqrt(2 k / m) = 319 1/s at zeta 0.5, decays as e^-160 in 1 s
+  // the vertical mode (two springs and dashpots in parallel: omega = sqrt(2 k / m) = 319 1/s,
+  // zeta 0.71) decays as e^-225 in 1 s; the horizontal one is barely damped but never excited:
+  // the disk starts exactly over the gap, so symmetry keeps it there
   w.run(static_cast<std::uint64_t>(1.0 / w.dt()));
   const Particles& p = w.particles();
   const std::size_t big = p.size() - 1;
