@@ -49,6 +49,12 @@ CriticalStep critical_time_step(const Particles& p, const PairTable& table,
   return best;
 }
 
+double pass_through_depth(const Particles& p, std::size_t i, std::size_t j) {
+  if (p.fixed[i]) return p.radius[j];
+  if (p.fixed[j]) return p.radius[i];
+  return std::min(p.radius[i], p.radius[j]);
+}
+
 Overlap deepest_overlap(const Particles& p, const ContactList& list) {
   Overlap worst;
   const std::size_t n = p.size();
@@ -57,8 +63,8 @@ Overlap deepest_overlap(const Particles& p, const ContactList& list) {
       const std::size_t j = list.partner[k];
       const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
       const double depth = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy);
-      const double ratio = depth / std::min(p.radius[i], p.radius[j]);
-      if (ratio > worst.ratio) worst = {i, j, ratio};
+      const double ratio = depth / pass_through_depth(p, i, j);
+      if (ratio > worst.ratio) worst = {i, j, depth, ratio};
     }
   return worst;
 }

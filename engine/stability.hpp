@@ -27,13 +27,23 @@ CriticalStep critical_time_step(const Particles& p, const PairTable& table,
 
 struct ContactList;
 
-// The deepest overlap among the listed contact pairs, relative to the smaller radius:
-// (r_i + r_j - |x_i - x_j|) / min(r_i, r_j). Bonded pairs are not in the list (their gap is an
-// elastic state, not a penetration). ratio = 0 with no overlap.
+// The deepest overlap among the listed contact pairs, measured against the depth at which one
+// disk of the pair can pass through the other's side of the packing (docs/physics.md, "Blow-up
+// detection"):
+//   pass_through_depth(i, j) = r_free             when the partner is fixed
+//                            = min(r_i, r_j)      when both move
+// A disk of radius r pressed between two touching disks reaches the line of their centres, and
+// so escapes through them, at an overlap of exactly r with each, whatever their size; the
+// linear law repels at any depth until the centres coincide, so it sets no smaller limit.
+// A fixed disk never passes, so against a fixed one only the free disk's radius counts.
+// ratio = depth / pass_through_depth; 0 with no overlap. Bonded pairs are not in the list
+// (their gap is an elastic state, not a penetration).
 struct Overlap {
   std::size_t i = 0, j = 0;
+  double depth = 0;  // m
   double ratio = 0;
 };
+double pass_through_depth(const Particles& p, std::size_t i, std::size_t j);
 Overlap deepest_overlap(const Particles& p, const ContactList& list);
 
 // Index of the first particle with a non-finite position or velocity, if any.

@@ -17,6 +17,7 @@ struct NaturalFrequencySpec {
 struct SteadyResponseSpec {
   std::size_t column = 0;
   double frequency = 0, from = 0, to = 0;
+  double phase_origin = 0;         // t0 of the force's sin(2 pi f (t - t0)), for the phase
   std::optional<double> analytic;  // expected steady amplitude
 };
 // The mean of a recorded quantity over a window: a static settlement read through the residual

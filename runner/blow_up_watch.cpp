@@ -14,11 +14,13 @@ std::optional<std::string> BlowUpWatch::check(const World& w) {
   const Overlap o = deepest_overlap(w.particles(), w.contacts());
   if (o.ratio > limits_.max_overlap) {
     const Particles& p = w.particles();
+    const auto role = [&](std::size_t k) { return p.fixed[k] ? "fixed" : "free"; };
     return fmt::format(
-        "{}: particles {} and {} overlap by {:.3g} of the smaller radius (limit {}); likely cause: a contact "
-        "too soft for its load (overlap = force / k_n), {}, or a prescribed motion driving a particle into "
-        "another (radii {:.4g} and {:.4g} m)",
-        where, o.i, o.j, o.ratio, limits_.max_overlap, cause_dt, p.radius[o.i], p.radius[o.j]);
+        "{}: particles {} and {} overlap by {:.4g} m, {:.3g} of the depth at which one passes through the other "
+        "({:.4g} m, limit {}); likely cause: a contact too soft for its load (overlap = force / k_n), {}, or a "
+        "prescribed motion driving a particle into another (radii {:.4g} m {} and {:.4g} m {})",
+        where, o.i, o.j, o.depth, o.ratio, pass_through_depth(p, o.i, o.j), limits_.max_overlap, cause_dt,
+        p.radius[o.i], role(o.i), p.radius[o.j], role(o.j));
   }
   const double ke = kinetic_energy(w.particles());
   growing_ = (last_ke_ > 0 && ke > limits_.growth * last_ke_) ? growing_ + 1 : 0;

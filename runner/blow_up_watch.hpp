@@ -1,6 +1,7 @@
 #pragma once
 // Run-time blow-up detection, checked at every record step: a non-finite state, an overlap
-// deeper than a fraction of the smaller radius, or kinetic energy growing tenfold in each of three
+// that reaches the depth at which one disk passes through the other's side (pass_through_depth:
+// the free disk's radius against a fixed one, the smaller radius between two free ones), or kinetic energy growing tenfold in each of three
 // record intervals in a row (the exponential growth of an unstable integration, which no load
 // or release of the scenes here produces). The run then stops as failed, with a message naming
 // the step, the particles and the likely cause.
@@ -13,7 +14,7 @@
 namespace dssi::runner {
 
 struct BlowUpLimits {
-  double max_overlap = 0.5;  // of the smaller radius of the pair
+  double max_overlap = 1.0;  // of the pair's pass-through depth (engine/stability.hpp)
   double growth = 10;        // kinetic-energy factor per record interval...
   int intervals = 3;         // ...for this many intervals in a row
 };

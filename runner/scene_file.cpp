@@ -823,11 +823,12 @@ class SceneParser {
       f.analytic = in_.number(n, p, "analytic");
       if (c) { f.column = *c; out.natural_frequency = f; }
     }
-    if (const Node n = a["steady_response"]; n && in_.check_map(n, join(path, "steady_response"), {"quantity", "frequency", "from", "to", "analytic"})) {
+    if (const Node n = a["steady_response"]; n && in_.check_map(n, join(path, "steady_response"), {"quantity", "frequency", "from", "to", "phase_origin", "analytic"})) {
       const std::string p = join(path, "steady_response");
       SteadyResponseSpec f;
       const auto c = windowed(n, p, f.from, f.to);
       f.frequency = in_.positive(n, p, "frequency", in_.number(n, p, "frequency", true).value_or(1));
+      f.phase_origin = in_.number(n, p, "phase_origin").value_or(0);
       f.analytic = in_.number(n, p, "analytic");
       if (c) { f.column = *c; out.steady_response = f; }
     }
@@ -904,6 +905,7 @@ class SceneParser {
     else if (name == "potential_energy") q.kind = Quantity::Kind::potential_energy;
     else if (name == "contacts") q.kind = Quantity::Kind::contacts;
     else if (name == "bonds") q.kind = Quantity::Kind::bonds;
+    else if (name == "max_overlap") q.kind = Quantity::Kind::max_overlap;
     else if (name.rfind("contacts.", 0) == 0) {
       // contacts.<group a>.<group b>: closed contacts between the two groups
       const std::string rest = name.substr(9);
@@ -925,7 +927,7 @@ class SceneParser {
       const std::string tail = b != std::string::npos ? name.substr(b + 1) : "";
       const auto f = fields.find(tail);
       if ((head != "group" && head != "particle") || mid.empty() || f == fields.end()) {
-        in_.error(at, path, "unknown quantity '" + name + "' (kinetic_energy, potential_energy, contacts, bonds, "
+        in_.error(at, path, "unknown quantity '" + name + "' (kinetic_energy, potential_energy, contacts, bonds, max_overlap, "
                             "contacts.<group>.<group>, group.<name>.<field>, particle.<index>.<field>; fields: x y vx vy omega theta ux uy fx fy torque, "
                             "and for groups height width)");
         return;

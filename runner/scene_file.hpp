@@ -17,7 +17,7 @@ enum class Field { x, y, vx, vy, omega, theta, ux, uy, fx, fy, torque, height, w
 
 struct Quantity {
   enum class Kind {
-    kinetic_energy, potential_energy, contacts, bonds, group, particle, contacts_between
+    kinetic_energy, potential_energy, contacts, bonds, group, particle, contacts_between, max_overlap
   };
   Kind kind = Kind::kinetic_energy;
   std::size_t index = 0;   // group id or particle id

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "engine/stability.hpp"
+
 #include <algorithm>
 
 namespace dssi::runner {
@@ -84,6 +86,8 @@ double evaluate(const Quantity& q, const World& w, const std::vector<std::vector
     }
     case Quantity::Kind::contacts: return static_cast<double>(touching_contacts(w));
     case Quantity::Kind::bonds: return static_cast<double>(w.bonds().size());
+    // the blow-up watch's measure: deepest overlap over its pair's pass-through depth
+    case Quantity::Kind::max_overlap: return deepest_overlap(p, w.contacts()).ratio;
     case Quantity::Kind::contacts_between:
       return static_cast<double>(touching_contacts_between(w, q.index, q.index2));
     case Quantity::Kind::particle: return field_of(p, q.index, q.field);

@@ -79,8 +79,10 @@ std::vector<StudyResult> evaluate_analyses(const AnalysisSpec& a, const World& w
   if (a.steady_response) {
     const auto& s = *a.steady_response;
     const auto win = analysis::window(signal(series, s.column), s.from, s.to);
-    out.push_back({"steady_frequency", "Hz", analysis::dominant_frequency(win).fft_hz, s.frequency, std::nullopt});
-    out.push_back({"steady_amplitude", "m", analysis::amplitude_at(win, s.frequency), std::nullopt, s.analytic});
+    const auto r = analysis::steady_response(win, s.frequency, s.phase_origin);
+    out.push_back({"steady_frequency", "Hz", r.frequency, s.frequency, std::nullopt});
+    out.push_back({"steady_amplitude", "m", r.amplitude, std::nullopt, s.analytic});
+    out.push_back({"steady_phase", "deg", r.phase_deg, std::nullopt, std::nullopt});
   }
   if (a.mean) {
     const auto& m = *a.mean;

@@ -1,6 +1,7 @@
 // The analyses on synthetic signals with known answers.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -59,17 +60,48 @@ TEST_CASE("dominant frequency under creep: min_frequency ignores the slow part")
   CHECK(e.zero_crossing_hz == doctest::Approx(f).epsilon(0.003));
 }
 
-TEST_CASE("steady amplitude at a known frequency - and windowing") {
+TEST_CASE("steady response of a sinusoid on a quadratic trend - and windowing") {
+  // the model is exact here, so frequency, amplitude and phase come back to rounding
   Signal s;
   for (int i = 0; i <= 4000; ++i) {
     const double t = 5e-4 * i;
     s.t.push_back(t);
-    s.y.push_back(t < 1 ? 0.0 : -1e-3 + 2.5e-5 * std::sin(2 * kPi * 1.92 * t + 1.1));
+    s.y.push_back(t < 1 ? 0.0 : -1e-3 - 4e-6 * t + 3e-6 * t * t + 2.5e-5 * std::sin(2 * kPi * 1.92 * (t - 0.4) - 0.7));
   }
   const Signal steady = window(s, 1.0, 2.0);
   CHECK(steady.t.front() == doctest::Approx(1.0));
   CHECK(steady.t.back() == doctest::Approx(2.0));
-  CHECK(amplitude_at(steady, 1.92) == doctest::Approx(2.5e-5).epsilon(1e-9));
+  const SteadyResponse r = steady_response(steady, 1.92, 0.4);
+  CHECK(r.amplitude == doctest::Approx(2.5e-5).epsilon(1e-9));
+  CHECK(r.phase_deg == doctest::Approx(-0.7 * 180 / kPi).epsilon(1e-9));
+  CHECK(r.frequency == doctest::Approx(1.92).epsilon(1e-8));
+}
+
+TEST_CASE("steady response after a transient on a creep: the forcing frequency to 0.1 percent") {
+  // Study 6's signal: from t0 = 0.4 s a 75 um response at 1.92 Hz (lagging by 0.3 rad), the
+  // free vibration the sudden sine starts (150 um at 7.9 Hz, zeta 0.1), and a creep of 20 um
+  // with a 2 s time constant, read over 1.5-3.5 s as the study does. An FFT peak of that window
+  // sits within half a padded bin of 1.92 Hz at best (the old analysis read 1.9448 Hz from the
+  // real run); the fit at the forcing frequency has two errors, each derived:
+  // - the transient, B = 150 um exp(-zeta w_n 1.1 s) = 0.63 um at the window's start and
+  //   decaying, leaks into a fit T = 2 s long at most B / (pi T (f_n - f)) = 0.017 um: 0.02 %;
+  // - the creep's part beyond the quadratic, its cubic term y''' h^3 / 6 = 2.4e-7 m (h = 1 s),
+  //   projects onto a sinusoid of f T = 3.8 periods by about 1 / (pi f T) of itself: 0.03 %.
+  const double f = 1.92, fn = 7.9, zeta = 0.1, t0 = 0.4, a = 75e-6;
+  const double wn = 2 * kPi * fn, wd = wn * std::sqrt(1 - zeta * zeta);
+  Signal s;
+  for (int i = 0; i <= 7000; ++i) {
+    const double t = 5e-4 * i, tau = std::max(0.0, t - t0);
+    const double steady = t < t0 ? 0.0 : a * std::sin(2 * kPi * f * tau - 0.3);
+    const double transient = t < t0 ? 0.0 : 150e-6 * std::exp(-zeta * wn * tau) * std::sin(wd * tau);
+    const double creep = -2e-5 * (1 - std::exp(-tau / 2.0));
+    s.t.push_back(t);
+    s.y.push_back(-0.034 + creep + steady + transient);
+  }
+  const SteadyResponse r = steady_response(window(s, 1.5, 3.5), f, t0);
+  CHECK(r.frequency == doctest::Approx(f).epsilon(1e-3));
+  CHECK(r.amplitude == doctest::Approx(a).epsilon(1e-3));
+  CHECK(r.phase_deg == doctest::Approx(-0.3 * 180 / kPi).epsilon(1e-3));
 }
 
 TEST_CASE("E and nu from the sample's heights and widths (eqs 9-10)") {

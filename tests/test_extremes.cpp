@@ -72,7 +72,7 @@ TEST_CASE("dt from 0.05 to 0.98 of the critical step runs - 1.05 and 1.2 are sto
   }
 }
 
-TEST_CASE("an overlap beyond half the smaller radius stops the run naming the pair") {
+TEST_CASE("an overlap past the pass-through depth stops the run naming the pair") {
   // a 1 kg disk on a 100 N/m contact under gravity would rest at m g / k = 0.098 m of overlap,
   // twice its radius: a contact far too soft for its load
   test::MaterialSpec m;
@@ -88,9 +88,11 @@ TEST_CASE("an overlap beyond half the smaller radius stops the run naming the pa
   REQUIRE_FALSE(o.ok);
   CHECK(o.error.find("particles 0 and 1 overlap by") != std::string::npos);
   CHECK(o.error.find("too soft for its load") != std::string::npos);
-  // it stops when the overlap first passes r / 2 = 0.025 m: falling from rest, y = g t^2 / 2 at
-  // most, so not before t = sqrt(2 * 0.025 / g) = 71 ms
-  CHECK(static_cast<double>(o.steps) * 1e-3 >= 0.071);
+  CHECK(o.error.find("radii 0.05 m fixed and 0.05 m free") != std::string::npos);
+  // it stops when the overlap first passes the free disk's radius, 0.05 m (against a fixed disk
+  // only the free one can pass): falling from rest, y = g t^2 / 2 at most, so not before
+  // t = sqrt(2 * 0.05 / g) = 101 ms
+  CHECK(static_cast<double>(o.steps) * 1e-3 >= 0.101);
   CHECK(static_cast<double>(o.steps) * 1e-3 < 0.5);
 }
 

@@ -98,3 +98,36 @@ TEST_CASE("fully prescribed particles do not limit the critical dt - partly pres
   CHECK(driven_dt > 100 * free_dt);
   CHECK(partly_dt == free_dt);
 }
+
+TEST_CASE("pass-through depth: a grain between two touching boundary disks reaches their line at an overlap of its own radius") {
+  // Two fixed disks of radius r touching at x = 0, a free grain of radius R above the gap at
+  // height h: its overlap with each is R + r - sqrt(r^2 + h^2), so its centre reaches the line
+  // of their centres (h = 0), where it escapes, at an overlap of exactly R whatever r is.
+  test::MaterialSpec m;
+  m.k_n = 1e6;
+  for (const auto& [r, big_r] : {std::pair{0.00125, 0.0036}, std::pair{0.005, 0.001}}) {
+    CAPTURE(r);
+    CAPTURE(big_r);
+    for (double h : {0.0, 0.3 * r, 0.5 * big_r}) {
+      CAPTURE(h);
+      Scene s = test::empty_scene(1e-6, {test::material(m)});
+      s.particles.add(test::disk(s, -r, 0, r, 0, true));
+      s.particles.add(test::disk(s, r, 0, r, 0, true));
+      s.particles.add(test::disk(s, 0, h, big_r));
+      World w(s);
+      const Overlap o = deepest_overlap(w.particles(), w.contacts());
+      const double depth = big_r + r - std::hypot(r, h);
+      CHECK(pass_through_depth(w.particles(), o.i, o.j) == big_r);
+      CHECK(o.depth == doctest::Approx(depth).epsilon(1e-12));
+      CHECK(o.ratio == doctest::Approx(depth / big_r).epsilon(1e-12));
+    }
+  }
+  // between two free disks either may pass: the smaller radius counts
+  Scene s = test::empty_scene(1e-6, {test::material(m)});
+  s.particles.add(test::disk(s, 0, 0, 0.004));
+  s.particles.add(test::disk(s, 0.005, 0, 0.002));
+  World w(s);
+  const Overlap o = deepest_overlap(w.particles(), w.contacts());
+  CHECK(o.depth == doctest::Approx(0.001));
+  CHECK(o.ratio == doctest::Approx(0.5));
+}

@@ -13,7 +13,9 @@ search: {skin: 0.0006}
 materials:
   soil:       {density: 12105, k_n: 9.0e5, k_t: 1.9e5, c_n: 50, c_t: 54, mu_t: 0.1, mu_r: 0.1, rolling: constant}
   boundary:   {density: 12105, k_n: 1.8e7, k_t: 3.8e6, c_n: 500, c_t: 54, mu_t: 0.1, mu_r: 0.1, rolling: constant}
-  foundation: {density: 12105, k_n: 1.8e7, k_t: 3.8e6, c_n: 500, c_t: 54, mu_t: 0.1, mu_r: 0.1, rolling: constant, bonded: true}
+  # four times the soil's density: a foundation of 114 kg whose weight (1120 N) is 0.69 of the
+  # force's amplitude, so that it hops and lands as in fig. 12 instead of flying 2 m (README.md)
+  foundation: {density: 48420, k_n: 1.8e7, k_t: 3.8e6, c_n: 500, c_t: 54, mu_t: 0.1, mu_r: 0.1, rolling: constant, bonded: true}
 pairs:
   - {materials: [soil, boundary], k_n: 9.0e5, k_t: 1.9e5, c_n: 50, c_t: 54}
   - {materials: [soil, foundation], k_n: 9.0e5, k_t: 1.9e5, c_n: 50, c_t: 54, bonded: false}
@@ -29,7 +31,7 @@ loads:
     fy: {sine: {amplitude: -1618, frequency: 1.58, start: 0.2}}
 record:
   every: 5.0e-4
-  quantities: [kinetic_energy, group.foundation.uy, group.foundation.y, group.foundation.theta,
+  quantities: [kinetic_energy, max_overlap, group.foundation.uy, group.foundation.y, group.foundation.theta,
                contacts.foundation.soil, group.foundation.fy]
 analysis:
   uplift: {quantity: contacts.foundation.soil, reference_time: 0.2}

@@ -14,10 +14,6 @@ set:
   # the loaded bed keeps creeping (type A rolling resistance, see docs/results.md): its slow sinking
   # outweighs the 8 Hz ringing in the spectrum unless the search starts above it
   analysis.natural_frequency.min_frequency: 2
-  # the base's 2.5 mm boundary disks under 7.5 mm grains carrying the bed and the 1650 N: at
-  # ratio 100 one overlap reached 0.5 of a boundary disk's radius (0.17 of the grain's), the
-  # default blow-up limit; the bed is at the edge of what its soft contacts can carry
-  stop: {max_overlap: 0.75}
   # settlement: the foundation's mean displacement after the load ramp, through what is left of
   # the free vibration
   analysis.mean: {quantity: group.foundation.uy, from: 0.8, to: 1.5, name: settlement}

@@ -139,19 +139,60 @@ FrequencyEstimate dominant_frequency(const Signal& s, double min_frequency) {
   return out;
 }
 
-double amplitude_at(const Signal& s, double f) {
+namespace {
+
+struct SineFit {
+  double a = 0, b = 0, residual = 0;  // y ~ trend + a sin(2 pi f (t - t0)) + b cos(...)
+};
+
+SineFit fit_sine_on_quadratic(const Signal& s, double f, double t0) {
   const std::size_t n = s.t.size();
-  Eigen::MatrixXd a(n, 3);
+  const double mid = 0.5 * (s.t.front() + s.t.back()), half = 0.5 * (s.t.back() - s.t.front());
+  Eigen::MatrixXd a(n, 5);
   Eigen::VectorXd y(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const double ph = 2 * std::numbers::pi * f * s.t[i];
+    const double tau = half > 0 ? (s.t[i] - mid) / half : 0.0;  // in [-1, 1]: a well-conditioned basis
+    const double ph = 2 * std::numbers::pi * f * (s.t[i] - t0);
     a(i, 0) = 1;
-    a(i, 1) = std::sin(ph);
-    a(i, 2) = std::cos(ph);
+    a(i, 1) = tau;
+    a(i, 2) = tau * tau;
+    a(i, 3) = std::sin(ph);
+    a(i, 4) = std::cos(ph);
     y(i) = s.y[i];
   }
   const Eigen::VectorXd c = a.colPivHouseholderQr().solve(y);
-  return std::hypot(c(1), c(2));
+  return {c(3), c(4), (a * c - y).squaredNorm()};
+}
+
+}  // namespace
+
+SteadyResponse steady_response(const Signal& s, double f_force, double t0) {
+  if (s.t.size() < 8) throw std::invalid_argument("steady-response analysis needs at least 8 samples");
+  const double span = s.t.back() - s.t.front();
+  SteadyResponse out;
+  const SineFit at_force = fit_sine_on_quadratic(s, f_force, t0);
+  out.amplitude = std::hypot(at_force.a, at_force.b);
+  // A sin(x + phase) = A cos(phase) sin(x) + A sin(phase) cos(x)
+  out.phase_deg = std::atan2(at_force.b, at_force.a) * 180 / std::numbers::pi;
+  // Golden-section search of the residual over f_force +- 1 / T: within one resolution the
+  // residual of a single sinusoid has one minimum (its main lobe).
+  double lo = std::max(0.5 * f_force, f_force - 1 / span), hi = f_force + 1 / span;
+  const double g = 0.5 * (std::sqrt(5.0) - 1);
+  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+  double r1 = fit_sine_on_quadratic(s, x1, t0).residual, r2 = fit_sine_on_quadratic(s, x2, t0).residual;
+  while (hi - lo > 1e-10 * f_force) {
+    if (r1 < r2) {
+      hi = x2, x2 = x1, r2 = r1;
+      x1 = hi - g * (hi - lo);
+      r1 = fit_sine_on_quadratic(s, x1, t0).residual;
+    } else {
+      lo = x1, x1 = x2, r1 = r2;
+      x2 = lo + g * (hi - lo);
+      r2 = fit_sine_on_quadratic(s, x2, t0).residual;
+    }
+  }
+  out.frequency = 0.5 * (lo + hi);
+  return out;
 }
 
 }  // namespace dssi::analysis

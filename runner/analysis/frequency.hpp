@@ -27,8 +27,17 @@ struct FrequencyEstimate {
 // min_frequency wide (keep it at a third of the expected frequency or less).
 FrequencyEstimate dominant_frequency(const Signal& s, double min_frequency = 0);
 
-// Least-squares fit y = c + a sin(2 pi f t) + b cos(2 pi f t) at a known f: the steady
-// amplitude sqrt(a^2 + b^2).
-double amplitude_at(const Signal& s, double f);
+// The steady response of a system forced at frequency f_force, from a window after the
+// transient: the least-squares fit
+//   y = c0 + c1 tau + c2 tau^2 + A sin(2 pi f (t - t0) + phase),     tau = t - t_mid,
+// whose quadratic takes a creep or a settlement under the oscillation. amplitude and phase are
+// the fit at f = f_force (phase in degrees, of the response against sin(2 pi f (t - t0)), so a
+// response that lags the force has phase < 0). frequency is the f that minimises the residual,
+// searched within one Rayleigh resolution 1 / T of f_force (T the window's length): exact for a
+// sinusoid on a quadratic trend, and it shows whether the response really follows the force.
+struct SteadyResponse {
+  double frequency = 0, amplitude = 0, phase_deg = 0;
+};
+SteadyResponse steady_response(const Signal& s, double f_force, double t0 = 0);
 
 }  // namespace dssi::analysis
