@@ -50,3 +50,10 @@ doctest_discover_tests(dssi_slurm_tests PROPERTIES LABELS slurm)
 # any test name has one.
 add_test(NAME test_names_have_no_commas
          COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_test_names.cmake)
+
+# tools/reproduce.py (the study reproduction that .ci/run runs): its bands, its verdicts and
+# exit codes, against a stand-in dssi.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME reproduce_tool COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/test_reproduce.py)
+endif()

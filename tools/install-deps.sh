@@ -3,7 +3,7 @@
 #   tools/install-deps.sh           build and test dependencies
 #   tools/install-deps.sh --plots   also Debian's matplotlib, for tools/plot_*.py
 set -euo pipefail
-pkgs=(g++ cmake make libomp-dev libeigen3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev doctest-dev)
+pkgs=(g++ cmake make python3 libomp-dev libeigen3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev doctest-dev)
 [ "${1:-}" = "--plots" ] && pkgs+=(python3-matplotlib)
 missing=()
 for p in "${pkgs[@]}"; do

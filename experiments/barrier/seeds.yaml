@@ -1,7 +1,8 @@
-# Study 1 over packing seeds: the angle of repose of three more random packings of the same grains
-# (the scene's own seed is 5), so that the paper's 21 deg is compared with a mean and a spread
-# rather than one heap.
+# Study 1 over packing seeds: the angle of repose of three random packings of the same grains
+# (the scene's own seed, 5, is a fourth), so that the paper's 21 deg is compared with a mean and
+# a spread rather than one heap.
 #   dssi matrix run experiments/barrier/seeds.yaml -o out/barrier_seeds --jobs 2 --threads 1
+# tools/reproduce.py runs it (and seeds_fast.yaml with --fast).
 name: barrier-seeds
 scene: scene.yaml
 set:

@@ -7,7 +7,10 @@
 name: footing-increment
 scene: footing_825.yaml
 needs:
-  bed: {scene: ../soil_bed/table2_bed.yaml}
+  bed:
+    scene: ../soil_bed/table2_bed.yaml
+    derive:
+      particles[1].random.seed: seed
 set:
   duration: 1.4
   loads[0].fy:
@@ -17,6 +20,7 @@ set:
   analysis.settlement.force: 82.5
 axes:
   preload: {values: [0, 206, 412, 825, 1650]}
+  seed: {values: [1, 2, 3]}           # three beds (settled from three random packings)
 derive:
   particles[0].state.file: bed.state
   loads[0].fy[0].ramp.to: "-preload"

@@ -8,14 +8,23 @@
 name: frequency-sweep
 scene: ../small_excitation/scene.yaml
 needs:
-  bed: {scene: ../soil_bed/table3_bed.yaml}
+  bed:
+    scene: ../soil_bed/table3_bed.yaml
+    derive:
+      particles[1].random.seed: seed
   fn:
     scene: ../rigid_foundation/scene.yaml
-    set: {vtk: null}         # no VTK frames
+    set:
+      vtk: null              # no VTK frames
+      # the swept scene's rolling model (study 6: EPSD), so that f_n is that of the same system
+      materials.soil.rolling: epsd
+      materials.boundary.rolling: epsd
+      materials.foundation.rolling: epsd
     derive:
       particles[0].state.file: bed.state
 axes:
   ratio: {values: [0.1, 0.2, 0.3, 0.5, 0.7, 0.85, 1.0, 1.15, 1.3, 1.5, 2.0, 3.0]}
+  seed: {values: [1, 2, 3]}            # three beds (settled from three random packings)
 derive:
   particles[0].state.file: bed.state
   loads[0].fy[1].sine.frequency: {expr: "ratio * fn.natural_frequency_fft", name: frequency}

@@ -14,7 +14,7 @@ needs:
       particles[3].random.diameter[1]: "0.009 * sqrt(1500 / count)"
 axes:
   count: {values: [60, 120]}
-  seed: {values: [1, 2]}
+  seed: {values: [1, 2, 3]}
 derive:
   particles[0].state.file: sample.state
 tables:

@@ -11,9 +11,9 @@ dt: 3.0e-5
 duration: 3.5
 search: {skin: 0.0006}
 materials:
-  soil:       {density: 12105, k_n: 9.0e5, k_t: 1.9e5, c_n: 50, c_t: 54, mu_t: 0.1, mu_r: 0.1, rolling: constant}
-  boundary:   {density: 12105, k_n: 1.8e7, k_t: 3.8e6, c_n: 500, c_t: 54, mu_t: 0.1, mu_r: 0.1, rolling: constant}
-  foundation: {density: 12105, k_n: 1.8e7, k_t: 3.8e6, c_n: 500, c_t: 54, mu_t: 0.1, mu_r: 0.1, rolling: constant, bonded: true}
+  soil:       {density: 12105, k_n: 9.0e5, k_t: 1.9e5, c_n: 50, c_t: 54, mu_t: 0.1, mu_r: 0.1, rolling: epsd}
+  boundary:   {density: 12105, k_n: 1.8e7, k_t: 3.8e6, c_n: 500, c_t: 54, mu_t: 0.1, mu_r: 0.1, rolling: epsd}
+  foundation: {density: 12105, k_n: 1.8e7, k_t: 3.8e6, c_n: 500, c_t: 54, mu_t: 0.1, mu_r: 0.1, rolling: epsd, bonded: true}
 pairs:
   - {materials: [soil, boundary], k_n: 9.0e5, k_t: 1.9e5, c_n: 50, c_t: 54}
   - {materials: [soil, foundation], k_n: 9.0e5, k_t: 1.9e5, c_n: 50, c_t: 54, bonded: false}
@@ -36,4 +36,4 @@ record:
   every: 5.0e-4
   quantities: [kinetic_energy, group.foundation.uy, contacts.foundation.soil]
 analysis:
-  steady_response: {quantity: group.foundation.uy, frequency: 1.92, from: 1.5, to: 3.5}
+  steady_response: {quantity: group.foundation.uy, frequency: 1.92, from: 1.5, to: 3.5, phase_origin: 0.4}

@@ -8,7 +8,10 @@
 name: stiffness-ratio
 scene: ../rigid_foundation/scene.yaml
 needs:
-  bed: {scene: ../soil_bed/table3_bed.yaml}
+  bed:
+    scene: ../soil_bed/table3_bed.yaml
+    derive:
+      particles[1].random.seed: seed
 set:
   vtk: null                  # no VTK frames
   # the loaded bed keeps creeping (type A rolling resistance, see docs/results.md): its slow sinking
@@ -19,6 +22,7 @@ set:
   analysis.mean: {quantity: group.foundation.uy, from: 0.8, to: 1.5, name: settlement}
 axes:
   ratio: {values: [1, 2, 5, 10, 20, 50, 100]}
+  seed: {values: [1, 2, 3]}            # three beds (settled from three random packings)
 derive:
   particles[0].state.file: bed.state
   materials.foundation.k_n: {expr: "ratio * scene.materials.soil.k_n", name: k_foundation}

@@ -1,0 +1,21 @@
+# Study 3 over three beds: the flexible strip loaded in one shot to 825 N and to 1650 N on the
+# Table 2 bed settled from three random packings (seeds 1-3).
+#   dssi matrix run experiments/flexible_footing/seeds.yaml -o out/flexible_footing_seeds
+# tools/reproduce.py runs it (and seeds_fast.yaml with --fast).
+name: flexible-footing-seeds
+scene: footing_825.yaml
+needs:
+  bed:
+    scene: ../soil_bed/table2_bed.yaml
+    derive:
+      particles[1].random.seed: seed
+axes:
+  load: {values: [825, 1650]}
+  seed: {values: [1, 2, 3]}
+derive:
+  particles[0].state.file: bed.state
+  loads[0].fy.ramp.to: "-load"
+  # the footing's own weight, 10 disks of 0.951 kg, adds 93.3 N to the load on the strip
+  analysis.settlement.force: "load + 93.3"
+tables:
+  - {name: profile, x: load, y: [settlement_elastic_peak, settlement_rms_error, settlement_relative_error]}

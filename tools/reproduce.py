@@ -1,0 +1,385 @@
+#!/usr/bin/env python3
+"""Runs every study chain under experiments/ from nothing and checks its headline numbers.
+
+    tools/reproduce.py [--fast] [--only CHAIN ...] [--out DIR] [--dssi PATH] [--jobs J]
+                       [--record] [--write-docs FILE]
+
+Each chain is a `dssi matrix` file whose prerequisites settle the beds first (three bed seeds
+for every granular study), then the studies that use them. The headline numbers are collected
+from the matrices' results.csv as a mean and a sample standard deviation over the seeds, and
+compared with the values recorded in experiments/reproduce_expected.json:
+
+    band = recorded mean +- t(0.995, n0 - 1) * sd0 * sqrt(1 / n0 + 1 / n)      (at least `floor`)
+
+the 99 % prediction interval of a new mean of n seeds, given a recorded mean and sd of n0
+seeds (normal scatter, sd estimated: Student's t). A granular bed is a chaotic realisation: a
+change in the order of floating-point sums gives other beds, whose mean should fall in that
+band; the same build gives the same numbers bit for bit. A number with one realisation (a
+lattice, an analytic check) has sd0 = 0 and is held to its `floor`.
+
+--fast runs each chain's small variant (seeds_fast.yaml and the like: smaller beds, faster
+pistons), compared with that variant's own recorded numbers. --record writes the numbers of
+this run into the expected file as the new reference (after a change that moves results on
+purpose: say so in the commit). Writes DIR/reproduction.md and DIR/reproduction.csv; exits 0
+when every number is in its band and every run finished, 1 otherwise, 2 on bad usage.
+Matrices resume: finished jobs in DIR are not run again (delete DIR for a run from nothing).
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+EXPECTED = ROOT / "experiments" / "reproduce_expected.json"
+
+# Student's t, two-sided 99 % (0.995 quantile), by degrees of freedom
+T995 = {1: 63.657, 2: 9.925, 3: 5.841, 4: 4.604, 5: 4.032, 6: 3.707, 7: 3.499, 8: 3.355, 9: 3.250,
+        10: 3.169, 15: 2.947, 20: 2.845, 30: 2.750}
+
+
+def t995(df):
+    if df in T995:
+        return T995[df]
+    below = max(k for k in T995 if k <= df)
+    return T995[below]
+
+
+# --- what a metric reads from a matrix's results.csv ---------------------------------------
+
+def column(name, **where):
+    """The column's value of every ok row matching `where` (axis = value), one per seed."""
+    def read(rows):
+        out = []
+        for r in rows:
+            if all(float(r[k]) == float(v) for k, v in where.items()):
+                out.append(float(r[name]))
+        return out
+    return read
+
+
+def per_seed(fn):
+    """fn(rows of one seed) -> one value; applied to each seed's rows."""
+    def read(rows):
+        seeds = sorted({r["seed"] for r in rows}, key=float)
+        return [fn([r for r in rows if r["seed"] == s]) for s in seeds]
+    return read
+
+
+def peak_ratio(rows):
+    """x of the largest steady amplitude, refined by the parabola through it and its neighbours
+    (in the ratio axis, as the matrix's own `peak:` table does)."""
+    pts = sorted((float(r["ratio"]), float(r["steady_amplitude"])) for r in rows)
+    k = max(range(len(pts)), key=lambda i: pts[i][1])
+    if 0 < k < len(pts) - 1:
+        (x0, y0), (x1, y1), (x2, y2) = pts[k - 1], pts[k], pts[k + 1]
+        d = (x0 - x1) * (x0 - x2) * (x1 - x2)
+        a = (x2 * (y1 - y0) + x1 * (y0 - y2) + x0 * (y2 - y1)) / d
+        b = (x2 * x2 * (y0 - y1) + x1 * x1 * (y2 - y0) + x0 * x0 * (y1 - y2)) / d
+        if a < 0:
+            return -b / (2 * a)
+    return pts[k][0]
+
+
+def amplification(rows):
+    """largest steady amplitude over the one at the lowest ratio (quasi-static)."""
+    pts = sorted((float(r["ratio"]), float(r["steady_amplitude"])) for r in rows)
+    return max(y for _, y in pts) / pts[0][1]
+
+
+class Metric:
+    def __init__(self, key, label, unit, read, paper=None, floor=0.0, rel_floor=0.0, scale=1.0):
+        self.key, self.label, self.unit, self.read = key, label, unit, read
+        self.paper, self.floor, self.rel_floor, self.scale = paper, floor, rel_floor, scale
+
+
+class Chain:
+    def __init__(self, name, study, full, fast, metrics):
+        self.name, self.study, self.full, self.fast, self.metrics = name, study, full, fast, metrics
+
+
+# Deterministic numbers (lattices) change with the order of sums by rounding only: 1e-6.
+LATTICE = 1e-6
+
+CHAINS = [
+    Chain("barrier", "1: angle of repose", "barrier/seeds.yaml", "barrier/seeds_fast.yaml", [
+        Metric("repose_angle", "angle of repose", "deg", column("repose_angle"), paper=21),
+    ]),
+    Chain("elastic", "2: E and nu (biaxial, 1,500 grains)", "elastic/seeds.yaml", "elastic/seeds_fast.yaml", [
+        Metric("young_modulus", "E_2D from the walls", "Pa", column("young_modulus"), paper=1.04e8),
+        Metric("poisson_ratio", "nu from the walls", "-", column("poisson_ratio"), paper=0.305),
+        Metric("young_modulus_affine", "E_2D affine fit", "Pa", column("young_modulus_affine")),
+        Metric("poisson_ratio_affine", "nu affine fit", "-", column("poisson_ratio_affine")),
+    ]),
+    Chain("poisson_hexagonal", "2, fig. 6: hexagonal lattice", "poisson_convergence/hexagonal.yaml",
+          "poisson_convergence/hexagonal_fast.yaml", [
+        Metric("nu_affine_largest", "nu affine, largest patch", "-",
+               lambda rows: [float(max(rows, key=lambda r: float(r["particles"]))["poisson_ratio_affine"])],
+               rel_floor=LATTICE),
+        Metric("E_affine_largest", "E affine, largest patch", "Pa",
+               lambda rows: [float(max(rows, key=lambda r: float(r["particles"]))["young_modulus_affine"])],
+               rel_floor=LATTICE),
+        Metric("nu_formula", "nu, lattice formula", "-",
+               lambda rows: [float(rows[0]["poisson_ratio_analytic"])], rel_floor=LATTICE),
+    ]),
+    Chain("poisson_random", "2, fig. 6: random Table 2 sample", "poisson_convergence/random.yaml",
+          "poisson_convergence/random_fast.yaml", [
+        # the count of each is set below, per mode (the fast matrix has other counts)
+    ]),
+    Chain("footing", "3: flexible strip, one-shot load", "flexible_footing/seeds.yaml",
+          "flexible_footing/seeds_fast.yaml", [
+        Metric("relative_error_825", "profile rel. RMS error, 825 N", "-",
+               column("settlement_relative_error", load=825)),
+        Metric("relative_error_1650", "profile rel. RMS error, 1650 N", "-",
+               column("settlement_relative_error", load=1650)),
+    ]),
+    Chain("footing_increment", "3: 82.5 N increment after a preload", "flexible_footing/increment.yaml",
+          "flexible_footing/increment_fast.yaml", [
+        Metric("increment_error_0", "increment rel. RMS error, no preload", "-",
+               column("settlement_relative_error", preload=0)),
+        Metric("increment_error_1650", "increment rel. RMS error, after 1650 N", "-",
+               column("settlement_relative_error", preload=1650)),
+    ]),
+    Chain("rigid_foundation", "4: natural frequency", "rigid_foundation/seeds.yaml",
+          "rigid_foundation/seeds_fast.yaml", [
+        Metric("fn_fft", "natural frequency (FFT)", "Hz", column("natural_frequency_fft"), paper=9.6),
+        Metric("fn_crossings", "natural frequency (zero crossings)", "Hz",
+               column("natural_frequency_zero_crossings"), paper=9.6),
+        Metric("damping_ratio", "damping ratio (log decrement)", "-", column("damping_ratio")),
+    ]),
+    Chain("large_excitation", "5: large excitation, uplift", "large_excitation/seeds.yaml",
+          "large_excitation/seeds_fast.yaml", [
+        Metric("lift_offs", "lift-offs", "-", column("lift_offs")),
+        Metric("first_lift_off", "first lift-off", "s", column("first_lift_off")),
+        Metric("time_airborne", "time airborne", "s", column("time_airborne")),
+    ]),
+    Chain("small_excitation", "6: small excitation, steady response", "small_excitation/seeds.yaml",
+          "small_excitation/seeds_fast.yaml", [
+        Metric("steady_frequency", "steady response frequency (forcing 1.92 Hz)", "Hz",
+               column("steady_frequency"), paper=1.92),
+        Metric("steady_amplitude", "steady amplitude", "um", column("steady_amplitude"), paper=75, scale=1e6),
+        Metric("steady_phase", "phase against the force", "deg", column("steady_phase")),
+    ]),
+    Chain("stiffness_ratio", "matrix: foundation/soil stiffness ratio", "stiffness_ratio/matrix.yaml",
+          "stiffness_ratio/seeds_fast.yaml", [
+        Metric("fn_ratio_1", "f_n at ratio 1", "Hz", column("natural_frequency_fft", ratio=1)),
+        Metric("fn_ratio_20", "f_n at ratio 20", "Hz", column("natural_frequency_fft", ratio=20), paper=9.6),
+        Metric("fn_ratio_100", "f_n at ratio 100", "Hz", column("natural_frequency_fft", ratio=100)),
+        Metric("settlement_ratio_20", "settlement at ratio 20", "mm",
+               column("settlement", ratio=20), scale=-1e3),
+    ]),
+    Chain("frequency_sweep", "matrix: frequency sweep", "frequency_sweep/matrix.yaml",
+          "frequency_sweep/seeds_fast.yaml", [
+        Metric("resonance", "resonance at f / f_n", "-", per_seed(peak_ratio)),
+        Metric("amplification", "peak over lowest-frequency amplitude", "-", per_seed(amplification)),
+    ]),
+]
+
+
+def random_metrics(fast):
+    counts = [60, 120] if fast else [1000, 3000, 20000]
+    out = []
+    for c in counts:
+        out.append(Metric(f"nu_walls_{c}", f"nu from the walls, {c:,} grains", "-",
+                          column("poisson_ratio", count=c), paper=0.305))
+        out.append(Metric(f"E_walls_{c}", f"E_2D from the walls, {c:,} grains", "Pa",
+                          column("young_modulus", count=c)))
+    return out
+
+
+# --- running ------------------------------------------------------------------------------
+
+def run_chain(dssi, chain, matrix, out, jobs, log):
+    cmd = [dssi, "matrix", "run", str(matrix), "-o", str(out)]
+    if jobs:
+        cmd += ["--jobs", str(jobs), "--threads", "1"]
+    t0 = time.monotonic()
+    with open(log, "a") as f:
+        f.write(f"$ {' '.join(cmd)}\n")
+        f.flush()
+        rc = subprocess.call(cmd, stdout=f, stderr=subprocess.STDOUT, cwd=ROOT)
+    return rc, time.monotonic() - t0
+
+
+def read_rows(out):
+    path = Path(out) / "results.csv"
+    if not path.exists():
+        return [], ["no results.csv"]
+    rows, failed = [], []
+    with open(path, newline="") as f:
+        for r in csv.DictReader(f):
+            if r.get("status") == "ok":
+                rows.append(r)
+            else:
+                failed.append(f"job {r.get('job_id')}: {r.get('error') or r.get('status')}")
+    return rows, failed
+
+
+def stats(values):
+    n = len(values)
+    if n == 0:
+        return None, None, 0
+    mean = sum(values) / n
+    sd = math.sqrt(sum((v - mean) ** 2 for v in values) / (n - 1)) if n > 1 else 0.0
+    return mean, sd, n
+
+
+def band(expected, n, metric):
+    mean0, sd0, n0 = expected["mean"], expected["sd"], expected["n"]
+    half = t995(n0 - 1) * sd0 * math.sqrt(1 / n0 + 1 / n) if n0 > 1 else 0.0
+    half = max(half, metric.floor, metric.rel_floor * abs(mean0))
+    return mean0 - half, mean0 + half
+
+
+def fmt(v, unit=""):
+    if v is None or (isinstance(v, float) and math.isnan(v)):
+        return "-"
+    a = abs(v)
+    s = f"{v:.3e}" if a != 0 and (a >= 1e5 or a < 1e-3) else f"{v:.4g}"
+    return s
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--fast", action="store_true", help="each chain's small variant (minutes)")
+    ap.add_argument("--only", nargs="+", metavar="CHAIN", help="run these chains only")
+    ap.add_argument("--out", help="output directory (default out/reproduce/full or .../fast)")
+    ap.add_argument("--dssi", default=str(ROOT / "build" / "release" / "dssi"), help="the dssi binary")
+    ap.add_argument("--jobs", type=int, default=0, help="jobs at once per matrix (default: dssi's, one per core)")
+    ap.add_argument("--record", action="store_true", help="write this run's numbers as the reference")
+    ap.add_argument("--expected", default=str(EXPECTED), help="the recorded numbers (default %(default)s)")
+    ap.add_argument("--write-docs", metavar="FILE",
+                    help="replace the block between the reproduce markers in FILE by the table")
+    a = ap.parse_args()
+    mode = "fast" if a.fast else "full"
+    names = [c.name for c in CHAINS]
+    if a.only:
+        bad = [n for n in a.only if n not in names]
+        if bad:
+            print(f"reproduce: unknown chain {', '.join(bad)} (chains: {', '.join(names)})", file=sys.stderr)
+            return 2
+    if not os.access(a.dssi, os.X_OK):
+        print(f"reproduce: no dssi binary at {a.dssi} (build first: cmake --workflow --preset release)",
+              file=sys.stderr)
+        return 2
+    out_root = Path(a.out) if a.out else ROOT / "out" / "reproduce" / mode
+    out_root.mkdir(parents=True, exist_ok=True)
+    log = out_root / "reproduce.log"
+    expected_path = Path(a.expected)
+    expected_all = json.loads(expected_path.read_text()) if expected_path.exists() else {}
+    expected = expected_all.get(mode, {})
+
+    lines, table, problems = [], [], 0
+    wall_total = 0.0
+    t_start = time.monotonic()
+    for chain in CHAINS:
+        if a.only and chain.name not in a.only:
+            continue
+        matrix = Path("experiments") / (chain.fast if a.fast else chain.full)
+        out = out_root / chain.name
+        print(f"reproduce: {chain.name}: dssi matrix run {matrix} -o {out}", flush=True)
+        rc, wall = run_chain(a.dssi, chain, matrix, out, a.jobs, log)
+        wall_total += wall
+        rows, failed = read_rows(out)
+        if rc != 0 and not failed:
+            failed = [f"dssi matrix run exited {rc} (see {log})"]
+        for f in failed:
+            print(f"reproduce: {chain.name}: FAILED {f}", flush=True)
+        problems += len(failed)
+        metrics = chain.metrics if chain.name != "poisson_random" else random_metrics(a.fast)
+        for m in metrics:
+            try:
+                values = [v * m.scale for v in m.read(rows)]
+            except (KeyError, ValueError) as e:
+                values = []
+                failed.append(f"{m.key}: {e}")
+            mean, sd, n = stats(values)
+            key = f"{chain.name}.{m.key}"
+            exp = expected.get(key)
+            if mean is None:
+                verdict, lo, hi = "no value", None, None
+            elif exp is None:
+                verdict, lo, hi = "no reference", None, None
+            else:
+                lo, hi = band(exp, n, m)
+                verdict = "ok" if lo <= mean <= hi else "OUT OF BAND"
+            if verdict != "ok" and not a.record:
+                problems += 1
+            table.append({
+                "chain": chain.name, "study": chain.study, "key": key, "quantity": m.label, "unit": m.unit,
+                "n": n, "mean": mean, "sd": sd if n > 1 else None, "values": values,
+                "recorded_mean": exp["mean"] if exp else None, "recorded_sd": exp["sd"] if exp else None,
+                "band_low": lo, "band_high": hi, "paper": m.paper, "verdict": verdict,
+                "matrix": str(matrix), "wall_s": wall,
+            })
+            print(f"reproduce:   {m.label}: {fmt(mean)} +- {fmt(sd)} {m.unit} (n = {n}) "
+                  f"band [{fmt(lo)}, {fmt(hi)}]: {verdict}", flush=True)
+        if a.record:
+            for row in table:
+                if row["chain"] == chain.name and row["mean"] is not None:
+                    expected[row["key"]] = {"mean": row["mean"], "sd": row["sd"] or 0.0, "n": row["n"],
+                                            "values": row["values"]}
+
+    elapsed = time.monotonic() - t_start
+    md = render_markdown(table, mode, elapsed, a)
+    (out_root / "reproduction.md").write_text(md)
+    with open(out_root / "reproduction.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["study", "quantity", "unit", "n", "mean", "sd", "recorded_mean", "recorded_sd",
+                    "band_low", "band_high", "paper", "verdict", "matrix"])
+        for r in table:
+            w.writerow([r["study"], r["quantity"], r["unit"], r["n"], r["mean"], r["sd"], r["recorded_mean"],
+                        r["recorded_sd"], r["band_low"], r["band_high"], r["paper"], r["verdict"], r["matrix"]])
+    if a.record:
+        expected_all[mode] = dict(sorted(expected.items()))
+        tmp = expected_path.with_suffix(f".{os.getpid()}.partial")
+        tmp.write_text(json.dumps(expected_all, indent=1) + "\n")
+        tmp.replace(expected_path)
+        print(f"reproduce: recorded {len(expected)} numbers as the {mode} reference in {expected_path}")
+    if a.write_docs:
+        write_docs(Path(a.write_docs), mode, md)
+    print(f"reproduce: {out_root / 'reproduction.md'} ({elapsed / 60:.1f} min)")
+    bad = sum(1 for r in table if r["verdict"] != "ok")
+    if not a.record:
+        # the closing line CI reads: numbers in their bands, and those out (or failed runs)
+        print(f"reproduce: {len(table) - bad} passed, {max(bad, problems)} failed")
+    if problems:
+        print(f"reproduce: {problems} problem(s): a run failed or a number left its band", file=sys.stderr)
+        return 1
+    print(f"reproduce: all {len(table)} numbers in their bands")
+    return 0
+
+
+def render_markdown(table, mode, elapsed, a):
+    head = (f"Reproduction ({mode}): `tools/reproduce.py{' --fast' if a.fast else ''}`, "
+            f"{elapsed / 60:.0f} min on this machine. Mean +- sample sd over the seeds (n); "
+            "the band is the 99 % prediction interval of the recorded mean.\n\n")
+    out = [head, "| study | quantity | dssi (mean +- sd) | n | recorded | band | paper | |",
+           "|---|---|---|---|---|---|---|---|"]
+    for r in table:
+        sd = f" +- {fmt(r['sd'])}" if r["sd"] is not None else ""
+        rec = fmt(r["recorded_mean"]) if r["recorded_mean"] is not None else "-"
+        bnd = f"{fmt(r['band_low'])} - {fmt(r['band_high'])}" if r["band_low"] is not None else "-"
+        unit = "" if r["unit"] == "-" else f" {r['unit']}"
+        out.append(f"| {r['study']} | {r['quantity']} | {fmt(r['mean'])}{sd}{unit} | {r['n']} | {rec} | {bnd} | "
+                   f"{fmt(r['paper']) if r['paper'] is not None else '-'} | {r['verdict']} |")
+    return "\n".join(out) + "\n"
+
+
+def write_docs(path, mode, md):
+    begin, end = f"<!-- reproduce:{mode}:begin -->", f"<!-- reproduce:{mode}:end -->"
+    text = path.read_text()
+    if begin not in text or end not in text:
+        print(f"reproduce: {path} has no {begin} ... {end} block", file=sys.stderr)
+        return
+    i, j = text.index(begin) + len(begin), text.index(end)
+    path.write_text(text[:i] + "\n" + md + text[j:])
+    print(f"reproduce: wrote the table into {path}")
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,114 @@
+#!/usr/bin/env python3
+"""Tests of tools/reproduce.py against a stand-in dssi that writes a matrix's results.csv.
+
+Run by ctest (tests/CMakeLists.txt) and on its own: python3 tools/test_reproduce.py
+"""
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+import reproduce  # noqa: E402
+
+# A stand-in for `dssi matrix run M -o DIR`: one row per seed, the values given in the
+# environment (FAKE_VALUES, a JSON list of steady frequencies), "failed" where a value is null.
+FAKE_DSSI = r'''#!/usr/bin/env python3
+import json, os, sys
+out = sys.argv[sys.argv.index("-o") + 1]
+os.makedirs(out, exist_ok=True)
+with open(os.path.join(out, "results.csv"), "w") as f:
+    f.write("job_id,seed,status,steady_amplitude,steady_frequency,steady_phase,error\n")
+    for k, v in enumerate(json.loads(os.environ["FAKE_VALUES"])):
+        if v is None:
+            f.write(f"j{k},{k + 1},failed,,,,blow-up at step 12\n")
+        else:
+            f.write(f"j{k},{k + 1},ok,7.5e-5,{v},-1.0,\n")
+'''
+
+
+class Statistics(unittest.TestCase):
+    def test_band_is_the_student_prediction_interval(self):
+        # recorded 3 seeds, mean 10, sd 1; a new mean of 3: half-width t(0.995, 2) sqrt(2 / 3)
+        m = reproduce.Metric("k", "k", "-", None)
+        lo, hi = reproduce.band({"mean": 10.0, "sd": 1.0, "n": 3}, 3, m)
+        self.assertAlmostEqual(hi - 10.0, 9.925 * math.sqrt(2 / 3), places=9)
+        self.assertAlmostEqual(10.0 - lo, hi - 10.0, places=12)
+
+    def test_one_realisation_is_held_to_its_floor(self):
+        m = reproduce.Metric("k", "k", "-", None, rel_floor=1e-6)
+        lo, hi = reproduce.band({"mean": 2.0, "sd": 0.0, "n": 1}, 1, m)
+        self.assertAlmostEqual(hi - 2.0, 2e-6, places=15)
+
+    def test_sample_sd(self):
+        mean, sd, n = reproduce.stats([1.0, 2.0, 3.0])
+        self.assertEqual((mean, sd, n), (2.0, 1.0, 3))
+
+    def test_resonance_peak_of_a_parabola(self):
+        # amplitude 1 - (r - 1.1)^2 sampled at 0.9, 1.0, 1.2: the parabola's vertex is exact
+        rows = [{"ratio": r, "steady_amplitude": 1 - (r - 1.1) ** 2} for r in (0.5, 0.9, 1.0, 1.2, 2.0)]
+        self.assertAlmostEqual(reproduce.peak_ratio(rows), 1.1, places=12)
+
+
+class Command(unittest.TestCase):
+    def setUp(self):
+        self.dir = Path(tempfile.mkdtemp(prefix="dssi_reproduce_"))
+        self.fake = self.dir / "dssi"
+        self.fake.write_text(FAKE_DSSI)
+        self.fake.chmod(0o755)
+        self.expected = self.dir / "expected.json"
+
+    def run_tool(self, values, *extra):
+        env = dict(os.environ, FAKE_VALUES=json.dumps(values))
+        cmd = [sys.executable, str(HERE / "reproduce.py"), "--fast", "--only", "small_excitation",
+               "--dssi", str(self.fake), "--out", str(self.dir / "out"), "--expected", str(self.expected),
+               *extra]
+        return subprocess.run(cmd, env=env, capture_output=True, text=True)
+
+    def record(self):
+        r = self.run_tool([1.92, 1.93, 1.91], "--record")
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        rec = json.loads(self.expected.read_text())["fast"]["small_excitation.steady_frequency"]
+        self.assertAlmostEqual(rec["mean"], 1.92, places=12)
+        self.assertAlmostEqual(rec["sd"], 0.01, places=12)
+
+    def test_in_band_passes_and_says_so(self):
+        self.record()
+        r = self.run_tool([1.925, 1.93, 1.915])
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertIn("reproduce: 3 passed, 0 failed", r.stdout)
+        table = (self.dir / "out" / "reproduction.md").read_text()
+        self.assertIn("steady response frequency", table)
+
+    def test_out_of_band_fails(self):
+        self.record()
+        # half-width 9.925 * 0.01 * sqrt(2/3) = 0.081 Hz: a mean of 2.02 is outside
+        r = self.run_tool([2.02, 2.02, 2.02])
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        self.assertIn("OUT OF BAND", r.stdout)
+
+    def test_a_failed_run_fails(self):
+        self.record()
+        r = self.run_tool([1.92, None, 1.92])
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        self.assertIn("FAILED job j1: blow-up at step 12", r.stdout)
+
+    def test_no_reference_fails(self):
+        r = self.run_tool([1.92, 1.93, 1.91])
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        self.assertIn("no reference", r.stdout)
+
+    def test_unknown_chain_is_a_usage_error(self):
+        cmd = [sys.executable, str(HERE / "reproduce.py"), "--only", "nonesuch", "--dssi", str(self.fake)]
+        r = subprocess.run(cmd, capture_output=True, text=True)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("unknown chain nonesuch", r.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
