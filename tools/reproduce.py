@@ -109,7 +109,7 @@ CHAINS = [
     Chain("barrier", "1: angle of repose", "barrier/seeds.yaml", "barrier/seeds_fast.yaml", [
         Metric("repose_angle", "angle of repose", "deg", column("repose_angle"), paper=21),
     ]),
-    Chain("elastic", "2: E and nu (biaxial, 1,500 grains)", "elastic/seeds.yaml", "elastic/seeds_fast.yaml", [
+    Chain("elastic", "2: E and nu (biaxial test)", "elastic/seeds.yaml", "elastic/seeds_fast.yaml", [
         Metric("young_modulus", "E_2D from the walls", "Pa", column("young_modulus"), paper=1.04e8),
         Metric("poisson_ratio", "nu from the walls", "-", column("poisson_ratio"), paper=0.305),
         Metric("young_modulus_affine", "E_2D affine fit", "Pa", column("young_modulus_affine")),
@@ -319,10 +319,14 @@ def main():
             print(f"reproduce:   {m.label}: {fmt(mean)} +- {fmt(sd)} {m.unit} (n = {n}) "
                   f"band [{fmt(lo)}, {fmt(hi)}]: {verdict}", flush=True)
         if a.record:
-            for row in table:
-                if row["chain"] == chain.name and row["mean"] is not None:
-                    expected[row["key"]] = {"mean": row["mean"], "sd": row["sd"] or 0.0, "n": row["n"],
-                                            "values": row["values"]}
+            for row, m in zip([r for r in table if r["chain"] == chain.name], metrics):
+                if row["mean"] is None:
+                    continue
+                rec = {"mean": row["mean"], "sd": row["sd"] or 0.0, "n": row["n"], "values": row["values"]}
+                expected[row["key"]] = rec
+                row["recorded_mean"], row["recorded_sd"] = rec["mean"], rec["sd"]
+                row["band_low"], row["band_high"] = band(rec, row["n"], m)
+                row["verdict"] = "recorded"
 
     elapsed = time.monotonic() - t_start
     md = render_markdown(table, mode, elapsed, a)
@@ -350,7 +354,7 @@ def main():
     if problems:
         print(f"reproduce: {problems} problem(s): a run failed or a number left its band", file=sys.stderr)
         return 1
-    print(f"reproduce: all {len(table)} numbers in their bands")
+    print(f"reproduce: all {len(table)} numbers {'recorded' if a.record else 'in their bands'}")
     return 0
 
 
