@@ -1,9 +1,9 @@
 #pragma once
 // Run-time blow-up detection, checked at every record step: a non-finite state, an overlap
 // that reaches the depth at which one disk passes through the other's side (pass_through_depth:
-// the free disk's radius against a fixed one, the smaller radius between two free ones), or kinetic energy growing tenfold in each of three
-// record intervals in a row (the exponential growth of an unstable integration, which no load
-// or release of the scenes here produces). The run then stops as failed, with a message naming
+// the free disk's radius against a fixed one, the smaller radius between two free ones), or
+// kinetic energy growing tenfold in each of three record intervals in a row (the exponential
+// growth of an unstable integration, which no load or release of the scenes here produces). The run then stops as failed, with a message naming
 // the step, the particles and the likely cause.
 #include <cstdint>
 #include <optional>
