@@ -83,6 +83,7 @@ std::vector<StudyResult> evaluate_analyses(const AnalysisSpec& a, const World& w
     out.push_back({"steady_frequency", "Hz", r.frequency, s.frequency, std::nullopt});
     out.push_back({"steady_amplitude", "m", r.amplitude, std::nullopt, s.analytic});
     out.push_back({"steady_phase", "deg", r.phase_deg, std::nullopt, std::nullopt});
+    out.push_back({"steady_free_frequency", "Hz", r.free_frequency, std::nullopt, std::nullopt});
   }
   if (a.mean) {
     const auto& m = *a.mean;

@@ -78,30 +78,35 @@ TEST_CASE("steady response of a sinusoid on a quadratic trend - and windowing") 
 }
 
 TEST_CASE("steady response after a transient on a creep: the forcing frequency to 0.1 percent") {
-  // Study 6's signal: from t0 = 0.4 s a 75 um response at 1.92 Hz (lagging by 0.3 rad), the
-  // free vibration the sudden sine starts (150 um at 7.9 Hz, zeta 0.1), and a creep of 20 um
-  // with a 2 s time constant, read over 1.5-3.5 s as the study does. An FFT peak of that window
-  // sits within half a padded bin of 1.92 Hz at best (the old analysis read 1.9448 Hz from the
-  // real run); the fit at the forcing frequency has two errors, each derived:
-  // - the transient, B = 150 um exp(-zeta w_n 1.1 s) = 0.63 um at the window's start and
-  //   decaying, leaks into a fit T = 2 s long at most B / (pi T (f_n - f)) = 0.017 um: 0.02 %;
-  // - the creep's part beyond the quadratic, its cubic term y''' h^3 / 6 = 2.4e-7 m (h = 1 s),
-  //   projects onto a sinusoid of f T = 3.8 periods by about 1 / (pi f T) of itself: 0.03 %.
-  const double f = 1.92, fn = 7.9, zeta = 0.1, t0 = 0.4, a = 75e-6;
+  // Study 6's signal as the full run shows it: from t0 = 0.4 s a 60 um response at 1.92 Hz
+  // (lagging by 0.05 rad), the free vibration the sudden sine starts (7.9 Hz, zeta 0.01: still
+  // 60 um when the window opens at 1.5 s), and a creep of 20 um with a 2 s time constant, read
+  // over 1.5-3.5 s. A fit of the forced sinusoid alone takes a leak of the free vibration of
+  // about B / (pi T (f_n - f)) = 2.7 % of B; with the free vibration in the model (amplitudes
+  // quadratic in time: exp(-zeta w_n t) over the window's half-length h = 1 s differs from its
+  // quadratic by (zeta w_n h)^3 / 6 = 2.1 %), what is left is 2.1 % of 60 um leaking by 2.7 %:
+  // 0.06 % of the response. The creep's part beyond the quadratic, its cubic term
+  // y''' h^3 / 6 = 2.4e-7 m, projects onto a sinusoid of f T = 3.8 periods by about
+  // 1 / (pi f T) of itself: 0.03 %. A leak of a fraction e of A in quadrature moves the phase
+  // by e rad: 1e-3 rad for 0.1 %.
+  const double f = 1.92, fn = 7.9, zeta = 0.01, t0 = 0.4, a = 60e-6, lag = 0.05;
   const double wn = 2 * kPi * fn, wd = wn * std::sqrt(1 - zeta * zeta);
+  const double b0 = 60e-6 * std::exp(zeta * wn * 1.1);  // 60 um at the window's start
   Signal s;
   for (int i = 0; i <= 7000; ++i) {
     const double t = 5e-4 * i, tau = std::max(0.0, t - t0);
-    const double steady = t < t0 ? 0.0 : a * std::sin(2 * kPi * f * tau - 0.3);
-    const double transient = t < t0 ? 0.0 : 150e-6 * std::exp(-zeta * wn * tau) * std::sin(wd * tau);
+    const double steady = t < t0 ? 0.0 : a * std::sin(2 * kPi * f * tau - lag);
+    const double transient = t < t0 ? 0.0 : b0 * std::exp(-zeta * wn * tau) * std::sin(wd * tau + 0.3);
     const double creep = -2e-5 * (1 - std::exp(-tau / 2.0));
     s.t.push_back(t);
     s.y.push_back(-0.034 + creep + steady + transient);
   }
   const SteadyResponse r = steady_response(window(s, 1.5, 3.5), f, t0);
+  // the free frequency is an FFT peak of a 2 s window: within half a padded bin (1 / (8 T))
+  CHECK(std::abs(r.free_frequency - wd / (2 * kPi)) <= 0.5 / (8 * 2.0));
   CHECK(r.frequency == doctest::Approx(f).epsilon(1e-3));
   CHECK(r.amplitude == doctest::Approx(a).epsilon(1e-3));
-  CHECK(r.phase_deg == doctest::Approx(-0.3 * 180 / kPi).epsilon(1e-3));
+  CHECK(std::abs(r.phase_deg * kPi / 180 + lag) <= 1e-3);
 }
 
 TEST_CASE("E and nu from the sample's heights and widths (eqs 9-10)") {

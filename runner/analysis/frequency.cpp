@@ -142,13 +142,18 @@ FrequencyEstimate dominant_frequency(const Signal& s, double min_frequency) {
 namespace {
 
 struct SineFit {
-  double a = 0, b = 0, residual = 0;  // y ~ trend + a sin(2 pi f (t - t0)) + b cos(...)
+  double a = 0, b = 0, residual = 0;  // y ~ ... + a sin(2 pi f (t - t0)) + b cos(...)
+  std::vector<double> rest;           // y minus the fit
 };
 
-SineFit fit_sine_on_quadratic(const Signal& s, double f, double t0) {
+// Least squares of y on: a quadratic trend, a sinusoid at f, and (f_free > 0) a sinusoid at
+// f_free whose sine and cosine amplitudes are quadratics in time, the free vibration a sudden
+// load leaves behind, decaying (or beating against a slightly wrong f_free) within the window.
+SineFit fit_response(const Signal& s, double f, double t0, double f_free) {
   const std::size_t n = s.t.size();
   const double mid = 0.5 * (s.t.front() + s.t.back()), half = 0.5 * (s.t.back() - s.t.front());
-  Eigen::MatrixXd a(n, 5);
+  const int cols = f_free > 0 ? 11 : 5;
+  Eigen::MatrixXd a(n, cols);
   Eigen::VectorXd y(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double tau = half > 0 ? (s.t[i] - mid) / half : 0.0;  // in [-1, 1]: a well-conditioned basis
@@ -158,37 +163,78 @@ SineFit fit_sine_on_quadratic(const Signal& s, double f, double t0) {
     a(i, 2) = tau * tau;
     a(i, 3) = std::sin(ph);
     a(i, 4) = std::cos(ph);
+    if (f_free > 0) {
+      const double q = 2 * std::numbers::pi * f_free * (s.t[i] - t0);
+      const double sq = std::sin(q), cq = std::cos(q);
+      a(i, 5) = sq, a(i, 6) = tau * sq, a(i, 7) = tau * tau * sq;
+      a(i, 8) = cq, a(i, 9) = tau * cq, a(i, 10) = tau * tau * cq;
+    }
     y(i) = s.y[i];
   }
   const Eigen::VectorXd c = a.colPivHouseholderQr().solve(y);
-  return {c(3), c(4), (a * c - y).squaredNorm()};
+  const Eigen::VectorXd r = y - a * c;
+  return {c(3), c(4), r.squaredNorm(), std::vector<double>(r.data(), r.data() + r.size())};
+}
+
+// The strongest component of a residual away from f_force (more than 2 / T from it): Hann
+// window, 8x zero padding, the peak bin refined by a parabola through the log-magnitudes.
+double strongest_other_frequency(const std::vector<double>& y, double dt, double f_force, double span) {
+  const std::size_t n = y.size();
+  std::size_t m = 1;
+  while (m < n) m <<= 1;
+  m *= 8;
+  std::vector<double> padded(m, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    padded[i] = y[i] * 0.5 * (1 - std::cos(2 * std::numbers::pi * static_cast<double>(i) / static_cast<double>(n - 1)));
+  Eigen::FFT<double> fft;
+  std::vector<std::complex<double>> spec;
+  fft.fwd(spec, padded);
+  const double bin = 1 / (static_cast<double>(m) * dt);
+  std::size_t best = 0;
+  for (std::size_t k = 1; k + 1 < m / 2; ++k) {
+    if (std::abs(static_cast<double>(k) * bin - f_force) <= 2 / span) continue;
+    if (best == 0 || std::abs(spec[k]) > std::abs(spec[best])) best = k;
+  }
+  if (best == 0) return 0;
+  double k_peak = static_cast<double>(best);
+  const double la = std::log(std::abs(spec[best - 1])), lb = std::log(std::abs(spec[best])),
+               lc = std::log(std::abs(spec[best + 1]));
+  if (const double d = la - 2 * lb + lc; d < 0) k_peak += 0.5 * (la - lc) / d;
+  return k_peak * bin;
 }
 
 }  // namespace
 
 SteadyResponse steady_response(const Signal& s, double f_force, double t0) {
-  if (s.t.size() < 8) throw std::invalid_argument("steady-response analysis needs at least 8 samples");
+  if (s.t.size() < 16) throw std::invalid_argument("steady-response analysis needs at least 16 samples");
   const double span = s.t.back() - s.t.front();
+  const double dt = span / static_cast<double>(s.t.size() - 1);
   SteadyResponse out;
-  const SineFit at_force = fit_sine_on_quadratic(s, f_force, t0);
+  // The free vibration left in the window leaks into a fit at f_force by about
+  // B / (pi T |f_free - f_force|) of its amplitude B (a 2.7 % of B at study 6's 8 Hz against
+  // 1.92 Hz over 2 s): taking it into the model removes that, where it lies more than 2 / T
+  // from the force (closer, the two cannot be told apart within the window anyway).
+  out.free_frequency = strongest_other_frequency(fit_response(s, f_force, t0, 0).rest, dt, f_force, span);
+  const SineFit at_force = fit_response(s, f_force, t0, out.free_frequency);
   out.amplitude = std::hypot(at_force.a, at_force.b);
   // A sin(x + phase) = A cos(phase) sin(x) + A sin(phase) cos(x)
   out.phase_deg = std::atan2(at_force.b, at_force.a) * 180 / std::numbers::pi;
   // Golden-section search of the residual over f_force +- 1 / T: within one resolution the
   // residual of a single sinusoid has one minimum (its main lobe).
+  const auto residual = [&](double f) { return fit_response(s, f, t0, out.free_frequency).residual; };
   double lo = std::max(0.5 * f_force, f_force - 1 / span), hi = f_force + 1 / span;
   const double g = 0.5 * (std::sqrt(5.0) - 1);
   double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-  double r1 = fit_sine_on_quadratic(s, x1, t0).residual, r2 = fit_sine_on_quadratic(s, x2, t0).residual;
+  double r1 = residual(x1), r2 = residual(x2);
   while (hi - lo > 1e-10 * f_force) {
     if (r1 < r2) {
       hi = x2, x2 = x1, r2 = r1;
       x1 = hi - g * (hi - lo);
-      r1 = fit_sine_on_quadratic(s, x1, t0).residual;
+      r1 = residual(x1);
     } else {
       lo = x1, x1 = x2, r1 = r2;
       x2 = lo + g * (hi - lo);
-      r2 = fit_sine_on_quadratic(s, x2, t0).residual;
+      r2 = residual(x2);
     }
   }
   out.frequency = 0.5 * (lo + hi);

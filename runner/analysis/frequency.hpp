@@ -29,14 +29,18 @@ FrequencyEstimate dominant_frequency(const Signal& s, double min_frequency = 0);
 
 // The steady response of a system forced at frequency f_force, from a window after the
 // transient: the least-squares fit
-//   y = c0 + c1 tau + c2 tau^2 + A sin(2 pi f (t - t0) + phase),     tau = t - t_mid,
-// whose quadratic takes a creep or a settlement under the oscillation. amplitude and phase are
-// the fit at f = f_force (phase in degrees, of the response against sin(2 pi f (t - t0)), so a
-// response that lags the force has phase < 0). frequency is the f that minimises the residual,
-// searched within one Rayleigh resolution 1 / T of f_force (T the window's length): exact for a
-// sinusoid on a quadratic trend, and it shows whether the response really follows the force.
+//   y = c0 + c1 tau + c2 tau^2 + A sin(2 pi f (t - t0) + phase) + free vibration,
+// tau the time from the window's middle. The quadratic takes a creep or a settlement under the
+// oscillation; the free vibration is a sinusoid at the residual's strongest other frequency
+// (free_frequency, more than 2 / T from f_force, T the window's length) with amplitudes
+// quadratic in time, for a transient still decaying in the window. amplitude and phase are the
+// fit at f = f_force (phase in degrees, of the response against sin(2 pi f (t - t0)): a response
+// that lags the force has phase < 0). frequency is the f that minimises the residual, searched
+// within one Rayleigh resolution 1 / T of f_force: it shows whether the response follows the
+// force.
 struct SteadyResponse {
   double frequency = 0, amplitude = 0, phase_deg = 0;
+  double free_frequency = 0;  // the free vibration taken into the fit, Hz (0: none)
 };
 SteadyResponse steady_response(const Signal& s, double f_force, double t0 = 0);
 
