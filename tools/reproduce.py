@@ -219,6 +219,18 @@ def read_rows(out):
     return rows, failed
 
 
+def job_seconds(out):
+    """The summed wall time of every job and prerequisite run of a matrix (what the chain costs
+    on one core, whether it ran now or was resumed)."""
+    total = 0.0
+    for summary in Path(out).glob("jobs/*/summary.json"):
+        try:
+            total += float(json.loads(summary.read_text()).get("wall_time_s", 0))
+        except (ValueError, OSError):
+            pass
+    return total
+
+
 def stats(values):
     n = len(values)
     if n == 0:
@@ -274,7 +286,7 @@ def main():
     expected = expected_all.get(mode, {})
 
     lines, table, problems = [], [], 0
-    wall_total = 0.0
+    wall_total, job_total = 0.0, 0.0
     t_start = time.monotonic()
     for chain in CHAINS:
         if a.only and chain.name not in a.only:
@@ -285,6 +297,8 @@ def main():
         rc, wall = run_chain(a.dssi, chain, matrix, out, a.jobs, log)
         wall_total += wall
         rows, failed = read_rows(out)
+        cost = job_seconds(out)
+        job_total += cost
         if rc != 0 and not failed:
             failed = [f"dssi matrix run exited {rc} (see {log})"]
         for f in failed:
@@ -314,7 +328,7 @@ def main():
                 "n": n, "mean": mean, "sd": sd if n > 1 else None, "values": values,
                 "recorded_mean": exp["mean"] if exp else None, "recorded_sd": exp["sd"] if exp else None,
                 "band_low": lo, "band_high": hi, "paper": m.paper, "verdict": verdict,
-                "matrix": str(matrix), "wall_s": wall,
+                "matrix": str(matrix), "job_s": cost,
             })
             print(f"reproduce:   {m.label}: {fmt(mean)} +- {fmt(sd)} {m.unit} (n = {n}) "
                   f"band [{fmt(lo)}, {fmt(hi)}]: {verdict}", flush=True)
@@ -329,15 +343,16 @@ def main():
                 row["verdict"] = "recorded"
 
     elapsed = time.monotonic() - t_start
-    md = render_markdown(table, mode, elapsed, a)
+    md = render_markdown(table, mode, job_total, a)
     (out_root / "reproduction.md").write_text(md)
     with open(out_root / "reproduction.csv", "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["study", "quantity", "unit", "n", "mean", "sd", "recorded_mean", "recorded_sd",
-                    "band_low", "band_high", "paper", "verdict", "matrix"])
+                    "band_low", "band_high", "paper", "verdict", "matrix", "chain_job_seconds"])
         for r in table:
             w.writerow([r["study"], r["quantity"], r["unit"], r["n"], r["mean"], r["sd"], r["recorded_mean"],
-                        r["recorded_sd"], r["band_low"], r["band_high"], r["paper"], r["verdict"], r["matrix"]])
+                        r["recorded_sd"], r["band_low"], r["band_high"], r["paper"], r["verdict"], r["matrix"],
+                        r["job_s"]])
     if a.record:
         expected_all[mode] = dict(sorted(expected.items()))
         tmp = expected_path.with_suffix(f".{os.getpid()}.partial")
@@ -358,10 +373,11 @@ def main():
     return 0
 
 
-def render_markdown(table, mode, elapsed, a):
-    head = (f"Reproduction ({mode}): `tools/reproduce.py{' --fast' if a.fast else ''}`, "
-            f"{elapsed / 60:.0f} min on this machine. Mean +- sample sd over the seeds (n); "
-            "the band is the 99 % prediction interval of the recorded mean.\n\n")
+def render_markdown(table, mode, job_total, a):
+    head = (f"Reproduction ({mode}): `tools/reproduce.py{' --fast' if a.fast else ''}`; its jobs took "
+            f"{job_total / 60:.0f} min of one core in all (two run at once on this 2-core machine). "
+            "Mean +- sample sd over the seeds (n); the band is the 99 % prediction interval of the "
+            "recorded mean.\n\n")
     out = [head, "| study | quantity | dssi (mean +- sd) | n | recorded | band | paper | |",
            "|---|---|---|---|---|---|---|---|"]
     for r in table:
