@@ -11,6 +11,7 @@ Uses Debian's python3-matplotlib (/usr/bin/python3), through the plot_*.py tools
 """
 import argparse
 import csv
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -55,7 +56,8 @@ def main():
          "foundation uy (mm)", "--title", "Study 5, bed seed 1", "-o", FIG / "study5_large_excitation.png")
     se = job_dir(out, "small_excitation", seed=1)
     tool("plot_series.py", se / "series.csv", "group.foundation.uy", "--scale", 1000, "--ylabel",
-         "foundation uy (mm)", "--title", "Study 6, bed seed 1", "-o", FIG / "study6_small_excitation.png")
+         "foundation uy (mm)", "--from", 1.0, "--title", "Study 6 from 1 s (the sine starts at 0.4 s), bed seed 1",
+         "-o", FIG / "study6_small_excitation.png")
     for load in (825, 1650):
         ff = job_dir(out, "footing", seed=1, load=load)
         tool("plot_profile.py", ff / "profile.csv", "--half-width", 0.05, "--title",
@@ -75,20 +77,27 @@ def main():
 
     if a.snapshots:
         snap = Path(out) / "snapshots"
-        subprocess.check_call([a.dssi, "run", "experiments/barrier/scene.yaml", "-o", str(snap / "barrier")], cwd=ROOT)
+        if not (snap / "barrier" / "summary.json").exists():
+            subprocess.check_call([a.dssi, "run", "experiments/barrier/scene.yaml", "-o", str(snap / "barrier")], cwd=ROOT)
         tool("plot_snapshot.py", *[snap / "barrier" / "vtk" / f"particles_{k:06d}.vtp" for k in (4, 20, 34)],
-             "--xlim", -0.02, 0.72, "--ylim", -0.28, 0.52, "-o", FIG / "study1_barrier.png")
-        bed = job_dir(out, "large_excitation", seed=1)
-        scene = (bed / "scene.yaml").read_text()
+             "--labels", "t = 2 s", "t = 10 s", "t = 17 s", "--xlim", -0.02, 0.72, "--ylim", -0.28, 0.52, "-o", FIG / "study1_barrier.png")
+        job = job_dir(out, "large_excitation", seed=1)
+        scene = (job / "scene.yaml").read_text()
         if "vtk:" not in scene:
             scene += "vtk: {every: 0.02, contacts: true}\n"
-        (snap / "large_excitation").mkdir(parents=True, exist_ok=True)
-        (snap / "large_excitation.yaml").write_text(scene)
-        subprocess.check_call([a.dssi, "run", str(snap / "large_excitation.yaml"), "-o",
-                               str(snap / "large_excitation")], cwd=ROOT)
+        # beside the job's own scene, whose state file is named relative to it
+        (job / "scene_vtk.yaml").write_text(scene)
+        if not (snap / "large_excitation" / "summary.json").exists():
+            subprocess.check_call([a.dssi, "run", str(job / "scene_vtk.yaml"), "-o",
+                                   str(snap / "large_excitation")], cwd=ROOT)
+        # at rest before the lift-off, in flight, just after landing, and at the end
+        res = json.loads((snap / "large_excitation" / "summary.json").read_text())["results"]
+        up, down = res["first_lift_off"]["value"], res["first_re_contact"]["value"]
         frames = sorted((snap / "large_excitation" / "vtk").glob("particles_*.vtp"))
-        picks = [frames[int(k * (len(frames) - 1) / 3)] for k in range(4)]
-        tool("plot_snapshot.py", *picks, "--xlim", -0.02, 0.62, "--ylim", -0.02, 0.5, "-o",
+        times = [up - 0.1, 0.5 * (up + down), down + 0.04, 1e9]
+        picks = [frames[min(len(frames) - 1, round(t / 0.02))] for t in times]
+        labels = [f"t = {0.02 * frames.index(f):.2f} s" for f in picks]
+        tool("plot_snapshot.py", *picks, "--labels", *labels, "--xlim", -0.02, 0.62, "--ylim", -0.02, 0.5, "-o",
              FIG / "fig12c_snapshots.png")
 
 
