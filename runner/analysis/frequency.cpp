@@ -66,6 +66,30 @@ std::vector<double> high_passed(const std::vector<double>& y, std::size_t width)
   return out;
 }
 
+// Hann-windowed spectrum of y, zero-padded to 8x the next power of two for a fine grid.
+std::vector<std::complex<double>> padded_hann_spectrum(const std::vector<double>& y) {
+  const std::size_t n = y.size();
+  std::size_t m = 1;
+  while (m < n) m <<= 1;
+  m *= 8;
+  std::vector<double> padded(m, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    padded[i] = y[i] * 0.5 * (1 - std::cos(2 * std::numbers::pi * static_cast<double>(i) / static_cast<double>(n - 1)));
+  Eigen::FFT<double> fft;
+  std::vector<std::complex<double>> spec;
+  fft.fwd(spec, padded);
+  return spec;
+}
+
+// Bin k refined by the parabola through the log-magnitudes of bins k - 1, k, k + 1.
+double refined_peak(const std::vector<std::complex<double>>& spec, std::size_t k) {
+  double k_peak = static_cast<double>(k);
+  const double a = std::log(std::abs(spec[k - 1])), b = std::log(std::abs(spec[k])), c = std::log(std::abs(spec[k + 1]));
+  const double denom = a - 2 * b + c;
+  if (denom < 0) k_peak += 0.5 * (a - c) / denom;
+  return k_peak;
+}
+
 }  // namespace
 
 FrequencyEstimate dominant_frequency(const Signal& s, double min_frequency) {
@@ -80,30 +104,16 @@ FrequencyEstimate dominant_frequency(const Signal& s, double min_frequency) {
     if (2 * (width / 2) + 8 < y.size()) lo = width / 2, hi = y.size() - width / 2;
     y = hp;
   }
-  const std::size_t n = y.size();
   FrequencyEstimate out;
 
-  // FFT: Hann window, zero-padded to 8x the next power of two for a fine grid.
-  std::size_t m = 1;
-  while (m < n) m <<= 1;
-  m *= 8;
-  std::vector<double> padded(m, 0.0);
-  for (std::size_t i = 0; i < n; ++i)
-    padded[i] = y[i] * 0.5 * (1 - std::cos(2 * std::numbers::pi * static_cast<double>(i) / static_cast<double>(n - 1)));
-  Eigen::FFT<double> fft;
-  std::vector<std::complex<double>> spec;
-  fft.fwd(spec, padded);
+  // FFT peak above min_frequency
+  const std::vector<std::complex<double>> spec = padded_hann_spectrum(y);
+  const std::size_t m = spec.size();
   const auto k_min = std::max<std::size_t>(1, static_cast<std::size_t>(min_frequency * static_cast<double>(m) * dt));
   std::size_t k_best = k_min;
   for (std::size_t k = k_min; k < m / 2; ++k)
     if (std::abs(spec[k]) > std::abs(spec[k_best])) k_best = k;
-  double k_peak = static_cast<double>(k_best);
-  if (k_best > k_min && k_best + 1 < m / 2) {
-    const double a = std::log(std::abs(spec[k_best - 1])), b = std::log(std::abs(spec[k_best])),
-                 c = std::log(std::abs(spec[k_best + 1]));
-    const double denom = a - 2 * b + c;
-    if (denom < 0) k_peak += 0.5 * (a - c) / denom;
-  }
+  const double k_peak = k_best > k_min && k_best + 1 < m / 2 ? refined_peak(spec, k_best) : static_cast<double>(k_best);
   out.fft_hz = k_peak / (static_cast<double>(m) * dt);
 
   // Zero crossings (upward), linearly interpolated.
@@ -179,28 +189,15 @@ SineFit fit_response(const Signal& s, double f, double t0, double f_free) {
 // The strongest component of a residual away from f_force (more than 2 / T from it): Hann
 // window, 8x zero padding, the peak bin refined by a parabola through the log-magnitudes.
 double strongest_other_frequency(const std::vector<double>& y, double dt, double f_force, double span) {
-  const std::size_t n = y.size();
-  std::size_t m = 1;
-  while (m < n) m <<= 1;
-  m *= 8;
-  std::vector<double> padded(m, 0.0);
-  for (std::size_t i = 0; i < n; ++i)
-    padded[i] = y[i] * 0.5 * (1 - std::cos(2 * std::numbers::pi * static_cast<double>(i) / static_cast<double>(n - 1)));
-  Eigen::FFT<double> fft;
-  std::vector<std::complex<double>> spec;
-  fft.fwd(spec, padded);
+  const std::vector<std::complex<double>> spec = padded_hann_spectrum(y);
+  const std::size_t m = spec.size();
   const double bin = 1 / (static_cast<double>(m) * dt);
   std::size_t best = 0;
   for (std::size_t k = 1; k + 1 < m / 2; ++k) {
     if (std::abs(static_cast<double>(k) * bin - f_force) <= 2 / span) continue;
     if (best == 0 || std::abs(spec[k]) > std::abs(spec[best])) best = k;
   }
-  if (best == 0) return 0;
-  double k_peak = static_cast<double>(best);
-  const double la = std::log(std::abs(spec[best - 1])), lb = std::log(std::abs(spec[best])),
-               lc = std::log(std::abs(spec[best + 1]));
-  if (const double d = la - 2 * lb + lc; d < 0) k_peak += 0.5 * (la - lc) / d;
-  return k_peak * bin;
+  return best == 0 ? 0 : refined_peak(spec, best) * bin;
 }
 
 }  // namespace
