@@ -193,16 +193,24 @@ def random_metrics(fast):
 
 # --- running ------------------------------------------------------------------------------
 
-def run_chain(dssi, chain, matrix, out, jobs, log):
+def run_chain(dssi, name, matrix, out, jobs, log):
+    """Runs one matrix, its output into `log`; its progress (every 30 s) and any failed job
+    also to the terminal."""
     cmd = [dssi, "matrix", "run", str(matrix), "-o", str(out)]
     if jobs:
         cmd += ["--jobs", str(jobs), "--threads", "1"]
-    t0 = time.monotonic()
+    last = time.monotonic()
     with open(log, "a") as f:
         f.write(f"$ {' '.join(cmd)}\n")
         f.flush()
-        rc = subprocess.call(cmd, stdout=f, stderr=subprocess.STDOUT, cwd=ROOT)
-    return rc, time.monotonic() - t0
+        p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, cwd=ROOT, text=True)
+        for line in p.stdout:
+            f.write(line)
+            progress = " jobs, " in line and " running, " in line
+            if (progress and time.monotonic() - last >= 30) or " failed: " in line:
+                print(f"reproduce:   {name}: {line.split('] ', 1)[-1].rstrip()}", flush=True)
+                last = time.monotonic()
+        return p.wait()
 
 
 def read_rows(out):
@@ -247,7 +255,7 @@ def band(expected, n, metric):
     return mean0 - half, mean0 + half
 
 
-def fmt(v, unit=""):
+def fmt(v):
     if v is None or (isinstance(v, float) and math.isnan(v)):
         return "-"
     a = abs(v)
@@ -285,8 +293,8 @@ def main():
     expected_all = json.loads(expected_path.read_text()) if expected_path.exists() else {}
     expected = expected_all.get(mode, {})
 
-    lines, table, problems = [], [], 0
-    wall_total, job_total = 0.0, 0.0
+    table, problems = [], 0
+    job_total = 0.0
     t_start = time.monotonic()
     for chain in CHAINS:
         if a.only and chain.name not in a.only:
@@ -294,8 +302,7 @@ def main():
         matrix = Path("experiments") / (chain.fast if a.fast else chain.full)
         out = out_root / chain.name
         print(f"reproduce: {chain.name}: dssi matrix run {matrix} -o {out}", flush=True)
-        rc, wall = run_chain(a.dssi, chain, matrix, out, a.jobs, log)
-        wall_total += wall
+        rc = run_chain(a.dssi, chain.name, matrix, out, a.jobs, log)
         rows, failed = read_rows(out)
         cost = job_seconds(out)
         job_total += cost
