@@ -4,9 +4,14 @@
 #include <doctest/doctest.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <random>
+#include <sstream>
+#include <string>
 
 #include "engine/world.hpp"
 #include "runner/blow_up_watch.hpp"
@@ -378,4 +383,54 @@ TEST_CASE("a million disks: 500000 head-on elastic impacts each return the energ
   // each pair's two velocities are opposite to rounding: the sum is a few ulp of v0 per pair
   CHECK(std::abs(momentum) <= 1e-15 * v0 * static_cast<double>(p.size()));
   CHECK(w.contacts().builds == 1);
+}
+
+TEST_CASE("a Table 3 grain landing on a boundary disk: the watch stays quiet and records the damped-impact peak") {
+  // The failure that stopped the Table 3 bed: a 3.6 mm grain (12,105 kg/m^3, 0.493 kg) lands at
+  // 2.8 m/s (a fall of 0.4 m) head-on on a fixed 1.25 mm boundary disk, k_n = 9e5 N/m, c_n = 400
+  // N s/m (the bed's settling dashpot: zeta = 0.30). A damped linear impact from zero overlap
+  // peaks at (v0 / w) exp(-zeta / sqrt(1 - zeta^2) atan(sqrt(1 - zeta^2) / zeta)) = 1.39 mm:
+  // 1.11 of the boundary disk's radius (the old limit was 0.5 of it) but 0.39 of the grain's,
+  // the depth at which the grain passes between two boundary disks. No gravity, so the
+  // peak is the impact's alone.
+  test::MaterialSpec m;
+  m.density = 12105;
+  m.k_n = 9e5;
+  m.c_n = 400;
+  Scene s = test::empty_scene(1e-6, {test::material(m)});
+  const double rb = 0.00125, rg = 0.0036, v0 = 2.8;
+  s.particles.add(test::disk(s, 0, 0, rb, 0, true));
+  auto g = test::disk(s, 0, rb + rg, rg);
+  g.vy = -v0;
+  s.particles.add(g);
+  RunSpec spec = spec_of(s, 3000, 1);
+  Quantity q;
+  q.kind = Quantity::Kind::max_overlap;
+  q.column = "max_overlap";
+  spec.quantities.push_back(q);
+  RunOptions opt;
+  opt.out = fresh_dir("table3_grain_landing");
+  opt.progress_seconds = 1e9;
+  const RunOutcome o = run_scene(spec, opt);
+  REQUIRE(o.ok);
+  const double mass = g.mass, w = std::sqrt(m.k_n / mass), zeta = m.c_n / (2 * std::sqrt(m.k_n * mass));
+  const double root = std::sqrt(1 - zeta * zeta);
+  const double peak = v0 / w * std::exp(-zeta / root * std::atan(root / zeta));
+  double recorded = 0;
+  {
+    std::ifstream in(opt.out / "series.csv");
+    std::string line;
+    std::getline(in, line);  // header: time,kinetic_energy,max_overlap,thickness_m
+    while (std::getline(in, line)) {
+      std::stringstream row(line);
+      std::string cell;
+      for (int k = 0; k < 3; ++k) std::getline(row, cell, ',');
+      recorded = std::max(recorded, std::stod(cell));
+    }
+  }
+  CHECK(peak / rb > 0.5);  // the old criterion would have stopped this run
+  // the leapfrog's start (velocity at t = 0, force from the first step) moves the impact by at
+  // most w dt = 1.4e-3 of its amplitude; a peak sampled every step is within (w dt)^2 / 8
+  CHECK(recorded * rg == doctest::Approx(peak).epsilon(3e-3));
+  std::filesystem::remove_all(opt.out);
 }
