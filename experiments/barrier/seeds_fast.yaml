@@ -9,6 +9,6 @@ set:
   duration: 7.0
   motion[0].vy.ramp.to: 0.03
 axes:
-  seed: {path: "particles[4].random.seed", values: [1, 2, 3]}
+  seed: {path: "particles[4].random.seed", values: [1, 2, 3, 4, 5]}
 tables:
   - {name: repose, x: seed, y: [repose_angle, repose_left, repose_right]}

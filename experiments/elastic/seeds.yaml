@@ -1,5 +1,5 @@
-# Study 2 over three samples: the Table 2 sample of 1,500 grains settled from three random
-# packings (seeds 1-3), then the biaxial test on each.
+# Study 2 over five samples: the Table 2 sample of 1,500 grains settled from five random
+# packings (seeds 1-5), then the biaxial test on each.
 #   dssi matrix run experiments/elastic/seeds.yaml -o out/elastic_seeds
 # tools/reproduce.py runs it (and seeds_fast.yaml with --fast).
 name: elastic-seeds
@@ -10,7 +10,7 @@ needs:
     derive:
       particles[3].random.seed: seed
 axes:
-  seed: {values: [1, 2, 3]}
+  seed: {values: [1, 2, 3, 4, 5]}
 derive:
   particles[0].state.file: sample.state
 tables:

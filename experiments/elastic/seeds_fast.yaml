@@ -13,7 +13,7 @@ needs:
     derive:
       particles[3].random.seed: seed
 axes:
-  seed: {values: [1, 2, 3]}
+  seed: {values: [1, 2, 3, 4, 5]}
 derive:
   particles[0].state.file: sample.state
 tables:

@@ -20,7 +20,7 @@ set:
   analysis.settlement.force: 82.5
 axes:
   preload: {values: [0, 206, 412, 825, 1650]}
-  seed: {values: [1, 2, 3]}           # three beds (settled from three random packings)
+  seed: {values: [1, 2, 3, 4, 5]}           # five beds (settled from five random packings)
 derive:
   particles[0].state.file: bed.state
   loads[0].fy[0].ramp.to: "-preload"

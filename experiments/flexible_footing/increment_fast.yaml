@@ -24,7 +24,7 @@ set:
   analysis.settlement.reference: 0.1
 axes:
   preload: {values: [0, 1650]}
-  seed: {values: [1, 2, 3]}
+  seed: {values: [1, 2, 3, 4, 5]}
 derive:
   particles[0].state.file: bed.state
   loads[0].fy[0].ramp.to: "-preload"

@@ -1,5 +1,5 @@
-# Study 3 over three beds: the flexible strip loaded in one shot to 825 N and to 1650 N on the
-# Table 2 bed settled from three random packings (seeds 1-3).
+# Study 3 over five beds: the flexible strip loaded in one shot to 825 N and to 1650 N on the
+# Table 2 bed settled from five random packings (seeds 1-5).
 #   dssi matrix run experiments/flexible_footing/seeds.yaml -o out/flexible_footing_seeds
 # tools/reproduce.py runs it (and seeds_fast.yaml with --fast).
 name: flexible-footing-seeds
@@ -11,7 +11,7 @@ needs:
       particles[1].random.seed: seed
 axes:
   load: {values: [825, 1650]}
-  seed: {values: [1, 2, 3]}
+  seed: {values: [1, 2, 3, 4, 5]}
 derive:
   particles[0].state.file: bed.state
   loads[0].fy.ramp.to: "-load"

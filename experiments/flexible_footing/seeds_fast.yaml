@@ -18,7 +18,7 @@ set:
   analysis.settlement.reference: 0.1
 axes:
   load: {values: [825, 1650]}
-  seed: {values: [1, 2, 3]}
+  seed: {values: [1, 2, 3, 4, 5]}
 derive:
   particles[0].state.file: bed.state
   loads[0].fy.ramp.to: "-load"

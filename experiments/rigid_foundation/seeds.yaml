@@ -1,4 +1,4 @@
-# Study 4 over three beds: the Table 3 bed settled from three random packings (seeds 1-3), the
+# Study 4 over five beds: the Table 3 bed settled from five random packings (seeds 1-5), the
 # rigid foundation loaded on each. The natural frequency is reported as mean and spread.
 #   dssi matrix run experiments/rigid_foundation/seeds.yaml -o out/rigid_foundation_seeds
 # tools/reproduce.py runs it (and seeds_fast.yaml with --fast).
@@ -12,7 +12,7 @@ needs:
 set:
   vtk: null
 axes:
-  seed: {values: [1, 2, 3]}
+  seed: {values: [1, 2, 3, 4, 5]}
 derive:
   particles[0].state.file: bed.state
 tables:

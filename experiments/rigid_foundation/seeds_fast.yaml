@@ -18,7 +18,7 @@ set:
   particles[1].lattice.origin[0]: 0.105
   analysis.settlement: null
 axes:
-  seed: {values: [1, 2, 3]}
+  seed: {values: [1, 2, 3, 4, 5]}
 derive:
   particles[0].state.file: bed.state
 tables:

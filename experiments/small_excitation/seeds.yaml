@@ -1,4 +1,4 @@
-# Study 6 over three beds: the Table 3 bed settled from three random packings (seeds 1-3), the
+# Study 6 over five beds: the Table 3 bed settled from five random packings (seeds 1-5), the
 # foundation excited on each. The steady response is reported as mean and spread.
 #   dssi matrix run experiments/small_excitation/seeds.yaml -o out/small_excitation_seeds
 # tools/reproduce.py runs it (and seeds_fast.yaml with --fast).
@@ -12,7 +12,7 @@ needs:
 set:
   vtk: null
 axes:
-  seed: {values: [1, 2, 3]}
+  seed: {values: [1, 2, 3, 4, 5]}
 derive:
   particles[0].state.file: bed.state
 tables:

@@ -17,7 +17,7 @@ set:
   vtk: null
   particles[1].lattice.origin[0]: 0.105
 axes:
-  seed: {values: [1, 2, 3]}
+  seed: {values: [1, 2, 3, 4, 5]}
 derive:
   particles[0].state.file: bed.state
 tables:
