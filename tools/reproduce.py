@@ -51,6 +51,11 @@ def t995(df):
 
 # --- what a metric reads from a matrix's results.csv ---------------------------------------
 
+def at_largest(name):
+    """The column's value in the row with the most particles (one realisation: a lattice)."""
+    return lambda rows: [float(max(rows, key=lambda r: float(r["particles"]))[name])]
+
+
 def column(name, **where):
     """The column's value of every ok row matching `where` (axis = value), one per seed."""
     def read(rows):
@@ -98,8 +103,22 @@ class Metric:
 
 
 class Chain:
-    def __init__(self, name, study, full, fast, metrics):
-        self.name, self.study, self.full, self.fast, self.metrics = name, study, full, fast, metrics
+    """A matrix (full) and its small variant (fast), and the headline numbers read from them;
+    fast_metrics where the small variant has other rows (other particle counts)."""
+    def __init__(self, name, study, full, fast, metrics, fast_metrics=None):
+        self.name, self.study, self.full, self.fast = name, study, full, fast
+        self.metrics, self.fast_metrics = metrics, fast_metrics if fast_metrics is not None else metrics
+
+
+def random_metrics(counts):
+    """nu and E from the walls at each of these grain counts."""
+    out = []
+    for c in counts:
+        out.append(Metric(f"nu_walls_{c}", f"nu from the walls, {c:,} grains", "-",
+                          column("poisson_ratio", count=c), paper=0.305))
+        out.append(Metric(f"E_walls_{c}", f"E_2D from the walls, {c:,} grains", "Pa",
+                          column("young_modulus", count=c)))
+    return out
 
 
 # Deterministic numbers (lattices) change with the order of sums by rounding only: 1e-6.
@@ -117,19 +136,16 @@ CHAINS = [
     ]),
     Chain("poisson_hexagonal", "2, fig. 6: hexagonal lattice", "poisson_convergence/hexagonal.yaml",
           "poisson_convergence/hexagonal_fast.yaml", [
-        Metric("nu_affine_largest", "nu affine, largest patch", "-",
-               lambda rows: [float(max(rows, key=lambda r: float(r["particles"]))["poisson_ratio_affine"])],
+        Metric("nu_affine_largest", "nu affine, largest patch", "-", at_largest("poisson_ratio_affine"),
                rel_floor=LATTICE),
-        Metric("E_affine_largest", "E affine, largest patch", "Pa",
-               lambda rows: [float(max(rows, key=lambda r: float(r["particles"]))["young_modulus_affine"])],
+        Metric("E_affine_largest", "E affine, largest patch", "Pa", at_largest("young_modulus_affine"),
                rel_floor=LATTICE),
         Metric("nu_formula", "nu, lattice formula", "-",
                lambda rows: [float(rows[0]["poisson_ratio_analytic"])], rel_floor=LATTICE),
     ]),
     Chain("poisson_random", "2, fig. 6: random Table 2 sample", "poisson_convergence/random.yaml",
-          "poisson_convergence/random_fast.yaml", [
-        # the count of each is set below, per mode (the fast matrix has other counts)
-    ]),
+          "poisson_convergence/random_fast.yaml", random_metrics([1000, 3000, 20000]),
+          fast_metrics=random_metrics([60, 120])),
     Chain("footing", "3: flexible strip, one-shot load", "flexible_footing/seeds.yaml",
           "flexible_footing/seeds_fast.yaml", [
         Metric("relative_error_825", "profile rel. RMS error, 825 N", "-",
@@ -178,17 +194,6 @@ CHAINS = [
         Metric("amplification", "peak over lowest-frequency amplitude", "-", per_seed(amplification)),
     ]),
 ]
-
-
-def random_metrics(fast):
-    counts = [60, 120] if fast else [1000, 3000, 20000]
-    out = []
-    for c in counts:
-        out.append(Metric(f"nu_walls_{c}", f"nu from the walls, {c:,} grains", "-",
-                          column("poisson_ratio", count=c), paper=0.305))
-        out.append(Metric(f"E_walls_{c}", f"E_2D from the walls, {c:,} grains", "Pa",
-                          column("young_modulus", count=c)))
-    return out
 
 
 # --- running ------------------------------------------------------------------------------
@@ -311,7 +316,7 @@ def main():
         for f in failed:
             print(f"reproduce: {chain.name}: FAILED {f}", flush=True)
         problems += len(failed)
-        metrics = chain.metrics if chain.name != "poisson_random" else random_metrics(a.fast)
+        metrics = chain.fast_metrics if a.fast else chain.metrics
         for m in metrics:
             try:
                 values = [v * m.scale for v in m.read(rows)]
