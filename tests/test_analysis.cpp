@@ -102,8 +102,9 @@ TEST_CASE("steady response after a transient on a creep: the forcing frequency t
     s.y.push_back(-0.034 + creep + steady + transient);
   }
   const SteadyResponse r = steady_response(window(s, 1.5, 3.5), f, t0);
-  // the free frequency is an FFT peak of a 2 s window: within half a padded bin (1 / (8 T))
-  CHECK(std::abs(r.free_frequency - wd / (2 * kPi)) <= 0.5 / (8 * 2.0));
+  // the free frequency is the FFT peak of the window's 4001 samples, zero-padded to 8 x 4096:
+  // within half a padded bin, 0.5 / (32768 dt)
+  CHECK(std::abs(r.free_frequency - wd / (2 * kPi)) <= 0.5 / (32768 * 5e-4));
   CHECK(r.frequency == doctest::Approx(f).epsilon(1e-3));
   CHECK(r.amplitude == doctest::Approx(a).epsilon(1e-3));
   CHECK(std::abs(r.phase_deg * kPi / 180 + lag) <= 1e-3);

@@ -428,7 +428,8 @@ TEST_CASE("a Table 3 grain landing on a boundary disk: the watch stays quiet and
       recorded = std::max(recorded, std::stod(cell));
     }
   }
-  CHECK(peak / rb > 0.5);  // the old criterion would have stopped this run
+  // the old criterion (0.5 of the smaller radius) would have stopped this run
+  CHECK(recorded * rg / rb > 0.5);
   // the leapfrog's start (velocity at t = 0, force from the first step) moves the impact by at
   // most w dt = 1.4e-3 of its amplitude; a peak sampled every step is within (w dt)^2 / 8
   CHECK(recorded * rg == doctest::Approx(peak).epsilon(3e-3));
