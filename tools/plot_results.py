@@ -82,13 +82,15 @@ def main():
         tool("plot_snapshot.py", *[snap / "barrier" / "vtk" / f"particles_{k:06d}.vtp" for k in (4, 20, 34)],
              "--labels", "t = 2 s", "t = 10 s", "t = 17 s", "--xlim", -0.02, 0.72, "--ylim", -0.28, 0.52, "-o", FIG / "study1_barrier.png")
         job = job_dir(out, "large_excitation", seed=1)
-        scene = (job / "scene.yaml").read_text()
+        # the job's scene names its bed's state relative to the job: make it absolute, so that
+        # the copy lives with the snapshots and the matrix's own directory is left as it was
+        scene = (job / "scene.yaml").read_text().replace("file: ../", f"file: {job.parent}/")
         if "vtk:" not in scene:
             scene += "vtk: {every: 0.02, contacts: true}\n"
-        # beside the job's own scene, whose state file is named relative to it
-        (job / "scene_vtk.yaml").write_text(scene)
+        snap.mkdir(parents=True, exist_ok=True)
+        (snap / "large_excitation.yaml").write_text(scene)
         if not (snap / "large_excitation" / "summary.json").exists():
-            subprocess.check_call([a.dssi, "run", str(job / "scene_vtk.yaml"), "-o",
+            subprocess.check_call([a.dssi, "run", str(snap / "large_excitation.yaml"), "-o",
                                    str(snap / "large_excitation")], cwd=ROOT)
         # at rest before the lift-off, in flight, just after landing, and at the end
         res = json.loads((snap / "large_excitation" / "summary.json").read_text())["results"]
