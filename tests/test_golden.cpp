@@ -1,0 +1,180 @@
+// Golden outputs: small scenes, one per contact-kernel variant (and bonds), whose series.csv and
+// state.csv (every number printed in shortest round-trip form, so every bit shows) are hashed
+// and compared with tests/golden/hashes.txt. A restructuring must leave every hash as it is; a
+// change that alters arithmetic on purpose rewrites them, and its commit says so:
+//
+//     DSSI_GOLDEN_UPDATE=1 build/release/tests/dssi_tests -tc='golden*'
+//
+// The hashes hold for this project's build flags (no FMA contraction: -march=x86-64-v2).
+#include <doctest/doctest.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "engine/world.hpp"
+#include "runner/run_scene.hpp"
+#include "runner/scene_file.hpp"
+#include "temp_files.hpp"
+
+using namespace dssi;
+using namespace dssi::runner;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A box of fixed disks, a jittered soil lattice of two materials (so that a pair of different
+// rolling models occurs), walls of the first soil's kind, and, when bonded, a block pushed into it. {soil} and {soil2} are the
+// materials' contact keys; {extra} adds scene lines.
+const char* const kTemplate = R"(name: golden
+dt: 2.0e-5
+steps: 4000
+gravity: [0, -9.81]
+search: {skin: 0.0005}
+save_state: true
+materials:
+  wall: {density: 2650, k_n: 1.0e6, @wall}
+  soil: {density: 2650, k_n: 1.0e6, @soil}
+  soil2: {density: 2650, k_n: 1.0e6, @soil2}
+particles:
+  - box: {material: wall, group: walls, lower: [0, 0], upper: [0.12, 0.12], radius: 0.002}
+  - lattice: {material: soil, group: soil, kind: hexagonal, origin: [0.008, 0.008],
+              columns: 12, rows: 6, radius: 0.0035, spacing: 0.0072, radius_jitter: 0.2, seed: 3}
+  - lattice: {material: soil2, group: soil2, kind: hexagonal, origin: [0.008, 0.05],
+              columns: 12, rows: 4, radius: 0.0035, spacing: 0.0072, radius_jitter: 0.2, seed: 4,
+              vx: 0.3, omega: 20}
+@extra
+record:
+  every: 1.0e-3
+  quantities: [kinetic_energy, contacts, group.soil.uy, group.soil2.omega, particle.100.fx]
+)";
+
+const char* const kBlock = R"(  - lattice: {material: block, group: block, kind: rectangular, origin: [0.04, 0.085],
+              columns: 6, rows: 2, radius: 0.003, spacing: 0.006}
+motion:
+  - group: block
+    vy: -0.2
+)";
+
+struct Variant {
+  const char* name;
+  const char* kernel;  // tangential, damping, rolling of the kernel it must select
+  const char* soil;
+  const char* soil2;
+  bool block = false;
+};
+
+// Every instantiation of the contact kernel: tangential slot {off, on} x damping {off, on} x
+// rolling {none, constant, epsd, mixed}, then bonds.
+const Variant kVariants[] = {
+    {"plain", "- - none", "k_t: 0", "k_t: 0"},
+    {"damped", "- D none", "c_n: 30", "c_n: 30"},
+    {"friction", "T - none", "k_t: 2.5e5, mu_t: 0.4", "k_t: 2.5e5, mu_t: 0.4"},
+    {"friction_damped", "T D none", "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4", "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4"},
+    {"constant", "- - constant", "mu_r: 0.1, rolling: constant", "mu_r: 0.1"},
+    {"constant_damped", "- D constant", "c_n: 30, mu_r: 0.1", "c_n: 30, mu_r: 0.1"},
+    {"constant_friction", "T - constant", "k_t: 2.5e5, mu_t: 0.4, mu_r: 0.1", "k_t: 2.5e5, mu_t: 0.4, mu_r: 0.1"},
+    {"constant_all", "T D constant", "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1", "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1"},
+    {"epsd", "- - epsd", "mu_r: 0.1, rolling: epsd, k_roll: 2.0e5", "mu_r: 0.1, rolling: epsd, k_roll: 2.0e5"},
+    {"epsd_damped", "- D epsd", "c_n: 30, mu_r: 0.1, rolling: epsd, k_roll: 2.0e5", "c_n: 30, mu_r: 0.1, rolling: epsd, k_roll: 2.0e5"},
+    {"epsd_friction", "T - epsd", "k_t: 2.5e5, mu_t: 0.4, mu_r: 0.1, rolling: epsd", "k_t: 2.5e5, mu_t: 0.4, mu_r: 0.1, rolling: epsd"},
+    {"epsd_all", "T D epsd", "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1, rolling: epsd, rolling_damping_ratio: 0.2",
+     "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1, rolling: epsd, rolling_damping_ratio: 0.2"},
+    {"mixed", "- - mixed", "mu_r: 0.1, rolling: constant", "mu_r: 0.1, rolling: epsd, k_roll: 2.0e5"},
+    {"mixed_damped", "- D mixed", "c_n: 30, mu_r: 0.1", "c_n: 30, mu_r: 0.1, rolling: epsd"},
+    {"mixed_friction", "T - mixed", "k_t: 2.5e5, mu_t: 0.4, mu_r: 0.1", "k_t: 2.5e5, mu_t: 0.3, mu_r: 0.1, rolling: epsd"},
+    {"mixed_all", "T D mixed", "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1", "k_t: 2.5e5, c_n: 20, c_t: 10, mu_t: 0.4, mu_r: 0.1, rolling: epsd"},
+    {"bonds", "T D mixed", "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1",
+     "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1, rolling: epsd", true},
+};
+
+std::string scene_text(const Variant& v) {
+  std::string s = kTemplate;
+  auto put = [&](const std::string& key, const std::string& text) { s.replace(s.find(key), key.size(), text); };
+  put("@wall", v.soil);
+  put("@soil2", v.soil2);
+  put("@soil", v.soil);
+  std::string extra;
+  if (v.block) {
+    // the block is bonded; its pairs with the soil stay compression-only
+    s.insert(s.find("particles:"),
+             "  block: {density: 2650, k_n: 2.0e7, c_n: 200, k_t: 5.0e6, c_t: 50, mu_t: 0.4, bonded: true}\n"
+             "pairs:\n  - {materials: [block, soil], k_n: 1.0e6, bonded: false}\n"
+             "  - {materials: [block, soil2], k_n: 1.0e6, bonded: false}\n");
+    extra = kBlock;
+  }
+  put("@extra", extra);
+  return s;
+}
+
+std::string kernel_of(const contact::Features& f) {
+  const char* rolling[] = {"none", "constant", "epsd", "mixed"};
+  return std::string(f.tangential ? "T" : "-") + (f.damping ? " D " : " - ") +
+         rolling[static_cast<int>(f.rolling)];
+}
+
+std::uint64_t fnv1a(const std::string& text, std::uint64_t h = 1469598103934665603ull) {
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+std::string hex(std::uint64_t h) {
+  std::ostringstream o;
+  o << std::hex << h;
+  return o.str();
+}
+
+const fs::path kHashes = fs::path(DSSI_SOURCE_DIR) / "tests" / "golden" / "hashes.txt";
+
+std::map<std::string, std::string> read_hashes() {
+  std::map<std::string, std::string> out;
+  std::ifstream in(kHashes);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    std::string name, hash;
+    fields >> name >> hash;
+    out[name] = hash;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("golden outputs of every kernel variant are unchanged bit for bit") {
+  const bool update = std::getenv("DSSI_GOLDEN_UPDATE") != nullptr;
+  const auto expected = read_hashes();
+  const auto dir = test::fresh_dir("golden");
+  std::ostringstream written;
+  written << "# FNV-1a of series.csv + state.csv per scene of tests/test_golden.cpp\n";
+  for (const Variant& v : kVariants) {
+    CAPTURE(v.name);
+    const RunSpec spec = load_scene_text(scene_text(v), std::string(v.name) + ".yaml");
+    // the scene runs the kernel it is named for
+    CHECK(kernel_of(World(spec.scene).features()) == v.kernel);
+    RunOptions opt;
+    opt.out = dir / v.name;
+    opt.threads = 1;
+    opt.progress_seconds = 1e9;
+    const RunOutcome o = run_scene(spec, opt);
+    REQUIRE(o.ok);
+    const std::string hash = hex(fnv1a(test::read_file(opt.out / "state.csv"),
+                                       fnv1a(test::read_file(opt.out / "series.csv"))));
+    written << v.name << " " << hash << "\n";
+    if (!update) {
+      REQUIRE_MESSAGE(expected.count(v.name) == 1, "no golden hash for this scene: run with DSSI_GOLDEN_UPDATE=1");
+      CHECK(expected.at(v.name) == hash);
+    }
+  }
+  if (update) {
+    fs::create_directories(kHashes.parent_path());
+    std::ofstream(kHashes) << written.str();
+    MESSAGE("golden hashes written to " << kHashes.string());
+  }
+  if (!std::getenv("DSSI_GOLDEN_KEEP")) fs::remove_all(dir);
+}
