@@ -117,6 +117,8 @@ std::string kernel_of(const contact::Features& f) {
          rolling[static_cast<int>(f.rolling)];
 }
 
+std::string particles_of(const std::string& state) { return state.substr(0, state.find("\ncontacts")); }
+
 std::uint64_t fnv1a(const std::string& text, std::uint64_t h = 1469598103934665603ull) {
   for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
   return h;
@@ -166,6 +168,16 @@ TEST_CASE("golden outputs of every kernel variant are unchanged bit for bit") {
     const std::string hash = hex(fnv1a(test::read_file(opt.out / "state.csv"),
                                        fnv1a(test::read_file(opt.out / "series.csv"))));
     written << v.name << " " << hash << "\n";
+    // the generic kernel (every slot compiled in, run-time switches) only adds code, never
+    // changes arithmetic: same bits for every specialisation
+    RunOptions generic = opt;
+    generic.out = dir / (std::string(v.name) + "_generic");
+    generic.generic_kernel = true;
+    REQUIRE(run_scene(spec, generic).ok);
+    CHECK(test::read_file(generic.out / "series.csv") == test::read_file(opt.out / "series.csv"));
+    // (its history of a slot the scene lacks, such as xi under mu_t = 0, is saved but acts on
+    // nothing: the particles must agree)
+    CHECK(particles_of(test::read_file(generic.out / "state.csv")) == particles_of(test::read_file(opt.out / "state.csv")));
     if (!update) {
       REQUIRE_MESSAGE(expected.count(v.name) == 1, "no golden hash for this scene: run with DSSI_GOLDEN_UPDATE=1");
       CHECK(expected.at(v.name) == hash);

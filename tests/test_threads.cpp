@@ -97,16 +97,3 @@ TEST_CASE("identical output for 1 and 2 threads on a settling bed with every fea
   CHECK(one == two);
   CHECK(one == three);
 }
-
-TEST_CASE("the kernel chosen for the scene gives the same result as the generic kernel") {
-  // The specialised kernel must only drop code, never change arithmetic: a frictionless bed
-  // without rolling resistance runs a kernel without those slots.
-  omp_set_num_threads(2);
-  World a(settling_bed(20, 10, false)), b(settling_bed(20, 10, false));
-  REQUIRE_FALSE(a.features().tangential);
-  REQUIRE(a.features().rolling == contact::RollingSet::none);
-  b.use_generic_kernel();
-  a.run(500);
-  b.run(500);
-  CHECK(state_hash(a.particles()) == state_hash(b.particles()));
-}
