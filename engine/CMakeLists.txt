@@ -8,6 +8,7 @@ add_library(dssi_engine STATIC
   contact_list.cpp
   bond_list.cpp
   contact/law.cpp
+  contact/registry.cpp
   forces.cpp
   stability.cpp
   world.cpp

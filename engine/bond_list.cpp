@@ -96,7 +96,7 @@ BondList make_bonds(const Particles& p, const PairTable& table, double tolerance
         const CellRange cell = grid.range(x, y);
         for (std::uint32_t k = cell.begin; k < cell.end; ++k) {
           const std::uint32_t b = grid.members[k];
-          if (b <= a || b < first_new || !table(p.material[a], p.material[b]).bonded) continue;
+          if (b <= a || b < first_new || !table(p.material[a], p.material[b]).bonded()) continue;
           if (p.fixed[a] && p.fixed[b]) continue;
           const double gap = std::hypot(p.x[b] - p.x[a], p.y[b] - p.y[a]) - p.radius[a] - p.radius[b];
           if (gap <= tolerance * std::min(p.radius[a], p.radius[b])) found.push_back(b);

@@ -4,14 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <type_traits>
+#include <array>
+#include <utility>
 
 namespace dssi {
 namespace {
 
 using contact::Kinematics;
 using contact::PairForce;
-using contact::RollingSet;
 
 // What a listed pair puts on its two disks this step: the force on j (i gets its negative) and
 // each disk's torque; all zero when the disks do not touch, and then the pair's history ends.
@@ -27,10 +27,11 @@ struct PairKernel {
   const double* __restrict vy;
   const double* __restrict w;
   const double* __restrict r;
+  const double* __restrict inv_m;
   const double* __restrict inv_i;
   const std::uint16_t* __restrict mat;
-  double* __restrict xi_hist;
-  double* __restrict rot_hist;
+  double* __restrict xi_hist;   // null where the scene keeps no tangential history
+  double* __restrict rot_hist;  // null where it keeps no rolling history
   const PairTable& table;
   double dt;
 
@@ -39,21 +40,23 @@ struct PairKernel {
     const double dx = x[j] - x[i], dy = y[j] - y[i], reach = r[i] + r[j];
     const double d2 = dx * dx + dy * dy;
     if (d2 >= reach * reach) {
-      if constexpr (L::tangential) xi_hist[c] = 0;
-      if constexpr (L::rolling_history) rot_hist[c] = 0;
+      if constexpr (L::tangential_history) if (!L::generic || xi_hist) xi_hist[c] = 0;
+      if constexpr (L::rolling_history) if (!L::generic || rot_hist) rot_hist[c] = 0;
       return false;
     }
     const double d = std::sqrt(d2);
-    const Kinematics k = contact::kinematics(dx, dy, d, vx[j] - vx[i], vy[j] - vy[i], w[i], w[j], r[i], r[j]);
-    const ContactParams& cp = table(mat[i], mat[j]);
-    double inertia_eff = 0;
-    if constexpr (L::rolling_history) inertia_eff = 1.0 / (inv_i[i] + inv_i[j]);
-    const PairForce f = contact::touching_contact<L>(cp, k, reach - d, inertia_eff, dt,
-                                                     L::tangential ? &xi_hist[c] : nullptr,
-                                                     L::rolling_history ? &rot_hist[c] : nullptr);
+    contact::ContactState s;
+    s.k = contact::kinematics(dx, dy, d, vx[j] - vx[i], vy[j] - vy[i], w[i], w[j], r[i], r[j]);
+    s.overlap = reach - d;
+    s.dt = dt;
+    if constexpr (L::needs_mass) s.m_eff = 1.0 / (inv_m[i] + inv_m[j]);
+    if constexpr (L::needs_inertia) s.inertia_eff = 1.0 / (inv_i[i] + inv_i[j]);
+    const PairForce f = contact::touching_contact<L>(table(mat[i], mat[j]), s,
+                                                     L::tangential_history && xi_hist ? &xi_hist[c] : nullptr,
+                                                     L::rolling_history && rot_hist ? &rot_hist[c] : nullptr);
     // force on j = f_n n + f_t t, with t = (-n_y, n_x)
-    out.fx = f.f_n * k.nx - f.f_t * k.ny;
-    out.fy = f.f_n * k.ny + f.f_t * k.nx;
+    out.fx = f.f_n * s.k.nx - f.f_t * s.k.ny;
+    out.fy = f.f_n * s.k.ny + f.f_t * s.k.nx;
     out.t_i = -r[i] * f.f_t + f.m_roll;
     out.t_j = -r[j] * f.f_t - f.m_roll;
     return true;
@@ -61,12 +64,16 @@ struct PairKernel {
 };
 
 template <class L>
+PairKernel<L> pair_kernel(const Particles& p, const PairTable& table, double* xi, double* rot, double dt) {
+  return {p.x.data(),     p.y.data(),     p.vx.data(),       p.vy.data(),          p.omega.data(),
+          p.radius.data(), p.inv_mass.data(), p.inv_inertia.data(), p.material.data(), xi, rot, table, dt};
+}
+
+template <class L>
 void contact_forces(Particles& p, const PairTable& table, ContactList& list, double dt) {
   const std::size_t n = p.size();
-  const PairKernel<L> pair{p.x.data(),     p.y.data(),    p.vx.data(),    p.vy.data(),
-                           p.omega.data(), p.radius.data(), p.inv_inertia.data(), p.material.data(),
-                           L::tangential ? list.tangential.data() : nullptr,
-                           L::rolling_history ? list.rolling.data() : nullptr, table, dt};
+  const PairKernel<L> pair = pair_kernel<L>(p, table, list.tangential.empty() ? nullptr : list.tangential.data(),
+                                              list.rolling.empty() ? nullptr : list.rolling.data(), dt);
   const std::uint32_t* __restrict off = list.offset.data();
   const std::uint32_t* __restrict split = list.split.data();
   const std::uint32_t* __restrict slot_base = list.slot_base.data();
@@ -123,45 +130,43 @@ void contact_forces(Particles& p, const PairTable& table, ContactList& list, dou
   }
 }
 
-// Turns run-time feature flags into one instantiation of contact_forces.
-template <class Fn>
-ContactForceFn with_bool(bool b, Fn&& fn) {
-  return b ? fn(std::true_type{}) : fn(std::false_type{});
-}
+// One specialised kernel per combination of the registry's models (normal x tangential x
+// rolling x dashpots on/off), generated from the lists: index = ((n * T + t) * R + r) * 2 + d.
+constexpr std::size_t kNormalCount = contact::NormalModels::size;
+constexpr std::size_t kTangentialCount = contact::TangentialModels::size;
+constexpr std::size_t kRollingCount = contact::RollingModels::size;
+constexpr std::size_t kKernelCount = kNormalCount * kTangentialCount * kRollingCount * 2;
 
-template <bool T, bool D>
-ContactForceFn with_rolling(RollingSet r) {
-  switch (r) {
-    case RollingSet::none: return &contact_forces<contact::Law<T, D, RollingSet::none>>;
-    case RollingSet::constant: return &contact_forces<contact::Law<T, D, RollingSet::constant>>;
-    case RollingSet::epsd: return &contact_forces<contact::Law<T, D, RollingSet::epsd>>;
-    case RollingSet::mixed: return &contact_forces<contact::Law<T, D, RollingSet::mixed>>;
-  }
-  return nullptr;
+template <std::size_t I>
+using LawAt = contact::Law<typename contact::ModelAt<contact::NormalModels, I / (2 * kRollingCount * kTangentialCount)>::type,
+                           typename contact::ModelAt<contact::TangentialModels, (I / (2 * kRollingCount)) % kTangentialCount>::type,
+                           typename contact::ModelAt<contact::RollingModels, (I / 2) % kRollingCount>::type, I % 2 == 1>;
+
+template <std::size_t... I>
+constexpr std::array<ContactForceFn, kKernelCount> make_kernels(std::index_sequence<I...>) {
+  return {&contact_forces<LawAt<I>>...};
 }
+constexpr auto kKernels = make_kernels(std::make_index_sequence<kKernelCount>{});
 
 }  // namespace
 
 ContactForceFn select_contact_kernel(const contact::Features& f) {
-  return with_bool(f.tangential, [&](auto t) {
-    return with_bool(f.damping, [&](auto d) { return with_rolling<decltype(t)::value, decltype(d)::value>(f.rolling); });
-  });
+  if (!f.uniform()) return generic_contact_kernel();
+  using contact::kNormal, contact::kTangential, contact::kRolling;
+  const std::size_t index =
+      ((f.only(kNormal) * kTangentialCount + f.only(kTangential)) * kRollingCount + f.only(kRolling)) * 2 + (f.damping ? 1 : 0);
+  return kKernels[index];
 }
 
-ContactForceFn generic_contact_kernel() {
-  return &contact_forces<contact::Law<true, true, RollingSet::mixed>>;
-}
+ContactForceFn generic_contact_kernel() { return &contact_forces<contact::GenericLaw>; }
 
 std::vector<double> contact_force_magnitudes(const Particles& p, const PairTable& table,
                                              const ContactList& list, double dt) {
-  using Generic = contact::Law<true, true, RollingSet::mixed>;
   // the kernel advances the history it is given: hand it copies (zeros where the scene keeps none)
   const std::size_t m = list.size();
   std::vector<double> xi = list.tangential.empty() ? std::vector<double>(m, 0.0) : list.tangential;
   std::vector<double> rot = list.rolling.empty() ? std::vector<double>(m, 0.0) : list.rolling;
-  const PairKernel<Generic> pair{p.x.data(),     p.y.data(),      p.vx.data(),          p.vy.data(),
-                                 p.omega.data(), p.radius.data(), p.inv_inertia.data(), p.material.data(),
-                                 xi.data(),      rot.data(),      table,                dt};
+  const auto pair = pair_kernel<contact::GenericLaw>(p, table, xi.data(), rot.data(), dt);
   std::vector<double> out(m, 0.0);
   for (std::size_t i = 0; i + 1 < list.offset.size(); ++i)
     for (std::uint32_t c = list.offset[i]; c < list.offset[i + 1]; ++c) {
@@ -172,6 +177,7 @@ std::vector<double> contact_force_magnitudes(const Particles& p, const PairTable
 }
 
 void compute_bond_forces(const Particles& p, const PairTable& table, BondList& bonds, double dt) {
+  using contact::LinearNormal, contact::LinearTangential, contact::LinearBond;
   const auto nb = static_cast<std::int64_t>(bonds.size());
 #pragma omp parallel for schedule(static) if (worth_parallel(bonds.size()))
   for (std::int64_t bb = 0; bb < nb; ++bb) {
@@ -180,27 +186,23 @@ void compute_bond_forces(const Particles& p, const PairTable& table, BondList& b
     const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
     const double d = std::sqrt(dx * dx + dy * dy);
     const double ri = p.radius[i], rj = p.radius[j];
-    const Kinematics k = contact::kinematics(dx, dy, d, p.vx[j] - p.vx[i], p.vy[j] - p.vy[i],
-                                             p.omega[i], p.omega[j], ri, rj);
+    contact::ContactState s;
+    s.k = contact::kinematics(dx, dy, d, p.vx[j] - p.vx[i], p.vy[j] - p.vy[i], p.omega[i], p.omega[j], ri, rj);
+    s.dt = dt;
+    s.inertia_eff = 1.0 / (p.inv_inertia[i] + p.inv_inertia[j]);
     const ContactParams& cp = table(p.material[i], p.material[j]);
     // du: how much the surface gap has closed since the bond was made (negative in tension)
     const double du = bonds.rest_gap[b] - (d - ri - rj);
-    const double f_n = contact::normal_force<true>(cp.k_n, cp.c_n, du, k.v_n);
-    const double f_t =
-        contact::bonded_tangential_force<true>(cp.k_t, cp.c_t, k.v_t, dt, bonds.tangential[b]);
-    double m_roll = 0;
-    if (cp.rolling == RollingModel::constant)
-      m_roll = contact::rolling_moment_constant(cp.mu_r, k.r_eff, f_n, k.omega_rel);
-    else if (cp.rolling == RollingModel::epsd)
-      m_roll = contact::rolling_moment_epsd(cp.mu_r, cp.k_roll, cp.rolling_damping_ratio,
-                                            1.0 / (p.inv_inertia[i] + p.inv_inertia[j]), k.r_eff,
-                                            f_n, k.omega_rel, dt, bonds.rolling[b]);
-    bonds.fj_x[b] = f_n * k.nx - f_t * k.ny;
-    bonds.fj_y[b] = f_n * k.ny + f_t * k.nx;
+    const double f_n = LinearNormal::elastic_force<true>(cp.get<LinearNormal>(), du, s.k.v_n);
+    const double f_t = LinearTangential::bonded_force<true>(cp.get<LinearTangential>(), s.k.v_t, dt, bonds.tangential[b]);
+    const double m_roll = contact::visit<contact::RollingModels>(
+        cp.runs[contact::kRolling], [&]<class M>() { return M::moment(cp.get<M>(), s, f_n, &bonds.rolling[b]); });
+    bonds.fj_x[b] = f_n * s.k.nx - f_t * s.k.ny;
+    bonds.fj_y[b] = f_n * s.k.ny + f_t * s.k.nx;
     bonds.ti[b] = -ri * f_t + m_roll;
     bonds.tj[b] = -rj * f_t - m_roll;
-    if (-f_n > cp.bond_tensile_strength || std::abs(f_t) > cp.bond_shear_strength)
-      bonds.broken[b] = 1;
+    const auto& strength = cp.get<LinearBond>();
+    if (-f_n > strength.tensile_strength || std::abs(f_t) > strength.shear_strength) bonds.broken[b] = 1;
   }
 }
 

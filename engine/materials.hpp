@@ -1,58 +1,55 @@
 #pragma once
-// Materials carry the paper's six constitutive parameters (section 2.2: k_n, C_n, k_t, C_t, mu_t,
-// mu_r) plus density and the bond and rolling options. A contact between materials a and b uses
-// the explicit pair entry when the scene gives one, otherwise the mixing rule of docs/physics.md.
-// Everything is resolved once into a dense nmat x nmat table of ContactParams that the kernel
-// indexes by the two particles' material ids.
+// Materials choose a model for each contact slot (engine/contact/registry.hpp) and give the keys
+// those models declare; a contact between materials a and b uses the explicit pair entry where
+// the scene gives one, otherwise each key's mixing rule (docs/physics.md, "Mixing"). Everything
+// is resolved once into a dense nmat x nmat table of ContactParams that the kernel indexes by the
+// two particles' material ids.
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include "engine/contact/registry.hpp"
+#include "engine/scene_error.hpp"
 
 namespace dssi {
 
-enum class RollingModel : std::uint8_t {
-  none,      // no rolling resistance
-  constant,  // Zhou et al. 1999, Ai et al. 2011 type A: M_r = -mu_r R_r |F_n| sign(omega_rel)
-  epsd,      // Ai et al. 2011 type C: rolling spring + dashpot capped at mu_r R_r |F_n|
+// Values of the registry's keys by index (contact::all_keys()); unset ones take the key's default.
+class KeySettings {
+ public:
+  void set(std::string_view key, double value);  // throws std::invalid_argument for a key no model has
+  [[nodiscard]] std::optional<double> get(std::string_view key) const;
+  [[nodiscard]] const std::vector<std::optional<double>>& values() const { return values_; }
+
+ private:
+  std::vector<std::optional<double>> values_;
 };
 
 struct Material {
   std::string name;
   double density = 0;  // kg/m^3
-  double k_n = 0, c_n = 0, k_t = 0, c_t = 0;
-  double mu_t = 0, mu_r = 0;
-  RollingModel rolling = RollingModel::constant;
-  // EPSD only: rolling stiffness as a linear stiffness (N/m); the angular spring is
-  // k_roll * R_r^2. Default (unset) = k_t. Rolling dashpot as a damping ratio of that spring.
-  std::optional<double> k_roll;
-  double rolling_damping_ratio = 0.3;
-  bool bonded = false;  // pairs of two bonded materials form tension-compression bonds
-  // Bond strengths in N; infinity = unbreakable.
-  double bond_tensile_strength = 0, bond_shear_strength = 0;  // 0 = unset -> unbreakable
+  contact::ModelChoice model = contact::kDefaultModels;
+  KeySettings keys;
 };
 
-// Per-pair parameters used by the contact kernel. Plain data, resolved once.
-struct ContactParams {
-  double k_n = 0, c_n = 0, k_t = 0, c_t = 0;
-  double mu_t = 0, mu_r = 0;
-  double k_roll = 0, rolling_damping_ratio = 0;
-  RollingModel rolling = RollingModel::none;
-  bool bonded = false;
-  double bond_tensile_strength = 0, bond_shear_strength = 0;  // infinity when unbreakable
-};
-
-// An explicit pair entry: any field left unset falls back to the mixing rule.
+// An explicit pair entry: any model or key left unset falls back to the mixing rule.
 struct PairOverride {
   std::uint16_t a = 0, b = 0;
-  std::optional<double> k_n, c_n, k_t, c_t, mu_t, mu_r, k_roll, rolling_damping_ratio;
-  std::optional<RollingModel> rolling;
-  std::optional<bool> bonded;
-  std::optional<double> bond_tensile_strength, bond_shear_strength;
+  std::array<std::optional<std::uint8_t>, contact::kSlotCount> model{};
+  KeySettings keys;
 };
 
-// Mixing rule for two materials without an explicit pair entry (docs/physics.md, "Mixing").
-ContactParams mix(const Material& a, const Material& b);
+// One pair of materials as the kernel uses it.
+struct ContactParams {
+  contact::ModelChoice model{};  // the pair's models
+  contact::ModelChoice runs{};   // what the contact kernel runs: the model, or the slot's `none`
+                                 // where it would transmit nothing (mu_t = 0, mu_r = 0)
+  contact::AllParams params;
+  template <class M>
+  [[nodiscard]] const typename M::Params& get() const { return std::get<typename M::Params>(params); }
+  [[nodiscard]] bool bonded() const { return model[contact::kBond] != 0; }
+};
 
 struct PairTable {
   std::size_t n = 0;
@@ -60,9 +57,21 @@ struct PairTable {
   [[nodiscard]] const ContactParams& operator()(std::size_t a, std::size_t b) const {
     return params[a * n + b];
   }
+  // every key's value for pair (a, b) after mixing and pair entries, in all_keys() order (for
+  // output: the kernel reads the models' parameters)
+  std::vector<double> keys;
+  [[nodiscard]] double key(std::size_t a, std::size_t b, std::size_t k) const {
+    return keys[(a * n + b) * contact::all_keys().size() + k];
+  }
 };
 
+// Throws SceneError (engine/world.hpp) for a pair whose models cannot meet: two materials of
+// different normal or tangential models without a pair entry choosing one, Mindlin without
+// Hertz, a bond between materials that are not linear.
 PairTable resolve_pairs(const std::vector<Material>& materials,
                         const std::vector<PairOverride>& overrides);
+
+// Every key's value for a material as the models read it (defaults applied), in all_keys() order.
+std::vector<double> resolved_keys(const Material& m);
 
 }  // namespace dssi

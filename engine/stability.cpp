@@ -11,15 +11,19 @@ namespace dssi {
 
 CriticalStep critical_time_step(const Particles& p, const PairTable& table,
                                 const std::vector<std::uint8_t>& kinematic) {
+  using namespace contact;
   const std::size_t nm = table.n;
   constexpr double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> m_min(nm, inf), q_max(nm, 0.0), r_max(nm, 0.0);
+  std::vector<double> m_min(nm, inf), q_max(nm, 0.0), r_light(nm, 0.0);
   std::vector<bool> present(nm, false);
   for (std::size_t i = 0; i < p.size(); ++i) {
     const auto a = p.material[i];
     present[a] = true;
     if (p.fixed[i] || (!kinematic.empty() && kinematic[i])) continue;
-    m_min[a] = std::min(m_min[a], p.mass[i]);
+    if (p.mass[i] < m_min[a]) {
+      m_min[a] = p.mass[i];
+      r_light[a] = p.radius[i];
+    }
     q_max[a] = std::max(q_max[a], p.radius[i] * p.radius[i] / p.inertia[i]);
   }
   CriticalStep best;
@@ -29,16 +33,24 @@ CriticalStep critical_time_step(const Particles& p, const PairTable& table,
     for (std::size_t b = 0; b < nm; ++b) {
       if (!present[b]) continue;
       const ContactParams& c = table(a, b);
-      const bool tangential = c.mu_t > 0 || c.bonded;
-      double w2 = 6.0 * c.k_n / m_min[a];
-      if (tangential) w2 += 12.0 * c.k_t * q_max[a];
-      if (c.rolling == RollingModel::epsd) w2 += 6.0 * c.k_roll * q_max[a];
-      if (w2 <= 0) continue;
-      // damping ratio of the pair mode of two such particles (m_eff = m / 2): the larger ratio
-      // gives the smaller stable step
+      // damping ratios are those of the pair mode of two such particles (m_eff = m / 2): the
+      // larger ratio gives the smaller stable step
       const double m_eff = 0.5 * m_min[a];
-      double zeta = c.k_n > 0 ? c.c_n / (2 * std::sqrt(c.k_n * m_eff)) : 0.0;
-      if (tangential && c.k_t > 0) zeta = std::max(zeta, c.c_t / (2 * std::sqrt(c.k_t * m_eff)));
+      auto bound = [&]<class M>() { return M::bound(c.get<M>(), r_light[a], m_eff); };
+      const StiffnessBound normal = visit<NormalModels>(c.runs[kNormal], bound);
+      // a bond keeps its tangential spring whether or not the contact law would slip
+      const std::uint8_t t_model = c.bonded() ? c.model[kTangential] : c.runs[kTangential];
+      const bool tangential = t_model != 0;
+      double w2 = 6.0 * normal.stiffness / m_min[a];
+      double zeta = normal.damping_ratio;
+      if (tangential) {
+        const StiffnessBound t = visit<TangentialModels>(t_model, bound);
+        w2 += 12.0 * t.stiffness * q_max[a];
+        zeta = std::max(zeta, t.damping_ratio);
+      }
+      const double k_roll = visit<RollingModels>(c.runs[kRolling], [&]<class M>() { return M::spring(c.get<M>()); });
+      if (k_roll > 0) w2 += 6.0 * k_roll * q_max[a];
+      if (w2 <= 0) continue;
       const double w = std::sqrt(w2);
       const double dt = 2 * (std::sqrt(1 + zeta * zeta) - zeta) / w;
       if (dt < best.dt) {

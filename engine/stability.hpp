@@ -17,7 +17,8 @@ struct CriticalStep {
 };
 
 // Bound for a particle of the lightest mass of material a packed densely (6 neighbours) against
-// material b: omega^2 = 6 k_n / m + 12 k_t r^2 / I (+ the EPSD rolling spring), the sum of the
+// material b: omega^2 = 6 k_n / m + 12 k_t r^2 / I (+ the EPSD rolling spring), with each model's
+// stiffness bound (a Hertz stiffness at its stable_overlap of the light disk's radius), the sum of the
 // dense-packing translational and "gear" spin modes (verification note, section 3); damped by
 // omega dt <= 2 (sqrt(1 + zeta^2) - zeta). Exact for a hexagonal packing with k_t = 0 and
 // conservative otherwise. Fixed particles count as infinitely heavy, and so do `kinematic` ones

@@ -54,9 +54,8 @@ World::World(Scene scene) : scene_(std::move(scene)) {
   }
   if (!scene_.saved_bonds.empty()) bonds_.index(p_.size());
   list_options_.skin = scene_.skin;
-  list_options_.tangential_history = features_.tangential;
-  list_options_.rolling_history = features_.rolling == contact::RollingSet::epsd ||
-                                  features_.rolling == contact::RollingSet::mixed;
+  list_options_.tangential_history = features_.tangential_history;
+  list_options_.rolling_history = features_.rolling_history;
   contact_kernel_ = select_contact_kernel(features_);
   group_sizes_ = group_sizes(p_, n_groups);
   for (const auto& l : scene_.loads)

@@ -14,14 +14,10 @@
 #include "engine/contact_list.hpp"
 #include "engine/forces.hpp"
 #include "engine/scene.hpp"
+#include "engine/scene_error.hpp"
 #include "engine/stability.hpp"
 
 namespace dssi {
-
-// Raised when the scene cannot run as given (for example dt above the critical step).
-struct SceneError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 struct PhaseTimes {
   double search = 0, forces = 0, update = 0;  // seconds of wall time

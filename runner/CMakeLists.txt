@@ -3,6 +3,7 @@ add_library(dssi_runner STATIC
   yaml_reader.cpp
   generators.cpp
   scene_file.cpp
+  scene/read_materials.cpp
   atomic_file.cpp
   series_recorder.cpp
   run_scene.cpp

@@ -7,6 +7,7 @@
 
 #include <unistd.h>
 
+#include <bit>
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -28,23 +29,23 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* rolling_name(RollingModel m) {
-  switch (m) {
-    case RollingModel::none: return "none";
-    case RollingModel::constant: return "constant";
-    case RollingModel::epsd: return "epsd";
-  }
-  return "?";
+// A slot's model name as a scene spells it (the bond slot as `bonded`'s value).
+std::string model_name(contact::Slot slot, std::uint8_t m) {
+  if (slot == contact::kBond) return m ? "true" : "false";
+  return std::string(contact::slots()[slot].models[m].name);
 }
 
-const char* rolling_set_name(contact::RollingSet r) {
-  switch (r) {
-    case contact::RollingSet::none: return "none";
-    case contact::RollingSet::constant: return "constant";
-    case contact::RollingSet::epsd: return "epsd";
-    case contact::RollingSet::mixed: return "mixed";
+// The model choices of a material or pair, then the values of the keys its models use.
+void write_models_and_keys(JsonWriter& j, const contact::ModelChoice& models, auto&& value_of) {
+  using namespace contact;
+  for (std::size_t s = 0; s < kSlotCount; ++s) j.field(std::string(kSlotKeys[s]), model_name(static_cast<Slot>(s), models[s]));
+  const auto& keys = all_keys();
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    bool used = false;
+    for (std::size_t s = 0; s < kSlotCount; ++s)
+      for (const Key& mk : slots()[s].models[models[s]].keys) used |= mk.name == keys[k].name;
+    if (used) j.field(std::string(keys[k].name), value_of(k));
   }
-  return "?";
 }
 
 void write_inputs(JsonWriter& j, const RunSpec& spec, const World& w) {
@@ -63,9 +64,9 @@ void write_inputs(JsonWriter& j, const RunSpec& spec, const World& w) {
   j.key("materials").begin_object();
   for (const auto& m : s.materials) {
     j.key(m.name).begin_object();
-    j.field("density", m.density).field("k_n", m.k_n).field("c_n", m.c_n).field("k_t", m.k_t);
-    j.field("c_t", m.c_t).field("mu_t", m.mu_t).field("mu_r", m.mu_r);
-    j.field("rolling", rolling_name(m.rolling)).field("bonded", m.bonded);
+    j.field("density", m.density);
+    const std::vector<double> values = resolved_keys(m);
+    write_models_and_keys(j, m.model, [&](std::size_t k) { return values[k]; });
     j.end_object();
   }
   j.end_object();
@@ -77,11 +78,11 @@ void write_inputs(JsonWriter& j, const RunSpec& spec, const World& w) {
       const ContactParams& c = t(a, b);
       j.begin_object();
       j.key("materials").begin_array().value(s.materials[a].name).value(s.materials[b].name).end_array();
-      j.field("k_n", c.k_n).field("c_n", c.c_n).field("k_t", c.k_t).field("c_t", c.c_t);
-      j.field("mu_t", c.mu_t).field("mu_r", c.mu_r).field("rolling", rolling_name(c.rolling));
-      j.field("k_roll", c.k_roll).field("bonded", c.bonded);
-      j.field("bond_tensile_strength", c.bond_tensile_strength);
-      j.field("bond_shear_strength", c.bond_shear_strength);
+      write_models_and_keys(j, c.model, [&](std::size_t k) { return t.key(a, b, k); });
+      j.key("runs").begin_object();
+      for (auto slot : {contact::kNormal, contact::kTangential, contact::kRolling})
+        j.field(std::string(contact::kSlotKeys[slot]), model_name(slot, c.runs[slot]));
+      j.end_object();
       j.end_object();
     }
   j.end_array();
@@ -157,8 +158,10 @@ std::string summary_json(const RunSpec& spec, const World* w, const RunOutcome& 
     j.field("escaped_particles", w->escaped());
     j.field("bonds", static_cast<std::uint64_t>(w->bonds().size()));
     j.key("kernel").begin_object();
-    j.field("tangential", w->features().tangential).field("damping", w->features().damping);
-    j.field("rolling", rolling_set_name(w->features().rolling)).field("bonds", w->features().bonds);
+    const contact::Features& f = w->features();
+    for (auto slot : {contact::kNormal, contact::kTangential, contact::kRolling})
+      j.field(std::string(contact::kSlotKeys[slot]), std::popcount(f.models[slot]) > 1 ? "mixed" : model_name(slot, f.only(slot)));
+    j.field("damping", f.damping).field("bonds", f.bonds);
     j.field("generic", generic);
     j.end_object();
     write_inputs(j, spec, *w);

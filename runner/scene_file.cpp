@@ -11,6 +11,7 @@
 
 #include "engine/world.hpp"
 #include "runner/generators.hpp"
+#include "runner/scene/read_materials.hpp"
 #include "runner/state_file.hpp"
 #include "runner/yaml_reader.hpp"
 
@@ -23,11 +24,6 @@ using YAML::Node;
   "name", "description", "thickness", "gravity", "dt", "duration", "steps", "allow_unstable_dt", \
       "search", "bond_tolerance", "materials", "pairs", "particles", "loads", "motion", "record", \
       "analysis", "vtk", "save_state", "stop", "domain", "accuracy"
-
-// Keys of a material that are also allowed in a pair entry.
-#define DSSI_CONTACT_KEYS                                                                  \
-  "k_n", "c_n", "k_t", "c_t", "mu_t", "mu_r", "rolling", "k_roll", "rolling_damping_ratio", \
-      "bonded", "bond_tensile_strength", "bond_shear_strength"
 
 class SceneParser {
  public:
@@ -54,8 +50,8 @@ class SceneParser {
         s.skin = in_.non_negative(search, "search", "skin",
                                   in_.number(search, "search", "skin").value_or(0.0));
     }
-    parse_materials(root["materials"]);
-    if (root["pairs"]) parse_pairs(root["pairs"]);
+    read_materials(in_, root["materials"], spec_.scene, material_ids_);
+    if (root["pairs"]) read_pairs(in_, root["pairs"], spec_.scene, material_ids_);
     parse_particles(root["particles"]);
     if (root["loads"]) parse_loads(root["loads"]);
     if (root["motion"]) parse_motions(root["motion"]);
@@ -100,77 +96,6 @@ class SceneParser {
            std::to_string(n.Mark().column + 1);
   }
 
-  // ---- materials and pairs ----
-  void parse_materials(const Node& mats) {
-    if (!mats) {
-      in_.error(mats, "materials", "missing (at least one material is required)");
-      return;
-    }
-    if (!mats.IsMap()) {  // keys are material names, free to choose
-      in_.error(mats, "materials", "expected a map from material names to their parameters");
-      return;
-    }
-    for (const auto& kv : mats) {
-      const std::string name = kv.first.as<std::string>();
-      const std::string path = "materials." + name;
-      const Node m = kv.second;
-      Material mat;
-      mat.name = name;
-      if (!in_.check_map(m, path, {"density", DSSI_CONTACT_KEYS})) continue;
-      mat.density = in_.positive(m, path, "density", in_.number(m, path, "density", true).value_or(1));
-      mat.k_n = in_.positive(m, path, "k_n", in_.number(m, path, "k_n", true).value_or(1));
-      ContactFields f = contact_fields(m, path, false);
-      mat.c_n = f.c_n.value_or(0);
-      mat.k_t = f.k_t.value_or(0);
-      mat.c_t = f.c_t.value_or(0);
-      mat.mu_t = f.mu_t.value_or(0);
-      mat.mu_r = f.mu_r.value_or(0);
-      mat.rolling = f.rolling.value_or(mat.mu_r > 0 ? RollingModel::constant : RollingModel::none);
-      mat.k_roll = f.k_roll;
-      mat.rolling_damping_ratio = f.rolling_damping_ratio.value_or(0.3);
-      mat.bonded = f.bonded.value_or(false);
-      mat.bond_tensile_strength = f.bond_tensile_strength.value_or(0);
-      mat.bond_shear_strength = f.bond_shear_strength.value_or(0);
-      material_ids_[name] = static_cast<std::uint16_t>(spec_.scene.materials.size());
-      spec_.scene.materials.push_back(mat);
-    }
-  }
-
-  struct ContactFields {
-    std::optional<double> c_n, k_t, c_t, mu_t, mu_r, k_roll, rolling_damping_ratio;
-    std::optional<double> bond_tensile_strength, bond_shear_strength, k_n;
-    std::optional<RollingModel> rolling;
-    std::optional<bool> bonded;
-  };
-
-  // k_n is required of a material (read there) and optional in a pair entry.
-  ContactFields contact_fields(const Node& m, const std::string& path, bool with_k_n) {
-    ContactFields f;
-    auto nn = [&](const char* key) -> std::optional<double> {
-      auto v = in_.number(m, path, key);
-      if (v) in_.non_negative(m, path, key, *v);
-      return v;
-    };
-    if (with_k_n) f.k_n = nn("k_n");
-    f.c_n = nn("c_n");
-    f.k_t = nn("k_t");
-    f.c_t = nn("c_t");
-    f.mu_t = nn("mu_t");
-    f.mu_r = nn("mu_r");
-    f.k_roll = nn("k_roll");
-    f.rolling_damping_ratio = nn("rolling_damping_ratio");
-    f.bond_tensile_strength = nn("bond_tensile_strength");
-    f.bond_shear_strength = nn("bond_shear_strength");
-    f.bonded = in_.boolean(m, path, "bonded");
-    if (auto r = in_.text(m, path, "rolling")) {
-      if (*r == "none") f.rolling = RollingModel::none;
-      else if (*r == "constant") f.rolling = RollingModel::constant;
-      else if (*r == "epsd") f.rolling = RollingModel::epsd;
-      else in_.error(m["rolling"], join(path, "rolling"), "expected none, constant or epsd, got '" + *r + "'");
-    }
-    return f;
-  }
-
   // The id of the material or group that `key` names; an unknown name is an error.
   std::optional<std::uint16_t> named(const Node& map, const std::string& path, const char* key,
                                      const std::map<std::string, std::uint16_t>& ids, const char* what) {
@@ -188,49 +113,6 @@ class SceneParser {
   }
   std::optional<std::uint16_t> named_group(const Node& map, const std::string& path, const char* key) {
     return named(map, path, key, group_ids_, "particle group");
-  }
-
-  void parse_pairs(const Node& pairs) {
-    if (!pairs.IsSequence()) {
-      in_.error(pairs, "pairs", "expected a list of pair entries");
-      return;
-    }
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
-      const Node e = pairs[k];
-      const std::string path = "pairs[" + std::to_string(k) + "]";
-      if (!in_.check_map(e, path, {"materials", DSSI_CONTACT_KEYS})) continue;
-      const Node names = e["materials"];
-      if (!names || !names.IsSequence() || names.size() != 2) {
-        in_.error(names ? names : e, join(path, "materials"), "expected two material names [a, b]");
-        continue;
-      }
-      PairOverride o;
-      bool ok = true;
-      for (int side = 0; side < 2; ++side) {
-        const std::string nm = names[side].as<std::string>();
-        auto it = material_ids_.find(nm);
-        if (it == material_ids_.end()) {
-          in_.error(names[side], join(path, "materials"), "no material named '" + nm + "'");
-          ok = false;
-        } else {
-          (side == 0 ? o.a : o.b) = it->second;
-        }
-      }
-      const ContactFields f = contact_fields(e, path, true);
-      o.k_n = f.k_n;
-      o.c_n = f.c_n;
-      o.k_t = f.k_t;
-      o.c_t = f.c_t;
-      o.mu_t = f.mu_t;
-      o.mu_r = f.mu_r;
-      o.k_roll = f.k_roll;
-      o.rolling_damping_ratio = f.rolling_damping_ratio;
-      o.rolling = f.rolling;
-      o.bonded = f.bonded;
-      o.bond_tensile_strength = f.bond_tensile_strength;
-      o.bond_shear_strength = f.bond_shear_strength;
-      if (ok) spec_.scene.pairs.push_back(o);
-    }
   }
 
   // ---- particles ----
@@ -962,7 +844,7 @@ class SceneParser {
 
   YamlReader in_;
   RunSpec spec_;
-  std::map<std::string, std::uint16_t> material_ids_, group_ids_;
+  NameIds material_ids_, group_ids_;
   bool state_loaded_ = false;
 };
 

@@ -125,9 +125,13 @@ std::vector<StudyResult> evaluate_analyses(const AnalysisSpec& a, const World& w
                                                  e0.height() + dh, e0.width(), e0.width() + dw);
     std::optional<double> e_hex, nu_hex;
     if (s.hexagonal) {
+      // the lattice formulas are those of linear springs (verification note 5)
       const ContactParams& cp = w.pairs()(p.material[m.front()], p.material[m.front()]);
-      e_hex = analysis::hexagonal_young(cp.k_n, cp.k_t, thickness);
-      nu_hex = analysis::hexagonal_poisson(cp.k_n, cp.k_t);
+      if (cp.model[contact::kNormal] == contact::IndexOf<contact::NormalModels, contact::LinearNormal>::value) {
+        const double k_n = cp.get<contact::LinearNormal>().k_n, k_t = cp.get<contact::LinearTangential>().k_t;
+        e_hex = analysis::hexagonal_young(k_n, k_t, thickness);
+        nu_hex = analysis::hexagonal_poisson(k_n, k_t);
+      }
     }
     out.push_back({"young_modulus", "Pa", c.young, s.paper_young, e_hex});
     out.push_back({"poisson_ratio", "-", c.poisson, s.paper_poisson, nu_hex});

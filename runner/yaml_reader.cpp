@@ -46,6 +46,11 @@ void YamlReader::throw_if_errors() const {
 
 bool YamlReader::check_map(const YAML::Node& n, const std::string& path,
                            std::initializer_list<std::string_view> allowed) {
+  return check_map(n, path, std::span<const std::string_view>(allowed.begin(), allowed.size()));
+}
+
+bool YamlReader::check_map(const YAML::Node& n, const std::string& path,
+                           std::span<const std::string_view> allowed) {
   if (!n.IsMap()) {
     error(n, path, "expected a map of keys");
     return false;

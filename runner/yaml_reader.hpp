@@ -7,6 +7,7 @@
 #include <array>
 #include <initializer_list>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -36,6 +37,7 @@ class YamlReader {
   // Reports keys of map `n` that are not in `allowed`; returns false if `n` is not a map.
   bool check_map(const YAML::Node& n, const std::string& path,
                  std::initializer_list<std::string_view> allowed);
+  bool check_map(const YAML::Node& n, const std::string& path, std::span<const std::string_view> allowed);
 
   // Scalars. A missing optional key gives std::nullopt; a missing required key is an error.
   std::optional<double> number(const YAML::Node& map, const std::string& path, const char* key,

@@ -9,6 +9,9 @@
 
 namespace dssi::test {
 
+enum class RollingModel { none, constant, epsd };
+
+// The paper's linear models, as most tests use them.
 struct MaterialSpec {
   double density = 2500, k_n = 1e6, c_n = 0, k_t = 0, c_t = 0, mu_t = 0, mu_r = 0;
   RollingModel rolling = RollingModel::none;
@@ -19,14 +22,31 @@ inline Material material(const MaterialSpec& s, const char* name = "m") {
   Material m;
   m.name = name;
   m.density = s.density;
-  m.k_n = s.k_n;
-  m.c_n = s.c_n;
-  m.k_t = s.k_t;
-  m.c_t = s.c_t;
-  m.mu_t = s.mu_t;
-  m.mu_r = s.mu_r;
-  m.rolling = s.rolling;
-  m.bonded = s.bonded;
+  m.keys.set("k_n", s.k_n);
+  m.keys.set("c_n", s.c_n);
+  m.keys.set("k_t", s.k_t);
+  m.keys.set("c_t", s.c_t);
+  m.keys.set("mu_t", s.mu_t);
+  m.keys.set("mu_r", s.mu_r);
+  const char* rolling[] = {"none", "constant", "epsd"};
+  m.model[contact::kRolling] = *contact::model_index(contact::kRolling, rolling[static_cast<int>(s.rolling)]);
+  m.model[contact::kBond] = s.bonded ? 1 : 0;
+  return m;
+}
+
+// A Hertz material (normal: hertz; tangential: mindlin when mu_t > 0).
+inline Material hertz_material(double young, double poisson, double restitution, double mu_t = 0,
+                               double density = 2500, const char* name = "hertz") {
+  Material m;
+  m.name = name;
+  m.density = density;
+  m.model[contact::kNormal] = *contact::model_index(contact::kNormal, "hertz");
+  m.model[contact::kTangential] = *contact::model_index(contact::kTangential, mu_t > 0 ? "mindlin" : "none");
+  m.model[contact::kRolling] = *contact::model_index(contact::kRolling, "none");
+  m.keys.set("young", young);
+  m.keys.set("poisson", poisson);
+  m.keys.set("restitution", restitution);
+  m.keys.set("mu_t", mu_t);
   return m;
 }
 

@@ -84,11 +84,11 @@ const Variant kVariants[] = {
     {"epsd_friction", "T - epsd", "k_t: 2.5e5, mu_t: 0.4, mu_r: 0.1, rolling: epsd", "k_t: 2.5e5, mu_t: 0.4, mu_r: 0.1, rolling: epsd"},
     {"epsd_all", "T D epsd", "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1, rolling: epsd, rolling_damping_ratio: 0.2",
      "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1, rolling: epsd, rolling_damping_ratio: 0.2"},
-    {"mixed", "- - mixed", "mu_r: 0.1, rolling: constant", "mu_r: 0.1, rolling: epsd, k_roll: 2.0e5"},
-    {"mixed_damped", "- D mixed", "c_n: 30, mu_r: 0.1", "c_n: 30, mu_r: 0.1, rolling: epsd"},
-    {"mixed_friction", "T - mixed", "k_t: 2.5e5, mu_t: 0.4, mu_r: 0.1", "k_t: 2.5e5, mu_t: 0.3, mu_r: 0.1, rolling: epsd"},
-    {"mixed_all", "T D mixed", "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1", "k_t: 2.5e5, c_n: 20, c_t: 10, mu_t: 0.4, mu_r: 0.1, rolling: epsd"},
-    {"bonds", "T D mixed", "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1",
+    {"mixed", "generic", "mu_r: 0.1, rolling: constant", "mu_r: 0.1, rolling: epsd, k_roll: 2.0e5"},
+    {"mixed_damped", "generic", "c_n: 30, mu_r: 0.1", "c_n: 30, mu_r: 0.1, rolling: epsd"},
+    {"mixed_friction", "generic", "k_t: 2.5e5, mu_t: 0.4, mu_r: 0.1", "k_t: 2.5e5, mu_t: 0.3, mu_r: 0.1, rolling: epsd"},
+    {"mixed_all", "generic", "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1", "k_t: 2.5e5, c_n: 20, c_t: 10, mu_t: 0.4, mu_r: 0.1, rolling: epsd"},
+    {"bonds", "generic", "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1",
      "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1, rolling: epsd", true},
 };
 
@@ -112,9 +112,10 @@ std::string scene_text(const Variant& v) {
 }
 
 std::string kernel_of(const contact::Features& f) {
-  const char* rolling[] = {"none", "constant", "epsd", "mixed"};
-  return std::string(f.tangential ? "T" : "-") + (f.damping ? " D " : " - ") +
-         rolling[static_cast<int>(f.rolling)];
+  using namespace contact;
+  if (!f.uniform()) return "generic";
+  const char* rolling[] = {"none", "constant", "epsd"};
+  return std::string(f.only(kTangential) ? "T" : "-") + (f.damping ? " D " : " - ") + rolling[f.only(kRolling)];
 }
 
 std::string particles_of(const std::string& state) { return state.substr(0, state.find("\ncontacts")); }

@@ -15,7 +15,7 @@ TEST_CASE("a fixed particle never moves nor rotates - whatever hits it") {
   spec.k_t = 2e5;
   spec.mu_t = 0.5;
   spec.mu_r = 0.1;
-  spec.rolling = RollingModel::constant;
+  spec.rolling = test::RollingModel::constant;
   Scene s = test::empty_scene(1e-5, {test::material(spec)});
   s.gravity = {0, -9.81};
   s.particles.add(test::disk(s, 0, 0, 0.01, 0, true));

@@ -62,7 +62,7 @@ TEST_CASE("a bond breaks when its tensile strength is exceeded and the pair beco
   glue.c_n = test::damping_for(0.5, 1e6, test::disk_mass(0.01, 2500) / 2);  // e about 0.3
   glue.bonded = true;
   Material m = test::material(glue);
-  m.bond_tensile_strength = 10.0;
+  m.keys.set("bond_tensile_strength", 10.0);
   Scene s = test::empty_scene(1e-5, {m});
   s.groups = {"left", "right"};
   auto a = test::disk(s, 0, 0, 0.01), b = test::disk(s, 0.02, 0, 0.01);

@@ -17,7 +17,7 @@ namespace {
 constexpr double kR = 0.01, kFloor = 1e5, kG = 9.81, kMuR = 0.1, kDt = 1e-5;
 
 struct Setup {
-  RollingModel model = RollingModel::constant;
+  test::RollingModel model = test::RollingModel::constant;
   double mu_t = 0.5, tilt = 0.0, v0 = 0.0;
 };
 
@@ -49,7 +49,7 @@ double r_eff() { return kR * kFloor / (kR + kFloor); }
 TEST_CASE("constant rolling torque decelerates a rolling disk at (2/3) mu_r g R*/r") {
   // a = M_r / (m r + I / r) with M_r = mu_r R* m g and I = m r^2 / 2
   const double a = 2.0 / 3.0 * kMuR * kG * r_eff() / kR;
-  for (auto model : {RollingModel::constant, RollingModel::epsd}) {
+  for (auto model : {test::RollingModel::constant, test::RollingModel::epsd}) {
     CAPTURE(static_cast<int>(model));
     const double v0 = 0.5, t_stop = v0 / a;
     World w = floor_scene({model, 0.5, 0.0, v0});
@@ -81,12 +81,12 @@ TEST_CASE("at rest: EPSD comes to rest - the constant torque chatters within M_r
     }
     return w_max;
   };
-  for (auto model : {RollingModel::constant, RollingModel::epsd}) {
+  for (auto model : {test::RollingModel::constant, test::RollingModel::epsd}) {
     CAPTURE(static_cast<int>(model));
     World w = floor_scene({model, 0.5, 0.0, 0.05});  // stops after about 80 ms
     w.run(static_cast<std::uint64_t>(0.3 / kDt));
     const double first = window_max(w, 5000), second = window_max(w, 5000);
-    if (model == RollingModel::epsd) {
+    if (model == test::RollingModel::epsd) {
       CHECK(first < 1e-2 * chatter);
       CHECK(second < 0.5 * first);  // still decaying
     } else {
@@ -99,7 +99,7 @@ TEST_CASE("at rest: EPSD comes to rest - the constant torque chatters within M_r
 TEST_CASE("disk on an incline stays or rolls as tan(theta) against min(mu_t - mu_r R*/r)") {
   const double threshold = kMuR * r_eff() / kR;  // 0.1, below mu_t = 0.5
   SUBCASE("EPSD holds below the threshold") {
-    World w = floor_scene({RollingModel::epsd, 0.5, std::atan(0.8 * threshold), 0.0});
+    World w = floor_scene({test::RollingModel::epsd, 0.5, std::atan(0.8 * threshold), 0.0});
     w.run(50000);
     const double x_half = w.particles().x[1];
     w.run(50000);
@@ -108,7 +108,7 @@ TEST_CASE("disk on an incline stays or rolls as tan(theta) against min(mu_t - mu
   SUBCASE("both models roll above it, at a = (2/3) g (sin - mu_r R*/r cos)") {
     const double tilt = std::atan(1.2 * threshold);
     const double a = 2.0 / 3.0 * kG * (std::sin(tilt) - threshold * std::cos(tilt));
-    for (auto model : {RollingModel::constant, RollingModel::epsd}) {
+    for (auto model : {test::RollingModel::constant, test::RollingModel::epsd}) {
       CAPTURE(static_cast<int>(model));
       World w = floor_scene({model, 0.5, tilt, 0.0});
       std::vector<double> ts, vs;
@@ -124,8 +124,8 @@ TEST_CASE("disk on an incline stays or rolls as tan(theta) against min(mu_t - mu
   }
   SUBCASE("sliding friction below the rolling threshold: slides above tan(theta) = mu_t") {
     const double mu_t = 0.05;  // < mu_r R*/r
-    World stays = floor_scene({RollingModel::epsd, mu_t, std::atan(0.8 * mu_t), 0.0});
-    World slides = floor_scene({RollingModel::epsd, mu_t, std::atan(1.4 * mu_t), 0.0});
+    World stays = floor_scene({test::RollingModel::epsd, mu_t, std::atan(0.8 * mu_t), 0.0});
+    World slides = floor_scene({test::RollingModel::epsd, mu_t, std::atan(1.4 * mu_t), 0.0});
     stays.run(20000);
     slides.run(20000);
     const double x_stays = stays.particles().x[1], x_slides = slides.particles().x[1];

@@ -52,7 +52,7 @@ TEST_CASE("a valid scene file loads into the scene it describes") {
   CHECK(spec.steps == 2000);
   CHECK(spec.record_every == 10);
   CHECK(spec.scene.groups == std::vector<std::string>{"floor", "sand"});
-  CHECK(spec.scene.materials[0].rolling == RollingModel::constant);  // mu_r > 0, no model named
+  CHECK(spec.scene.materials[0].model[contact::kRolling] == *contact::model_index(contact::kRolling, "constant"));  // no model named
   CHECK(spec.scene.particles.fixed[0] == 1);
   CHECK(spec.scene.particles.vx[5] == 0.1);
   // mass = density * pi r^2 * thickness

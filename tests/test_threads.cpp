@@ -20,11 +20,11 @@ Scene settling_bed(int columns, int rows, bool full_physics = true) {
   soil.c_t = 10;
   soil.mu_t = 0.4;
   soil.mu_r = 0.1;
-  soil.rolling = RollingModel::constant;
+  soil.rolling = test::RollingModel::constant;
   if (!full_physics) soil.mu_t = soil.mu_r = 0;
   test::MaterialSpec block = soil;
   block.bonded = full_physics;
-  block.rolling = RollingModel::epsd;
+  block.rolling = test::RollingModel::epsd;
   test::MaterialSpec wall = soil;
   Scene s = test::empty_scene(2e-5, {test::material(soil, "soil"), test::material(block, "block"),
                                      test::material(wall, "wall")});
