@@ -45,7 +45,8 @@ target_link_libraries(dssi_slurm_tests PRIVATE dssi_flags doctest::doctest)
 target_include_directories(dssi_slurm_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(dssi_slurm_tests PRIVATE DSSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DSSI_EXE="$<TARGET_FILE:dssi>")
 add_dependencies(dssi_slurm_tests dssi)
-doctest_discover_tests(dssi_slurm_tests PROPERTIES LABELS slurm)
+# a run without Slurm reports "skipped" (ctest shows it as Not Run), not "passed"
+doctest_discover_tests(dssi_slurm_tests PROPERTIES LABELS slurm SKIP_REGULAR_EXPRESSION "skipped: no Slurm answers")
 
 # doctest's filters split on commas (and CMake lists on semicolons): a test case named with
 # either matches nothing under ctest and passes without running. This check fails the suite if
