@@ -69,17 +69,17 @@ contact::ModelChoice mix_models(const Material& a, const Material& b) {
   return m;
 }
 
-void check_requirements(const contact::ModelChoice& m, const std::string& pair) {
+void check_requirements(const contact::ModelChoice& m, const std::string& pair, const std::string& where) {
   using namespace contact;
   for (Slot s : {kTangential, kBond}) {
     const auto& info = slots()[s].models[m[s]];
     if (!info.requires_normal.empty() && slots()[kNormal].models[m[kNormal]].name != info.requires_normal)
       throw SceneError(pair + ": " + std::string(kSlotKeys[s]) + " " + std::string(info.name) + " needs normal: " +
                            std::string(info.requires_normal) + ", not " + model_name(kNormal, m[kNormal]),
-                       "materials");
+                       where + "." + std::string(kSlotKeys[s]));
   }
   if (m[kBond] != 0 && m[kTangential] == IndexOf<TangentialModels, MindlinTangential>::value)
-    throw SceneError(pair + ": a bond runs the linear tangential spring, not mindlin", "materials");
+    throw SceneError(pair + ": a bond runs the linear tangential spring, not mindlin", where + ".tangential");
 }
 
 // Makes the parameters of every model the pair uses; `runs` drops to a slot's `none` (index 0)
@@ -104,7 +104,7 @@ void make_slot(contact::ModelList<Ms...>, contact::Slot slot, ContactParams& p, 
 }  // namespace
 
 PairTable resolve_pairs(const std::vector<Material>& materials,
-                        const std::vector<PairOverride>& overrides) {
+                        const std::vector<PairOverride>& overrides, const std::vector<bool>& present) {
   using namespace contact;
   const auto& keys = all_keys();
   PairTable t;
@@ -133,7 +133,9 @@ PairTable resolve_pairs(const std::vector<Material>& materials,
     } else {
       p.model = mix_models(ma, mb);
     }
-    check_requirements(p.model, pair);
+    // the key a message about this pair points at: its entry, or the second material
+    const std::string where = o ? "pairs" : "materials." + mb.name;
+    check_requirements(p.model, pair, where);
     for (std::size_t k = 0; k < keys.size(); ++k) {
       const auto& given = o ? o->keys.values() : std::vector<std::optional<double>>{};
       if (k < given.size() && given[k]) {
@@ -144,6 +146,14 @@ PairTable resolve_pairs(const std::vector<Material>& materials,
         mixed[k] = combine(keys[k].mix, values[a][k], values[b][k]);
       }
     }
+    // a material's own property (Young's modulus) must come from both materials
+    for (std::size_t s = 0; s < kSlotCount; ++s)
+      for (const Key& k : slots()[s].models[p.model[s]].keys)
+        for (const Material* m : {&ma, &mb})
+          if (k.required && k.mix == Mix::material_only && !m->keys.get(k.name))
+            throw SceneError(pair + ": " + std::string(kSlotKeys[s]) + " " + model_name(static_cast<Slot>(s), p.model[s]) +
+                                 " needs " + std::string(k.name) + " of " + m->name,
+                             "materials." + m->name);
     const KeyValues pv(mixed.data(), lookup), av(values[a].data(), lookup), bv(values[b].data(), lookup);
     make_slot<NormalModels>(NormalModels{}, kNormal, p, pv, av, bv);
     make_slot<TangentialModels>(TangentialModels{}, kTangential, p, pv, av, bv);
@@ -167,7 +177,12 @@ PairTable resolve_pairs(const std::vector<Material>& materials,
         for (std::size_t k = 0; k < e.keys.values().size(); ++k)
           if (e.keys.values()[k]) merged.keys.set(keys[k].name, *e.keys.values()[k]);
       }
-      resolve(a, b, any ? &merged : nullptr);
+      try {
+        resolve(a, b, any ? &merged : nullptr);
+      } catch (const SceneError&) {
+        // a pair whose models cannot meet matters only if both materials are in the scene
+        if (present.empty() || (present[a] && present[b])) throw;
+      }
     }
   return t;
 }

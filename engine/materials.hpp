@@ -65,11 +65,12 @@ struct PairTable {
   }
 };
 
-// Throws SceneError (engine/world.hpp) for a pair whose models cannot meet: two materials of
-// different normal or tangential models without a pair entry choosing one, Mindlin without
-// Hertz, a bond between materials that are not linear.
+// Throws SceneError for a pair of materials present in the scene (`present`, by material id;
+// empty: all) whose models cannot meet: two materials of different normal or tangential models
+// without a pair entry choosing one, Mindlin without Hertz, a bond that is not linear. Such a
+// pair with an absent material is left at zero parameters: no particle can use it.
 PairTable resolve_pairs(const std::vector<Material>& materials,
-                        const std::vector<PairOverride>& overrides);
+                        const std::vector<PairOverride>& overrides, const std::vector<bool>& present = {});
 
 // Every key's value for a material as the models read it (defaults applied), in all_keys() order.
 std::vector<double> resolved_keys(const Material& m);

@@ -14,16 +14,16 @@ World::World(Scene scene) : scene_(std::move(scene)) {
   p_ = std::move(scene_.particles);
   p_.shrink_to_fit();
   scene_.particles = Particles{};
-  if (!(scene_.dt > 0)) throw SceneError("dt must be positive");
+  if (!(scene_.dt > 0)) throw SceneError("dt must be positive", "dt");
   const std::size_t n_groups = std::max<std::size_t>(scene_.groups.size(), 1);
   for (auto g : p_.group)
-    if (g >= n_groups) throw SceneError("particle group id out of range");
+    if (g >= n_groups) throw SceneError("particle group id out of range", "particles");
   for (auto m : p_.material)
-    if (m >= scene_.materials.size()) throw SceneError("particle material id out of range");
+    if (m >= scene_.materials.size()) throw SceneError("particle material id out of range", "particles");
 
-  table_ = resolve_pairs(scene_.materials, scene_.pairs);
   std::vector<bool> present(scene_.materials.size(), false);
   for (auto m : p_.material) present[m] = true;
+  table_ = resolve_pairs(scene_.materials, scene_.pairs, present);
   features_ = contact::features_of(table_, present);
 
   // particles whose every motion component is prescribed are driven, not integrated
@@ -42,12 +42,12 @@ World::World(Scene scene) : scene_(std::move(scene)) {
         << " s (limited by " << a << "-" << b << " contacts of the lightest " << a
         << " particle: omega = " << critical_.omega << " rad/s, zeta = " << critical_.zeta
         << "). Lower dt, or set allow_unstable_dt: true to run anyway.";
-    throw SceneError(msg.str());
+    throw SceneError(msg.str(), "dt");
   }
 
   if (features_.bonds) bonds_ = make_bonds(p_, table_, scene_.bond_tolerance, grid_, scene_.restored_particles);
   for (const auto& b : scene_.saved_bonds) {
-    if (b.i >= b.j || b.j >= scene_.restored_particles) throw SceneError("saved bond between invalid particles");
+    if (b.i >= b.j || b.j >= scene_.restored_particles) throw SceneError("saved bond between invalid particles", "particles");
     bonds_.add(b.i, b.j, b.rest_gap);
     bonds_.tangential.back() = b.tangential;
     bonds_.rolling.back() = b.rolling;
@@ -59,9 +59,9 @@ World::World(Scene scene) : scene_(std::move(scene)) {
   contact_kernel_ = select_contact_kernel(features_);
   group_sizes_ = group_sizes(p_, n_groups);
   for (const auto& l : scene_.loads)
-    if (l.group >= n_groups) throw SceneError("load group id out of range");
+    if (l.group >= n_groups) throw SceneError("load group id out of range", "loads");
   for (const auto& m : scene_.motions)
-    if (m.group >= n_groups) throw SceneError("motion group id out of range");
+    if (m.group >= n_groups) throw SceneError("motion group id out of range", "motion");
   rebuild_contacts();
   restore_contact_history(scene_.contact_history);
   scene_.contact_history.clear();
@@ -70,7 +70,7 @@ World::World(Scene scene) : scene_(std::move(scene)) {
 
 void World::restore_contact_history(const std::vector<SavedContact>& saved) {
   for (const auto& s : saved) {
-    if (s.i >= s.j || s.j >= p_.size()) throw SceneError("saved contact between invalid particles");
+    if (s.i >= s.j || s.j >= p_.size()) throw SceneError("saved contact between invalid particles", "particles");
     const auto first = list_.partner.begin() + list_.offset[s.i];
     const auto last = list_.partner.begin() + list_.offset[s.i + 1];
     const auto it = std::lower_bound(first, last, s.j);

@@ -29,6 +29,20 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A scene the engine refuses, pointed at its key: the longest prefix of the error's key path
+// that the file holds ("materials.soil.tangential", else "materials.soil", else the file).
+std::string scene_error_message(const RunSpec& spec, const SceneError& e) {
+  if (e.key == "dt") return spec.dt_location + ": dt: " + e.what();  // dt or accuracy
+  std::string key = e.key;
+  while (!key.empty()) {
+    if (auto it = spec.key_locations.find(key); it != spec.key_locations.end())
+      return it->second + ": " + e.key + ": " + e.what();
+    const auto cut = key.find_last_of(".[");
+    key = cut == std::string::npos ? "" : key.substr(0, cut);
+  }
+  return spec.source + ": " + (e.key.empty() ? "" : e.key + ": ") + e.what();
+}
+
 // A slot's model name as a scene spells it (the bond slot as `bonded`'s value).
 std::string model_name(contact::Slot slot, std::uint8_t m) {
   if (slot == contact::kBond) return m ? "true" : "false";
@@ -224,7 +238,7 @@ RunOutcome run_scene(RunSpec spec, const RunOptions& opt) {
       rest.particles = std::move(scene.particles);
       world = std::make_unique<World>(std::move(rest));
     } catch (const SceneError& e) {
-      throw InputError(spec.dt_location + ": dt: " + e.what());
+      throw InputError(scene_error_message(spec, e));
     }
     if (opt.generic_kernel) world->use_generic_kernel();
     const World& w = *world;

@@ -87,14 +87,12 @@ class SceneParser {
       spec_.vtk_contacts = in_.boolean(v, "vtk", "contacts").value_or(false);
     }
     in_.throw_if_errors();
+    spec_.key_locations = in_.locations();
     return std::move(spec_);
   }
 
  private:
-  std::string location(const Node& n) const {
-    return in_.file() + ":" + std::to_string(n.Mark().line + 1) + ":" +
-           std::to_string(n.Mark().column + 1);
-  }
+  std::string location(const Node& n) const { return in_.location(n); }
 
   // The id of the material or group that `key` names; an unknown name is an error.
   std::optional<std::uint16_t> named(const Node& map, const std::string& path, const char* key,

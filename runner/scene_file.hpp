@@ -1,6 +1,7 @@
 #pragma once
 // Scene files: YAML in, an engine Scene plus what to run and record out.
 // The format is documented in README.md ("Scene files").
+#include <map>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,8 @@ struct RunSpec {
   std::uint64_t record_every = 0;  // steps between rows of series.csv
   std::vector<Quantity> quantities;
   std::string dt_location;  // "file:line:col" of the dt key, for messages about dt
+  // "file:line:col" of every key by its path, for messages raised while the world is built
+  std::map<std::string, std::string> key_locations;
   AnalysisSpec analysis;
   std::uint64_t vtk_every = 0;  // steps between VTK frames (0: none)
   bool save_state = false;      // write DIR/state.csv at the end

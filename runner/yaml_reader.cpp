@@ -57,6 +57,7 @@ bool YamlReader::check_map(const YAML::Node& n, const std::string& path,
   }
   for (const auto& kv : n) {
     const auto key = kv.first.as<std::string>();
+    locations_[join(path, key)] = location(kv.first);
     bool known = false;
     for (auto a : allowed) known |= (a == key);
     if (!known) {
@@ -66,6 +67,10 @@ bool YamlReader::check_map(const YAML::Node& n, const std::string& path,
     }
   }
   return true;
+}
+
+std::string YamlReader::location(const YAML::Node& n) const {
+  return file_ + ":" + std::to_string(n.Mark().line + 1) + ":" + std::to_string(n.Mark().column + 1);
 }
 
 std::optional<double> YamlReader::as_number(const YAML::Node& n, const std::string& path) {

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <initializer_list>
+#include <map>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -58,9 +59,15 @@ class YamlReader {
   double non_negative(const YAML::Node& map, const std::string& path, const char* key, double v);
 
   [[nodiscard]] const std::string& file() const { return file_; }
+  // "file:line:col" of every key of every map checked so far, by its path ("materials.soil.k_n")
+  [[nodiscard]] const std::map<std::string, std::string>& locations() const { return locations_; }
+  [[nodiscard]] std::string location(const YAML::Node& n) const;
+  // Records the location of a key that no checked map holds (a material's free name).
+  void remember(const std::string& path, const YAML::Node& at) { locations_[path] = location(at); }
 
  private:
   std::string file_;
+  std::map<std::string, std::string> locations_;
   std::vector<std::string> errors_;
 };
 

@@ -161,3 +161,76 @@ particles:
   CHECK(test::read_file(opt.out / "summary.json").find("\"status\": \"failed\"") != std::string::npos);
   fs::remove_all(dir);
 }
+
+namespace {
+
+// The message run_scene raises for a scene the engine refuses (empty when it runs).
+std::string run_error_of(const fs::path& file) {
+  try {
+    RunOptions opt;
+    opt.out = file.parent_path() / "out";
+    run_scene(load_scene_file(file.string()), opt);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const std::string kHertz = R"(dt: 1.0e-6
+steps: 100
+materials:
+  steel: {density: 7800, normal: hertz, young: 2.0e11, poisson: 0.3, restitution: 0.8, tangential: mindlin, mu_t: 0.3}
+  sand: {density: 2500, k_n: 1.0e6}
+particles:
+  - disk: {material: steel, x: 0, y: 0, radius: 0.01, vx: 0.1}
+  - disk: {material: steel, x: 0.0201, y: 0, radius: 0.01}
+)";
+
+}  // namespace
+
+TEST_CASE("contact models: keys of the chosen models only - refusals name the key and its line") {
+  const auto dir = test::fresh_dir("models");
+  // Hertz-Mindlin from a scene file runs, and summary.json names the models it ran
+  const auto good = test::write_file(dir, "h.yaml", kHertz);
+  RunOptions opt;
+  opt.out = dir / "out";
+  REQUIRE(run_scene(load_scene_file(good.string()), opt).ok);
+  const std::string summary = test::read_file(opt.out / "summary.json");
+  CHECK(summary.find("\"normal\": \"hertz\"") != std::string::npos);
+  CHECK(summary.find("\"tangential\": \"mindlin\"") != std::string::npos);
+  CHECK(summary.find("\"young\": 200000000000") != std::string::npos);
+  // a key of a model the material does not use
+  std::string wrong_key = kHertz;
+  wrong_key.replace(wrong_key.find("mu_t: 0.3"), 9, "k_t: 1.0e6");
+  CHECK(error_of(test::write_file(dir, "k.yaml", wrong_key))
+            .find("materials.steel.k_t: is a key of tangential: linear, which this material does not use") != std::string::npos);
+  // a required key missing, a value out of range
+  std::string no_young = kHertz;
+  no_young.replace(no_young.find("young: 2.0e11, "), 15, "");
+  CHECK(error_of(test::write_file(dir, "y.yaml", no_young)).find("materials.steel.young: missing (normal: hertz needs it") != std::string::npos);
+  std::string bad_nu = kHertz;
+  bad_nu.replace(bad_nu.find("poisson: 0.3"), 12, "poisson: 0.7");
+  CHECK(error_of(test::write_file(dir, "n.yaml", bad_nu)).find("materials.steel.poisson: must lie in (-1, 0.5)") != std::string::npos);
+  // Mindlin without Hertz: refused while the world is built, pointed at the tangential key (line 4)
+  std::string mindlin_linear = kHertz;
+  const std::string hertz_keys = "normal: hertz, young: 2.0e11, poisson: 0.3, restitution: 0.8, ";
+  mindlin_linear.replace(mindlin_linear.find(hertz_keys), hertz_keys.size(), "k_n: 1.0e7, ");
+  const auto ml = test::write_file(dir, "ml.yaml", mindlin_linear);
+  const std::string msg = run_error_of(ml);
+  CAPTURE(msg);
+  CHECK(msg.find(ml.string() + ":4:") != std::string::npos);
+  CHECK(msg.find("materials.steel.tangential: pair steel-steel: tangential mindlin needs normal: hertz, not linear") != std::string::npos);
+  // two materials of different normal models meet without a pair entry choosing one
+  std::string mixed = kHertz;
+  const std::string second = "  - disk: {material: steel, x: 0.0201";
+  mixed.replace(mixed.find(second), second.size(), "  - disk: {material: sand, x: 0.0201");
+  const auto mx = test::write_file(dir, "mx.yaml", mixed);
+  CHECK(run_error_of(mx).find("have different normal models: give a pairs: entry") != std::string::npos);
+  // a pair entry may not give a material's own modulus
+  std::string pair_young = mixed + "pairs:\n  - {materials: [steel, sand], normal: hertz, tangential: mindlin, young: 1.0e9}\n";
+  CHECK(run_error_of(test::write_file(dir, "py.yaml", pair_young)).find("young is a property of a material, not of a pair") != std::string::npos);
+  // a pair entry choosing Hertz for a material that has no modulus
+  std::string no_modulus = mixed + "pairs:\n  - {materials: [steel, sand], normal: hertz, tangential: mindlin}\n";
+  CHECK(run_error_of(test::write_file(dir, "nm.yaml", no_modulus)).find("pair steel-sand: normal hertz needs young of sand") != std::string::npos);
+  fs::remove_all(dir);
+}

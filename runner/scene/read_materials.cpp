@@ -102,6 +102,7 @@ void read_materials(YamlReader& in, const Node& mats, Scene& scene, NameIds& ids
     const std::string name = kv.first.as<std::string>();
     const std::string path = "materials." + name;
     const Node m = kv.second;
+    in.remember(path, kv.first);
     if (!in.check_map(m, path, allowed)) continue;
     Material mat;
     mat.name = name;
@@ -130,6 +131,7 @@ void read_pairs(YamlReader& in, const Node& pairs, Scene& scene, const NameIds& 
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const Node e = pairs[k];
     const std::string path = "pairs[" + std::to_string(k) + "]";
+    in.remember(path, e);
     if (!in.check_map(e, path, allowed)) continue;
     const Node names = e["materials"];
     if (!names || !names.IsSequence() || names.size() != 2) {
