@@ -4,6 +4,7 @@ add_library(dssi_runner STATIC
   generators.cpp
   scene_file.cpp
   scene/read_materials.cpp
+  model_table.cpp
   atomic_file.cpp
   series_recorder.cpp
   run_scene.cpp

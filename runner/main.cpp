@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "runner/matrix/collect.hpp"
+#include "runner/model_table.hpp"
 #include "runner/matrix/matrix_file.hpp"
 #include "runner/matrix/matrix_plan.hpp"
 #include "runner/matrix/run_matrix.hpp"
@@ -66,6 +67,8 @@ int main(int argc, char** argv) {
   run->add_flag("--generic-kernel", opt.generic_kernel,
                 "run the contact kernel with every slot compiled in (for benchmarks)");
 
+  auto* models = app.add_subcommand("models", "list the contact models and the scene keys of each (Markdown)");
+
   auto* matrix = app.add_subcommand("matrix", "experiment matrices: many runs of one scene, collected into tables");
   matrix->require_subcommand(1);
   std::string mfile, mdir, shard = "0/1", stage = "all";
@@ -106,6 +109,10 @@ int main(int argc, char** argv) {
       auto spec = dssi::runner::load_scene_file(scene);
       const auto outcome = dssi::runner::run_scene(std::move(spec), opt);
       return outcome.ok ? 0 : 1;
+    }
+    if (*models) {
+      fmt::print("{}", dssi::runner::contact_model_table());
+      return 0;
     }
     if (*status) {
       fmt::print("{}", mx::matrix_status(mdir));

@@ -135,6 +135,11 @@ std::string summary_json(const RunSpec& spec, const World* w, const RunOutcome& 
   j.field("name", spec.name);
   j.field("status", out.ok ? "ok" : "failed");
   if (!out.ok) j.field("error", out.error);
+  if (!spec.warnings.empty()) {
+    j.key("warnings").begin_array();
+    for (const auto& w : spec.warnings) j.value(w);
+    j.end_array();
+  }
   if (!results.empty()) {
     j.key("results").begin_object();
     for (const auto& r : results) {
@@ -242,6 +247,7 @@ RunOutcome run_scene(RunSpec spec, const RunOptions& opt) {
     }
     if (opt.generic_kernel) world->use_generic_kernel();
     const World& w = *world;
+    for (const auto& warning : spec.warnings) log->warn("{}: {}", spec.source, warning);
     log->info("{}: {} particles ({} contact pairs listed, {} bonds), dt = {:.4g} s = {:.3f} of critical, {} steps, {} threads",
               spec.name, w.particles().size(), w.contacts().size(), w.bonds().size(), w.dt(),
               w.dt() / w.critical_step().dt, spec.steps, threads);

@@ -50,8 +50,8 @@ class SceneParser {
         s.skin = in_.non_negative(search, "search", "skin",
                                   in_.number(search, "search", "skin").value_or(0.0));
     }
-    read_materials(in_, root["materials"], spec_.scene, material_ids_);
-    if (root["pairs"]) read_pairs(in_, root["pairs"], spec_.scene, material_ids_);
+    read_materials(in_, root["materials"], spec_.scene, material_ids_, spec_.warnings);
+    if (root["pairs"]) read_pairs(in_, root["pairs"], spec_.scene, material_ids_, spec_.warnings);
     parse_particles(root["particles"]);
     if (root["loads"]) parse_loads(root["loads"]);
     if (root["motion"]) parse_motions(root["motion"]);

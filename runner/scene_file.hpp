@@ -37,6 +37,8 @@ struct RunSpec {
   std::string dt_location;  // "file:line:col" of the dt key, for messages about dt
   // "file:line:col" of every key by its path, for messages raised while the world is built
   std::map<std::string, std::string> key_locations;
+  // what the scene gives but the run will not use, said in run.log and summary.json
+  std::vector<std::string> warnings;
   AnalysisSpec analysis;
   std::uint64_t vtk_every = 0;  // steps between VTK frames (0: none)
   bool save_state = false;      // write DIR/state.csv at the end

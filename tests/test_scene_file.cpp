@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "runner/model_table.hpp"
 #include "runner/run_scene.hpp"
 #include "runner/scene_file.hpp"
 #include "runner/yaml_reader.hpp"
@@ -199,11 +200,12 @@ TEST_CASE("contact models: keys of the chosen models only - refusals name the ke
   CHECK(summary.find("\"normal\": \"hertz\"") != std::string::npos);
   CHECK(summary.find("\"tangential\": \"mindlin\"") != std::string::npos);
   CHECK(summary.find("\"young\": 200000000000") != std::string::npos);
-  // a key of a model the material does not use
-  std::string wrong_key = kHertz;
-  wrong_key.replace(wrong_key.find("mu_t: 0.3"), 9, "k_t: 1.0e6");
-  CHECK(error_of(test::write_file(dir, "k.yaml", wrong_key))
-            .find("materials.steel.k_t: is a key of tangential: linear, which this material does not use") != std::string::npos);
+  // a key of a model the material does not use runs, with a warning that it was ignored
+  std::string unused_key = kHertz;
+  unused_key.replace(unused_key.find("mu_t: 0.3"), 9, "mu_t: 0.3, k_t: 1.0e6");
+  const RunSpec unused = load_scene_file(test::write_file(dir, "k.yaml", unused_key).string());
+  REQUIRE(unused.warnings.size() == 1);
+  CHECK(unused.warnings[0] == "materials.steel.k_t: is a key of tangential: linear, which this material does not use: ignored");
   // a required key missing, a value out of range
   std::string no_young = kHertz;
   no_young.replace(no_young.find("young: 2.0e11, "), 15, "");
@@ -233,4 +235,14 @@ TEST_CASE("contact models: keys of the chosen models only - refusals name the ke
   std::string no_modulus = mixed + "pairs:\n  - {materials: [steel, sand], normal: hertz, tangential: mindlin}\n";
   CHECK(run_error_of(test::write_file(dir, "nm.yaml", no_modulus)).find("pair steel-sand: normal hertz needs young of sand") != std::string::npos);
   fs::remove_all(dir);
+}
+
+TEST_CASE("docs/physics.md lists the contact models and keys the registry has") {
+  const std::string docs = test::read_file(fs::path(DSSI_SOURCE_DIR) / "docs" / "physics.md");
+  const std::string begin = "<!-- models:begin -->\n", end = "<!-- models:end -->";
+  const auto a = docs.find(begin), b = docs.find(end);
+  REQUIRE(a != std::string::npos);
+  REQUIRE(b != std::string::npos);
+  // regenerate with: build/release/dssi models, pasted between the markers
+  CHECK(docs.substr(a + begin.size(), b - a - begin.size()) == contact_model_table());
 }

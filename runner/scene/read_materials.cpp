@@ -75,20 +75,22 @@ Entry read_entry(YamlReader& in, const Node& m, const std::string& path) {
   return e;
 }
 
-// Every key given must belong to one of the models chosen.
-void check_keys_fit(YamlReader& in, const Node& m, const std::string& path, const ModelChoice& models,
-                    const ModelChoice* other = nullptr) {
+// A key of a model that is not chosen is kept but unused: a matrix may switch the model by an
+// axis and leave the other model's keys in the base scene. Each one is reported as a warning
+// (run.log, summary.json), so that what ran is plain.
+void warn_unused_keys(const Node& m, const std::string& path, const ModelChoice& models,
+                      std::vector<std::string>& warnings, const ModelChoice* other = nullptr) {
   for (const Key& k : all_keys()) {
     const std::string key(k.name);
     if (!m[key] || model_has_key(models, k.name) || (other && model_has_key(*other, k.name))) continue;
-    in.error(m[key], join(path, key), fmt::format("is a key of {}, which this {} does not use", owners_of(k.name),
-                                                  other ? "pair" : "material"));
+    warnings.push_back(fmt::format("{}: is a key of {}, which this {} does not use: ignored", join(path, key),
+                                   owners_of(k.name), other ? "pair" : "material"));
   }
 }
 
 }  // namespace
 
-void read_materials(YamlReader& in, const Node& mats, Scene& scene, NameIds& ids) {
+void read_materials(YamlReader& in, const Node& mats, Scene& scene, NameIds& ids, std::vector<std::string>& warnings) {
   if (!mats) {
     in.error(mats, "materials", "missing (at least one material is required)");
     return;
@@ -111,7 +113,7 @@ void read_materials(YamlReader& in, const Node& mats, Scene& scene, NameIds& ids
     for (std::size_t s = 0; s < kSlotCount; ++s)
       if (e.model[s]) mat.model[s] = *e.model[s];
     mat.keys = std::move(e.keys);
-    check_keys_fit(in, m, path, mat.model);
+    warn_unused_keys(m, path, mat.model, warnings);
     for (std::size_t s = 0; s < kSlotCount; ++s)
       for (const Key& k : slots()[s].models[mat.model[s]].keys)
         if (k.required && !m[std::string(k.name)])
@@ -122,7 +124,7 @@ void read_materials(YamlReader& in, const Node& mats, Scene& scene, NameIds& ids
   }
 }
 
-void read_pairs(YamlReader& in, const Node& pairs, Scene& scene, const NameIds& ids) {
+void read_pairs(YamlReader& in, const Node& pairs, Scene& scene, const NameIds& ids, std::vector<std::string>& warnings) {
   if (!pairs.IsSequence()) {
     in.error(pairs, "pairs", "expected a list of pair entries");
     return;
@@ -154,11 +156,11 @@ void read_pairs(YamlReader& in, const Node& pairs, Scene& scene, const NameIds& 
     o.model = entry.model;
     o.keys = std::move(entry.keys);
     if (!ok) continue;
-    // a key fits if the entry's models or either material's use it
+    // a key is used if the entry's models or either material's use it
     ModelChoice a = scene.materials[o.a].model, b = scene.materials[o.b].model;
     for (std::size_t s = 0; s < kSlotCount; ++s)
       if (o.model[s]) a[s] = b[s] = *o.model[s];
-    check_keys_fit(in, e, path, a, &b);
+    warn_unused_keys(e, path, a, warnings, &b);
     scene.pairs.push_back(std::move(o));
   }
 }

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "engine/scene.hpp"
 #include "runner/yaml_reader.hpp"
@@ -13,8 +14,11 @@ namespace dssi::runner {
 
 using NameIds = std::map<std::string, std::uint16_t>;
 
-// Appends the materials to scene.materials and their ids to `ids`.
-void read_materials(YamlReader& in, const YAML::Node& materials, Scene& scene, NameIds& ids);
-void read_pairs(YamlReader& in, const YAML::Node& pairs, Scene& scene, const NameIds& ids);
+// Appends the materials to scene.materials and their ids to `ids`; keys that the chosen models
+// do not use go to `warnings`.
+void read_materials(YamlReader& in, const YAML::Node& materials, Scene& scene, NameIds& ids,
+                    std::vector<std::string>& warnings);
+void read_pairs(YamlReader& in, const YAML::Node& pairs, Scene& scene, const NameIds& ids,
+                std::vector<std::string>& warnings);
 
 }  // namespace dssi::runner
