@@ -10,6 +10,26 @@
 
 namespace dssi {
 
+std::vector<bool> materials_present(const Particles& p, std::size_t n_materials) {
+  std::vector<bool> present(n_materials, false);
+  for (auto m : p.material) present[m] = true;
+  return present;
+}
+
+std::vector<std::uint8_t> kinematic_particles(const Particles& p, const std::vector<GroupMotion>& motions) {
+  std::vector<std::uint8_t> kinematic(p.size(), 0);
+  for (const auto& m : motions)
+    if (m.x != MotionKind::free && m.y != MotionKind::free && m.rotation != MotionKind::free)
+      for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.group[i] == m.group) kinematic[i] = 1;
+  return kinematic;
+}
+
+CriticalStep scene_critical_step(const Scene& scene) {
+  const PairTable table = resolve_pairs(scene.materials, scene.pairs, materials_present(scene.particles, scene.materials.size()));
+  return critical_time_step(scene.particles, table, kinematic_particles(scene.particles, scene.motions));
+}
+
 World::World(Scene scene) : scene_(std::move(scene)) {
   p_ = std::move(scene_.particles);
   p_.shrink_to_fit();
@@ -21,18 +41,10 @@ World::World(Scene scene) : scene_(std::move(scene)) {
   for (auto m : p_.material)
     if (m >= scene_.materials.size()) throw SceneError("particle material id out of range", "particles");
 
-  std::vector<bool> present(scene_.materials.size(), false);
-  for (auto m : p_.material) present[m] = true;
+  const std::vector<bool> present = materials_present(p_, scene_.materials.size());
   table_ = resolve_pairs(scene_.materials, scene_.pairs, present);
   features_ = contact::features_of(table_, present);
-
-  // particles whose every motion component is prescribed are driven, not integrated
-  std::vector<std::uint8_t> kinematic(p_.size(), 0);
-  for (const auto& m : scene_.motions)
-    if (m.x != MotionKind::free && m.y != MotionKind::free && m.rotation != MotionKind::free)
-      for (std::size_t i = 0; i < p_.size(); ++i)
-        if (p_.group[i] == m.group) kinematic[i] = 1;
-  critical_ = critical_time_step(p_, table_, kinematic);
+  critical_ = critical_time_step(p_, table_, kinematic_particles(p_, scene_.motions));
   if (scene_.dt > critical_.dt && !scene_.allow_unstable_dt) {
     const auto& a = scene_.materials[critical_.material_a].name;
     const auto& b = scene_.materials[critical_.material_b].name;

@@ -23,6 +23,15 @@ struct PhaseTimes {
   double search = 0, forces = 0, update = 0;  // seconds of wall time
 };
 
+// Which materials some particle has, by id.
+std::vector<bool> materials_present(const Particles& p, std::size_t n_materials);
+// Particles whose every motion component is prescribed: driven, not integrated (the critical
+// step leaves them out).
+std::vector<std::uint8_t> kinematic_particles(const Particles& p, const std::vector<GroupMotion>& motions);
+// The critical step of a scene as World would find it, without building one (no bonds, no
+// contact list): for `accuracy:` presets. Throws SceneError for pairs that cannot meet.
+CriticalStep scene_critical_step(const Scene& scene);
+
 class World {
  public:
   // Validates the scene (critical dt), makes the bonds and the first contact list.

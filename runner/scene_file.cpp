@@ -591,7 +591,7 @@ class SceneParser {
 
   // ---- duration and recording ----
   // `accuracy: fast | balanced | accurate` (or a number): dt as that fraction of the scene's
-  // critical step, found by building the scene once. The presets and the errors they carry are
+  // critical step (scene_critical_step: the engine's, without building a world). The presets and the errors they carry are
   // measured in docs/performance.md ("Speed against accuracy").
   void dt_from_accuracy(const Node& root) {
     const Node a = root["accuracy"];
@@ -611,10 +611,13 @@ class SceneParser {
       return;
     }
     if (!in_.ok()) return;  // the scene must be whole to find its critical step
-    Scene probe = spec_.scene;
-    probe.dt = 1e-12;
-    probe.allow_unstable_dt = true;
-    const double critical = World(probe).critical_step().dt;
+    double critical = 0;
+    try {
+      critical = scene_critical_step(spec_.scene).dt;
+    } catch (const SceneError& e) {
+      in_.error(a, "accuracy", std::string("cannot find the critical step: ") + e.what());
+      return;
+    }
     if (!std::isfinite(critical)) {
       in_.error(a, "accuracy", "nothing in the scene limits the time step (no free particle touches anything): give dt");
       return;
