@@ -13,6 +13,7 @@
 #include "runner/generators.hpp"
 #include "runner/scene/read_materials.hpp"
 #include "runner/state_file.hpp"
+#include "runner/text_number.hpp"
 #include "runner/yaml_reader.hpp"
 
 namespace dssi::runner {
@@ -279,13 +280,14 @@ class SceneParser {
       return out;
     }
     std::string line;
-    std::getline(in, line);
+    auto next_line = [&] {
+      if (!std::getline(in, line)) return false;
+      if (!line.empty() && line.back() == '\r') line.pop_back();  // a file saved on Windows
+      return true;
+    };
+    next_line();
     std::vector<std::string> head;
-    for (std::size_t a = 0, b; a <= line.size(); a = b + 1) {
-      b = line.find(',', a);
-      if (b == std::string::npos) b = line.size();
-      head.push_back(line.substr(a, b - a));
-    }
+    for (auto cell : split_cells(line)) head.emplace_back(cell);
     auto col = [&](const char* n) -> int {
       for (std::size_t i = 0; i < head.size(); ++i)
         if (head[i] == n) return static_cast<int>(i);
@@ -297,13 +299,24 @@ class SceneParser {
       return out;
     }
     std::vector<double> v(head.size());
-    for (std::size_t row = 2; std::getline(in, line); ++row) {
+    for (std::size_t row = 2; next_line(); ++row) {
       if (line.empty()) continue;
-      std::size_t a = 0;
+      const auto cells = split_cells(line);
+      if (cells.size() != head.size()) {
+        in_.error(g["file"], join(path, "file"),
+                  fmt::format("{}:{}: {} fields, the header has {}", f.string(), row, cells.size(), head.size()));
+        return out;
+      }
       for (std::size_t i = 0; i < head.size(); ++i) {
-        const std::size_t b = std::min(line.find(',', a), line.size());
-        v[i] = std::strtod(line.c_str() + a, nullptr);
-        a = b + 1;
+        // only the columns read must be numbers: others may hold names
+        if (static_cast<int>(i) != cx && static_cast<int>(i) != cy && static_cast<int>(i) != cr && static_cast<int>(i) != cd) continue;
+        const auto number = parse_number(cells[i]);
+        if (!number) {
+          in_.error(g["file"], join(path, "file"),
+                    fmt::format("{}:{}: {}: expected a number, got '{}'", f.string(), row, head[i], cells[i]));
+          return out;
+        }
+        v[i] = *number;
       }
       const double r = cr >= 0 ? v[static_cast<std::size_t>(cr)] : 0.5 * v[static_cast<std::size_t>(cd)];
       if (!(r > 0)) {

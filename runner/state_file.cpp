@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "runner/atomic_file.hpp"
+#include "runner/text_number.hpp"
 
 namespace dssi::runner {
 
@@ -29,22 +30,9 @@ void write_state(const std::filesystem::path& path, const World& w) {
 
 namespace {
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> f;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) f.push_back(cell);
-  return f;
-}
-
-double num(const std::string& s, const std::string& where) {
-  std::size_t used = 0;
-  try {
-    const double v = std::stod(s, &used);
-    if (used == s.size()) return v;
-  } catch (const std::exception&) {
-  }
-  throw std::runtime_error(where + ": expected a number, got '" + s + "'");
+double num(std::string_view s, const std::string& where) {
+  if (auto v = parse_number(s)) return *v;
+  throw std::runtime_error(where + ": expected a number, got '" + std::string(s) + "'");
 }
 
 }  // namespace
@@ -79,12 +67,12 @@ LoadedState read_state(const std::filesystem::path& path) {
       header_seen = true;
       continue;
     }
-    const auto f = split(line);
+    const auto f = split_cells(line);
     if (section == "particles") {
       if (f.size() != 12) throw std::runtime_error(where + ": a particle needs 12 fields");
       ParticleSpec p;
-      st.materials.push_back(f[0]);
-      st.groups.push_back(f[1]);
+      st.materials.emplace_back(f[0]);
+      st.groups.emplace_back(f[1]);
       p.fixed = f[2] == "1";
       p.x = num(f[3], where);
       p.y = num(f[4], where);

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "runner/text_number.hpp"
+
 namespace dssi::runner {
 
 YAML::Node YamlReader::load() {
@@ -79,15 +81,9 @@ std::optional<double> YamlReader::as_number(const YAML::Node& n, const std::stri
     return std::nullopt;
   }
   const std::string s = n.Scalar();
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(s, &used);
-    if (used != s.size() || !std::isfinite(v)) throw std::invalid_argument(s);
-    return v;
-  } catch (const std::exception&) {
-    error(n, path, "expected a number, got '" + s + "'");
-    return std::nullopt;
-  }
+  if (auto v = parse_number(s)) return v;
+  error(n, path, "expected a number, got '" + s + "'");
+  return std::nullopt;
 }
 
 std::optional<double> YamlReader::number(const YAML::Node& map, const std::string& path,

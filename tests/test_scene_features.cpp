@@ -11,6 +11,8 @@
 #include "runner/run_scene.hpp"
 #include "runner/scene_file.hpp"
 #include "runner/state_file.hpp"
+#include "runner/text_number.hpp"
+#include "runner/yaml_reader.hpp"
 #include "scene_builder.hpp"
 #include "temp_files.hpp"
 
@@ -168,4 +170,45 @@ particles:
   CHECK(spec.scene.saved_bonds[0].j == 1);
   CHECK(spec.scene.saved_bonds[0].tangential == 0.1);
   fs::remove_all(dir);
+}
+
+TEST_CASE("disks from a CSV: any column order - a short row or a non-number is an error with file and line") {
+  const auto dir = test::fresh_dir("csv");
+  const std::string scene = R"(dt: 1.0e-5
+steps: 10
+materials:
+  sand: {density: 2500, k_n: 1.0e6}
+particles:
+  - disks: {material: sand, file: bed.csv}
+)";
+  // extra columns (names included) are ignored; diameter stands for radius; CRLF line ends
+  test::write_file(dir, "bed.csv", "id,diameter,y,x\r\na,0.02,0.5,0.25\r\nb,0.04,0.6,1.5e-1\r\n");
+  const RunSpec good = spec_from(dir, scene);
+  REQUIRE(good.scene.particles.size() == 2);
+  CHECK(good.scene.particles.x[1] == 0.15);
+  CHECK(good.scene.particles.radius[1] == 0.02);
+  auto error_with = [&](const std::string& csv) {
+    test::write_file(dir, "bed.csv", csv);
+    try {
+      spec_from(dir, scene);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string csv = (dir / "bed.csv").string();
+  CHECK(error_with("x,y,radius\n0,0,0.01\n0.1,0.2\n").find(csv + ":3: 2 fields, the header has 3") != std::string::npos);
+  CHECK(error_with("x,y,radius\n0,0,0.01\n0.1,abc,0.01\n").find(csv + ":3: y: expected a number, got 'abc'") != std::string::npos);
+  CHECK(error_with("x,y,radius\n0,0,0.01x\n").find(csv + ":2: radius: expected a number, got '0.01x'") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("the shared number parser: whole text - finite - subnormals kept") {
+  CHECK(parse_number(" 1.5e-3 ").value() == 1.5e-3);
+  CHECK(parse_number("2.5e-320").value() == 2.5e-320);  // std::stod would throw: a state file may hold one
+  CHECK_FALSE(parse_number("1.0x"));
+  CHECK_FALSE(parse_number(""));
+  CHECK_FALSE(parse_number("inf"));
+  CHECK_FALSE(parse_number("nan"));
+  CHECK(split_cells("a,,b").size() == 3);
 }

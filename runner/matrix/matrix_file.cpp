@@ -8,22 +8,14 @@
 #include <set>
 
 #include "runner/matrix/expression.hpp"
+#include "runner/text_number.hpp"
 #include "runner/yaml_reader.hpp"
 
 namespace dssi::runner::matrix {
 namespace fs = std::filesystem;
 using YAML::Node;
 
-bool is_number(const std::string& s) {
-  if (s.empty()) return false;
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(s, &used);
-    return used == s.size() && std::isfinite(v);
-  } catch (const std::exception&) {
-    return false;
-  }
-}
+bool is_number(const std::string& s) { return parse_number(s).has_value(); }
 
 namespace {
 
