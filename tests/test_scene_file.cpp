@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "engine/parallel.hpp"
 #include "runner/model_table.hpp"
 #include "runner/run_scene.hpp"
 #include "runner/scene_file.hpp"
@@ -119,7 +120,15 @@ TEST_CASE("dt above the critical step is refused before anything runs - naming w
 
 TEST_CASE("a run writes complete results - byte-identical for 1 and 2 threads") {
   const auto dir = test::fresh_dir("run");
-  const RunSpec spec = load_scene_file(test::write_file(dir, "s.yaml", kGood).string());
+  // 600 more disks, a jittered lattice thrown onto a floor of its own: enough particles
+  // (kMinParallelItems = 512) for every parallel loop to run on both threads
+  std::string big = kGood;
+  big.insert(big.find("record:"),
+             "  - row: {material: sand, start: [1.0, 0.0], count: 40, radius: 0.01, fixed: true, group: floor}\n"
+             "  - lattice: {material: sand, group: heap, origin: [1.0, 0.025], columns: 30, rows: 20, radius: 0.01, vy: -1,"
+             " spacing: 0.02, radius_jitter: 0.1, seed: 5}\n");
+  const RunSpec spec = load_scene_file(test::write_file(dir, "s.yaml", big).string());
+  REQUIRE(spec.scene.particles.size() >= kMinParallelItems);
   std::string series[2];
   for (int t : {1, 2}) {
     RunOptions opt;
