@@ -42,11 +42,11 @@ CellRange CellGrid::range(std::int64_t x, std::int64_t y) const {
   return {cell_start[k], cell_start[k + 1]};
 }
 
-void bin_particles(const Particles& p, double cell, CellGrid& grid) {
+void bin_particles(const Particles& p, double cell, CellGrid& grid, int threads) {
   const std::size_t n = p.size();
   double xmin = std::numeric_limits<double>::max(), ymin = xmin;
   double xmax = std::numeric_limits<double>::lowest(), ymax = xmax;
-#pragma omp parallel for schedule(static) reduction(min : xmin, ymin) reduction(max : xmax, ymax) if (worth_parallel(n))
+#pragma omp parallel for schedule(static) reduction(min : xmin, ymin) reduction(max : xmax, ymax) if (worth_parallel(n)) num_threads(thread_count(threads))
   for (std::size_t i = 0; i < n; ++i) {
     xmin = std::min(xmin, p.x[i]);
     xmax = std::max(xmax, p.x[i]);

@@ -32,7 +32,7 @@ struct CellGrid {
 };
 
 // Bins all particles into square cells of side `cell`.
-void bin_particles(const Particles& p, double cell, CellGrid& grid);
+void bin_particles(const Particles& p, double cell, CellGrid& grid, int threads = 0);
 
 // Largest diameter in the scene: the paper's cell size.
 double max_diameter(const Particles& p);

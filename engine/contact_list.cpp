@@ -56,11 +56,11 @@ void rebuild_contact_list(const Particles& p, const ContactListOptions& opt,
   release(list.tj);
   release(list.by_partner);
   release(list.by_partner_offset);
-  bin_particles(p, max_diameter(p) + opt.skin, grid);
+  bin_particles(p, max_diameter(p) + opt.skin, grid, opt.threads);
 
   // Pass 1: count each particle's pairs; pass 2: fill them, sorted by j.
   std::vector<std::uint32_t> offset(n + 1, 0);
-#pragma omp parallel for schedule(static) if (worth_parallel(n))
+#pragma omp parallel for schedule(static) if (worth_parallel(n)) num_threads(thread_count(opt.threads))
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t count = 0;
     for_each_neighbour(p, grid, opt.skin, bonds, static_cast<std::uint32_t>(i),
@@ -70,7 +70,7 @@ void rebuild_contact_list(const Particles& p, const ContactListOptions& opt,
   for (std::size_t i = 0; i < n; ++i) offset[i + 1] += offset[i];
   const std::size_t m = offset[n];
   std::vector<std::uint32_t> partner(m);
-#pragma omp parallel for schedule(static) if (worth_parallel(n))
+#pragma omp parallel for schedule(static) if (worth_parallel(n)) num_threads(thread_count(opt.threads))
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t* out = partner.data() + offset[i];
     std::uint32_t k = 0;
@@ -84,7 +84,7 @@ void rebuild_contact_list(const Particles& p, const ContactListOptions& opt,
   std::vector<double> rolling(opt.rolling_history ? m : 0, 0.0);
   const bool had_list = list.offset.size() == n + 1;
   if (had_list && (opt.tangential_history || opt.rolling_history)) {
-#pragma omp parallel for schedule(static) if (worth_parallel(n))
+#pragma omp parallel for schedule(static) if (worth_parallel(n)) num_threads(thread_count(opt.threads))
     for (std::size_t i = 0; i < n; ++i) {
       std::uint32_t a = list.offset[i];
       const std::uint32_t a_end = list.offset[i + 1];

@@ -57,6 +57,7 @@ struct ContactListOptions {
   double skin = 0;
   bool tangential_history = false;
   bool rolling_history = false;
+  int threads = 0;  // 0: OpenMP's default
 };
 
 // Rebuilds the pair list from the particles' current positions, carrying over the history of

@@ -70,7 +70,7 @@ PairKernel<L> pair_kernel(const Particles& p, const PairTable& table, double* xi
 }
 
 template <class L>
-void contact_forces(Particles& p, const PairTable& table, ContactList& list, double dt) {
+void contact_forces(Particles& p, const PairTable& table, ContactList& list, double dt, int threads) {
   const std::size_t n = p.size();
   const PairKernel<L> pair = pair_kernel<L>(p, table, list.tangential.empty() ? nullptr : list.tangential.data(),
                                               list.rolling.empty() ? nullptr : list.rolling.data(), dt);
@@ -87,7 +87,7 @@ void contact_forces(Particles& p, const PairTable& table, ContactList& list, dou
 
   const std::size_t block = std::size_t{1} << list.block_bits;
   const auto blocks = static_cast<std::int64_t>((n + block - 1) / block);
-#pragma omp parallel for schedule(static) if (worth_parallel(n))
+#pragma omp parallel for schedule(static) if (worth_parallel(n)) num_threads(thread_count(threads))
   for (std::int64_t b = 0; b < blocks; ++b) {
     const std::size_t begin = static_cast<std::size_t>(b) * block;
     const std::size_t end = std::min(n, begin + block);
@@ -176,10 +176,10 @@ std::vector<double> contact_force_magnitudes(const Particles& p, const PairTable
   return out;
 }
 
-void compute_bond_forces(const Particles& p, const PairTable& table, BondList& bonds, double dt) {
+void compute_bond_forces(const Particles& p, const PairTable& table, BondList& bonds, double dt, int threads) {
   using contact::LinearNormal, contact::LinearTangential, contact::LinearBond;
   const auto nb = static_cast<std::int64_t>(bonds.size());
-#pragma omp parallel for schedule(static) if (worth_parallel(bonds.size()))
+#pragma omp parallel for schedule(static) if (worth_parallel(bonds.size())) num_threads(thread_count(threads))
   for (std::int64_t bb = 0; bb < nb; ++bb) {
     const auto b = static_cast<std::size_t>(bb);
     const std::uint32_t i = bonds.i[b], j = bonds.j[b];

@@ -15,7 +15,7 @@
 namespace dssi {
 
 using ContactForceFn = void (*)(Particles& p, const PairTable& table, ContactList& list,
-                                double dt);
+                                double dt, int threads);
 
 // The contact kernel specialised on the given physics, chosen once per run.
 ContactForceFn select_contact_kernel(const contact::Features& f);
@@ -30,6 +30,7 @@ std::vector<double> contact_force_magnitudes(const Particles& p, const PairTable
                                              const ContactList& list, double dt);
 
 // Forces of tension-compression bonds; flags bonds whose strength is exceeded in `broken`.
-void compute_bond_forces(const Particles& p, const PairTable& table, BondList& bonds, double dt);
+void compute_bond_forces(const Particles& p, const PairTable& table, BondList& bonds, double dt,
+                         int threads = 0);
 
 }  // namespace dssi

@@ -24,10 +24,10 @@ struct Gravity {
 
 template <bool kBonds, bool kMotion>
 double integrate_leapfrog(Particles& p, const ContactList& list, const BondList& bonds,
-                          const StepLoads& loads, const StepMotion& motion, Gravity g, double dt) {
+                          const StepLoads& loads, const StepMotion& motion, Gravity g, double dt, int threads) {
   const auto n = static_cast<std::int64_t>(p.size());
   double max_d2 = 0;
-#pragma omp parallel for schedule(static) reduction(max : max_d2) if (worth_parallel(p.size()))
+#pragma omp parallel for schedule(static) reduction(max : max_d2) if (worth_parallel(p.size())) num_threads(thread_count(threads))
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     double fx = p.fx[i], fy = p.fy[i], t = p.torque[i];

@@ -81,10 +81,10 @@ Overlap deepest_overlap(const Particles& p, const ContactList& list) {
   return worst;
 }
 
-std::optional<std::size_t> first_non_finite(const Particles& p) {
+std::optional<std::size_t> first_non_finite(const Particles& p, int threads) {
   const std::size_t n = p.size();
   std::size_t first = n;
-#pragma omp parallel for schedule(static) reduction(min : first) if (worth_parallel(n))
+#pragma omp parallel for schedule(static) reduction(min : first) if (worth_parallel(n)) num_threads(thread_count(threads))
   for (std::size_t i = 0; i < n; ++i) {
     const double s = p.x[i] + p.y[i] + p.vx[i] + p.vy[i] + p.omega[i] + p.theta[i];
     if (!std::isfinite(s)) first = std::min(first, i);

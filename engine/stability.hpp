@@ -48,6 +48,6 @@ double pass_through_depth(const Particles& p, std::size_t i, std::size_t j);
 Overlap deepest_overlap(const Particles& p, const ContactList& list);
 
 // Index of the first particle with a non-finite position or velocity, if any.
-std::optional<std::size_t> first_non_finite(const Particles& p);
+std::optional<std::size_t> first_non_finite(const Particles& p, int threads = 0);
 
 }  // namespace dssi

@@ -30,7 +30,7 @@ CriticalStep scene_critical_step(const Scene& scene) {
   return critical_time_step(scene.particles, table, kinematic_particles(scene.particles, scene.motions));
 }
 
-World::World(Scene scene) : scene_(std::move(scene)) {
+World::World(Scene scene, int threads) : scene_(std::move(scene)), threads_(threads) {
   p_ = std::move(scene_.particles);
   p_.shrink_to_fit();
   scene_.particles = Particles{};
@@ -66,6 +66,7 @@ World::World(Scene scene) : scene_(std::move(scene)) {
   }
   if (!scene_.saved_bonds.empty()) bonds_.index(p_.size());
   list_options_.skin = scene_.skin;
+  list_options_.threads = threads_;
   list_options_.tangential_history = features_.tangential_history;
   list_options_.rolling_history = features_.rolling_history;
   contact_kernel_ = select_contact_kernel(features_);
@@ -144,8 +145,8 @@ void World::step() {
   double t0 = omp_get_wtime();
   if (rebuild_) rebuild_contacts();
   double t1 = omp_get_wtime();
-  contact_kernel_(p_, table_, list_, dt);
-  if (!bonds_.empty()) compute_bond_forces(p_, table_, bonds_, dt);
+  contact_kernel_(p_, table_, list_, dt, threads_);
+  if (!bonds_.empty()) compute_bond_forces(p_, table_, bonds_, dt, threads_);
   double t2 = omp_get_wtime();
 
   evaluate_loads(scene_.loads, group_sizes_, t, loads_);
@@ -154,13 +155,13 @@ void World::step() {
   const bool bonds = !bonds_.empty();
   double max_d2 = 0;
   if (bonds && motion)
-    max_d2 = integrate_leapfrog<true, true>(p_, list_, bonds_, loads_, motion_, scene_.gravity, dt);
+    max_d2 = integrate_leapfrog<true, true>(p_, list_, bonds_, loads_, motion_, scene_.gravity, dt, threads_);
   else if (bonds)
-    max_d2 = integrate_leapfrog<true, false>(p_, list_, bonds_, loads_, motion_, scene_.gravity, dt);
+    max_d2 = integrate_leapfrog<true, false>(p_, list_, bonds_, loads_, motion_, scene_.gravity, dt, threads_);
   else if (motion)
-    max_d2 = integrate_leapfrog<false, true>(p_, list_, bonds_, loads_, motion_, scene_.gravity, dt);
+    max_d2 = integrate_leapfrog<false, true>(p_, list_, bonds_, loads_, motion_, scene_.gravity, dt, threads_);
   else
-    max_d2 = integrate_leapfrog<false, false>(p_, list_, bonds_, loads_, motion_, scene_.gravity, dt);
+    max_d2 = integrate_leapfrog<false, false>(p_, list_, bonds_, loads_, motion_, scene_.gravity, dt, threads_);
   ++step_;
 
   // The list holds every pair within r_i + r_j + skin at build time; it stays complete while no

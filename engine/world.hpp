@@ -13,6 +13,7 @@
 #include "engine/contact/law.hpp"
 #include "engine/contact_list.hpp"
 #include "engine/forces.hpp"
+#include "engine/parallel.hpp"
 #include "engine/scene.hpp"
 #include "engine/scene_error.hpp"
 #include "engine/stability.hpp"
@@ -34,8 +35,9 @@ CriticalStep scene_critical_step(const Scene& scene);
 
 class World {
  public:
-  // Validates the scene (critical dt), makes the bonds and the first contact list.
-  explicit World(Scene scene);
+  // Validates the scene (critical dt), makes the bonds and the first contact list. `threads`:
+  // the engine's threads (0: OpenMP's default); results do not depend on it.
+  explicit World(Scene scene, int threads = 0);
 
   void step();
   void run(std::uint64_t steps);
@@ -52,6 +54,7 @@ class World {
   [[nodiscard]] std::uint64_t step_count() const { return step_; }
   [[nodiscard]] double time() const { return static_cast<double>(step_) * scene_.dt; }
   [[nodiscard]] double dt() const { return scene_.dt; }
+  [[nodiscard]] int threads() const { return thread_count(threads_); }
   // Particles frozen after leaving the scene's domain.
   [[nodiscard]] std::uint64_t escaped() const { return escaped_; }
 
@@ -71,6 +74,7 @@ class World {
   void restore_contact_history(const std::vector<SavedContact>& saved);
 
   Scene scene_;
+  int threads_ = 0;
   Particles p_;
   PairTable table_;
   contact::Features features_;

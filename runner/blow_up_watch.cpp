@@ -8,7 +8,7 @@ std::optional<std::string> BlowUpWatch::check(const World& w) {
   const double ratio_dt = w.dt() / w.critical_step().dt;
   const std::string where = fmt::format("blow-up at step {} (t = {:.6g} s)", w.step_count(), w.time());
   const std::string cause_dt = fmt::format("dt too large for the stiffest contact (dt / critical = {:.3f})", ratio_dt);
-  if (auto bad = first_non_finite(w.particles()))
+  if (auto bad = first_non_finite(w.particles(), w.threads()))
     return fmt::format("{}: particle {} has a non-finite position or velocity; likely cause: {} or an extreme load",
                        where, *bad, cause_dt);
   const Overlap o = deepest_overlap(w.particles(), w.contacts());

@@ -137,7 +137,7 @@ std::string summary_json(const RunSpec& spec, const World* w, const RunOutcome& 
   if (!out.ok) j.field("error", out.error);
   if (!spec.warnings.empty()) {
     j.key("warnings").begin_array();
-    for (const auto& w : spec.warnings) j.value(w);
+    for (const auto& warning : spec.warnings) j.value(warning);
     j.end_array();
   }
   if (!results.empty()) {
@@ -225,8 +225,7 @@ RunOutcome run_scene(RunSpec spec, const RunOptions& opt) {
   for (const char* stale : {"summary.json", "series.csv", "series.csv.partial", "profile.csv", "particles.pvd", "contacts.pvd", "state.csv"})
     fs::remove(opt.out / stale);
   fs::remove_all(opt.out / "vtk");
-  if (opt.threads > 0) omp_set_num_threads(opt.threads);
-  const int threads = omp_get_max_threads();
+  const int threads = thread_count(opt.threads);
   auto log = make_logger(opt.out);
   RunOutcome out;
   std::unique_ptr<World> world;
@@ -241,7 +240,7 @@ RunOutcome run_scene(RunSpec spec, const RunOptions& opt) {
       std::swap(scene.particles, spec.scene.particles);
       Scene rest = spec.scene;
       rest.particles = std::move(scene.particles);
-      world = std::make_unique<World>(std::move(rest));
+      world = std::make_unique<World>(std::move(rest), threads);
     } catch (const SceneError& e) {
       throw InputError(scene_error_message(spec, e));
     }

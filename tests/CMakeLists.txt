@@ -28,7 +28,7 @@ target_compile_definitions(dssi_tests PRIVATE DSSI_SOURCE_DIR="${PROJECT_SOURCE_
 add_dependencies(dssi_tests dssi)  # the matrix tests run the command itself
 # One OpenMP thread per test: ctest already runs two tests side by side on the 2 cores, and
 # spinning threads of two multi-threaded tests made a 0.35 s test take 7.7 s. Tests that compare
-# thread counts set them explicitly (omp_set_num_threads), which overrides this.
+# thread counts pass them to World or run_scene explicitly.
 doctest_discover_tests(dssi_tests PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 
 # Thread-count determinism: its own executable so the ThreadSanitizer preset can run just it.

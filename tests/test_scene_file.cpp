@@ -1,7 +1,6 @@
 // Scene files: errors name file, line and key; nothing runs or is written for a bad file; a
 // good file runs to byte-identical results.
 #include <doctest/doctest.h>
-#include <omp.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -141,7 +140,6 @@ TEST_CASE("a run writes complete results - byte-identical for 1 and 2 threads") 
     series[t - 1] = test::read_file(opt.out / "series.csv");
     CHECK(test::read_file(opt.out / "summary.json").find("\"status\": \"ok\"") != std::string::npos);
   }
-  omp_set_num_threads(2);
   CHECK(series[0] == series[1]);
   // header + one row at t = 0 + one every 10 steps
   CHECK(std::count(series[0].begin(), series[0].end(), '\n') == 1 + 1 + 200);

@@ -1,7 +1,6 @@
 // Same input, bit-identical output for any thread count: a settling bed with every feature on
 // (friction, both rolling models, damping, bonds, a prescribed group, contact-list rebuilds).
 #include <doctest/doctest.h>
-#include <omp.h>
 
 #include <cstring>
 #include <random>
@@ -79,8 +78,8 @@ std::uint64_t state_hash(const Particles& p) {
 }
 
 std::uint64_t run_with_threads(int threads, int steps) {
-  omp_set_num_threads(threads);
-  World w(settling_bed(60, 40));
+  World w(settling_bed(60, 40), threads);
+  REQUIRE(w.threads() == threads);
   w.run(static_cast<std::uint64_t>(steps));
   REQUIRE(w.contacts().builds > 2);
   REQUIRE(w.bonds().size() > 0);

@@ -59,8 +59,8 @@ Entry read_entry(YamlReader& in, const Node& m, const std::string& path) {
       } else {
         const auto& models = slots()[s].models;
         std::string names;
-        for (std::size_t m = 0; m < models.size(); ++m)
-          names += (m == 0 ? "" : m + 1 == models.size() ? " or " : ", ") + std::string(models[m].name);
+        for (std::size_t k = 0; k < models.size(); ++k)
+          names += (k == 0 ? "" : k + 1 == models.size() ? " or " : ", ") + std::string(models[k].name);
         in.error(m[key], join(path, key), "expected " + names + ", got '" + *name + "'");
       }
     }
