@@ -2,6 +2,7 @@
 // What a scene's `analysis:` section asks for: plain data, filled by the scene file reader and
 // evaluated at the end of a run by study_analysis.
 #include <cstddef>
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -51,7 +52,7 @@ struct SettlementSpec {
 struct ReposeSpec {
   std::uint16_t group = 0;
   double bin_width = 0, base = 0;
-  double x_min = -1e300, x_max = 1e300;  // only the particles within this range of x
+  std::optional<std::array<double, 2>> x_range;  // only the particles within this range of x
   std::optional<double> paper;
 };
 

@@ -10,6 +10,7 @@
 #include <bit>
 #include <chrono>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -197,7 +198,7 @@ bool settled(const RunSpec& spec, const World& w) {
   const Gravity g = w.scene().gravity;
   const double g_norm = std::hypot(g.x, g.y);
   const double ke = kinetic_energy(p);
-  double lowest = 1e300, pe = 0;
+  double lowest = std::numeric_limits<double>::infinity(), pe = 0;
   for (std::size_t i = 0; i < p.size(); ++i)
     if (!p.fixed[i] && g_norm > 0) lowest = std::min(lowest, -(g.x * p.x[i] + g.y * p.y[i]) / g_norm);
   if (spec.stop_energy > 0 && ke < spec.stop_energy) return true;

@@ -404,19 +404,20 @@ class SceneParser {
     const double gap = in_.number(on, path, "gap").value_or(0);
     if (!gid) return;
     const Particles& p = spec_.scene.particles;
-    double lift = -1e300;
+    std::optional<double> lift;  // none while no particle of the group lies under the block
     for (const auto& d : geom)
       for (std::size_t i = 0; i < p.size(); ++i) {
         if (p.group[i] != *gid) continue;
         const double reach = d.r + p.radius[i] + gap, dx = d.x - p.x[i];
         if (std::abs(dx) >= reach) continue;
-        lift = std::max(lift, p.y[i] + std::sqrt(reach * reach - dx * dx) - d.y);
+        const double needed = p.y[i] + std::sqrt(reach * reach - dx * dx) - d.y;
+        lift = lift ? std::max(*lift, needed) : needed;
       }
-    if (lift == -1e300) {
+    if (!lift) {
       in_.error(on, path, "no particle of that group lies under the block");
       return;
     }
-    for (auto& d : geom) d.y += lift;
+    for (auto& d : geom) d.y += *lift;
   }
 
   // Particles, contact history and bonds of a saved run (runner/state_file.hpp).
@@ -782,8 +783,7 @@ class SceneParser {
       r.base = in_.number(n, p, "base").value_or(0);
       r.paper = in_.number(n, p, "paper");
       if (auto xr = in_.vec2(n, p, "x_range")) {
-        r.x_min = (*xr)[0];
-        r.x_max = (*xr)[1];
+        r.x_range = *xr;
       }
       if (g) { r.group = *g; out.repose = r; }
     }

@@ -5,6 +5,7 @@
 #include "engine/stability.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace dssi::runner {
 namespace {
@@ -31,7 +32,7 @@ double field_of(const Particles& p, std::size_t i, Field f) {
 // Extent of a group along y (height) or x (width), from the disks' outer edges.
 double extent(const Particles& p, const std::vector<std::uint32_t>& members, Field f) {
   if (members.empty()) return 0;
-  double lo = 1e300, hi = -1e300;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (auto i : members) {
     const double c = f == Field::height ? p.y[i] : p.x[i];
     lo = std::min(lo, c - p.radius[i]);

@@ -17,6 +17,8 @@
 namespace dssi::runner {
 namespace {
 
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
 std::vector<std::uint32_t> members(const Particles& p, std::uint16_t g) {
   std::vector<std::uint32_t> m;
   for (std::uint32_t i = 0; i < p.size(); ++i)
@@ -25,7 +27,7 @@ std::vector<std::uint32_t> members(const Particles& p, std::uint16_t g) {
 }
 
 struct Extent {
-  double x_lo = 1e300, x_hi = -1e300, y_lo = 1e300, y_hi = -1e300;
+  double x_lo = kInf, x_hi = -kInf, y_lo = kInf, y_hi = -kInf;
   [[nodiscard]] double width() const { return x_hi - x_lo; }
   [[nodiscard]] double height() const { return y_hi - y_lo; }
 };
@@ -161,7 +163,7 @@ std::vector<StudyResult> evaluate_analyses(const AnalysisSpec& a, const World& w
     const Snapshot& before = snapshot_at(snapshots, s.initial_time);
     // the top layer: the highest particle of the group in each bin one diameter wide
     const auto m = members(p, s.group);
-    double r_max = 0, x_lo = 1e300;
+    double r_max = 0, x_lo = kInf;
     for (auto i : m) {
       r_max = std::max(r_max, p.radius[i]);
       x_lo = std::min(x_lo, before.x[i]);
@@ -182,7 +184,7 @@ std::vector<StudyResult> evaluate_analyses(const AnalysisSpec& a, const World& w
     const auto err = analysis::compare_with_strip(xs, ws, s.half_width, pressure, s.young_2d, s.reference);
     // the measured profile shifted to zero at |x| = D, like the elastic one
     const double shift = [&] {
-      double best = 1e300, val = 0;
+      double best = kInf, val = 0;
       for (std::size_t k = 0; k < xs.size(); ++k)
         if (std::abs(std::abs(xs[k]) - s.reference) < best) {
           best = std::abs(std::abs(xs[k]) - s.reference);
@@ -204,13 +206,14 @@ std::vector<StudyResult> evaluate_analyses(const AnalysisSpec& a, const World& w
     // only grains above the base can be on the heap's surface: a grain fallen away below it
     // would otherwise move where the bins start (the bin phase moved the angle by 1 degree)
     for (auto i : members(p, s.group)) {
-      if (p.x[i] < s.x_min || p.x[i] > s.x_max || p.y[i] + p.radius[i] <= s.base) continue;
+      if (s.x_range && (p.x[i] < (*s.x_range)[0] || p.x[i] > (*s.x_range)[1])) continue;
+      if (p.y[i] + p.radius[i] <= s.base) continue;
       xs.push_back(p.x[i]);
       ys.push_back(p.y[i]);
       rs.push_back(p.radius[i]);
     }
-    const double anchor = s.x_min > -1e299 ? s.x_min : std::numeric_limits<double>::quiet_NaN();
-    const auto r = analysis::angle_of_repose(xs, ys, rs, s.bin_width, s.base, anchor);
+    const auto r = analysis::angle_of_repose(xs, ys, rs, s.bin_width, s.base,
+                                             s.x_range ? std::optional<double>((*s.x_range)[0]) : std::nullopt);
     out.push_back({"repose_angle", "deg", r.mean_deg, s.paper, std::nullopt});
     out.push_back({"repose_left", "deg", r.left_deg, s.paper, std::nullopt});
     out.push_back({"repose_right", "deg", r.right_deg, s.paper, std::nullopt});

@@ -11,12 +11,12 @@ namespace dssi::analysis {
 
 ReposeAngle angle_of_repose(const std::vector<double>& x, const std::vector<double>& y,
                             const std::vector<double>& r, double bin_width, double base,
-                            double x_anchor) {
+                            std::optional<double> x_anchor) {
   ReposeAngle out;
   out.left_deg = out.right_deg = std::numeric_limits<double>::quiet_NaN();
   if (x.empty()) return out;
-  const double x_min = std::isnan(x_anchor) ? *std::min_element(x.begin(), x.end())
-                                            : std::min(x_anchor, *std::min_element(x.begin(), x.end()));
+  const double x_first = *std::min_element(x.begin(), x.end());
+  const double x_min = x_anchor ? std::min(*x_anchor, x_first) : x_first;
   const double x_max = *std::max_element(x.begin(), x.end());
   const auto nbins = static_cast<std::size_t>((x_max - x_min) / bin_width) + 1;
   std::vector<double> top(nbins, -std::numeric_limits<double>::infinity());

@@ -2,6 +2,7 @@
 // Angle of repose of a heap's free surface (verification note 9): surface height per x bin,
 // flank points between 20 % and 80 % of the heap height, a least-squares line per flank.
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace dssi::analysis {
@@ -17,6 +18,6 @@ struct ReposeAngle {
 // which particles happen to lie at the edge.
 ReposeAngle angle_of_repose(const std::vector<double>& x, const std::vector<double>& y,
                             const std::vector<double>& r, double bin_width, double base,
-                            double x_anchor = std::numeric_limits<double>::quiet_NaN());
+                            std::optional<double> x_anchor = std::nullopt);
 
 }  // namespace dssi::analysis
