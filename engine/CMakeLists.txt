@@ -13,5 +13,11 @@ add_library(dssi_engine STATIC
   stability.cpp
   world.cpp
 )
-target_include_directories(dssi_engine PUBLIC ${PROJECT_SOURCE_DIR})
+# The engine sees only itself: its include path is a directory holding just a link to engine/,
+# so an #include "runner/..." in engine/ fails to build instead of making the engine depend on
+# files, YAML or the command line.
+set(DSSI_ENGINE_INCLUDE ${CMAKE_BINARY_DIR}/engine_include)
+file(MAKE_DIRECTORY ${DSSI_ENGINE_INCLUDE})
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${DSSI_ENGINE_INCLUDE}/engine SYMBOLIC)
+target_include_directories(dssi_engine PUBLIC ${DSSI_ENGINE_INCLUDE})
 target_link_libraries(dssi_engine PUBLIC OpenMP::OpenMP_CXX PRIVATE dssi_flags)
