@@ -89,19 +89,13 @@ BondList make_bonds(const Particles& p, const PairTable& table, double tolerance
   const double reach = tolerance * r_max;
   bin_particles(p, 2 * r_max + reach, grid);
   for (std::uint32_t a = 0; a < n; ++a) {
-    const std::int64_t cx = grid.cx(p.x[a]), cy = grid.cy(p.y[a]);
     std::vector<std::uint32_t> found;
-    for (std::int64_t y = std::max<std::int64_t>(cy - 1, 0); y <= std::min(cy + 1, grid.ny - 1); ++y)
-      for (std::int64_t x = std::max<std::int64_t>(cx - 1, 0); x <= std::min(cx + 1, grid.nx - 1); ++x) {
-        const CellRange cell = grid.range(x, y);
-        for (std::uint32_t k = cell.begin; k < cell.end; ++k) {
-          const std::uint32_t b = grid.members[k];
-          if (b <= a || b < first_new || !table(p.material[a], p.material[b]).bonded()) continue;
-          if (p.fixed[a] && p.fixed[b]) continue;
-          const double gap = std::hypot(p.x[b] - p.x[a], p.y[b] - p.y[a]) - p.radius[a] - p.radius[b];
-          if (gap <= tolerance * std::min(p.radius[a], p.radius[b])) found.push_back(b);
-        }
-      }
+    for_each_near(grid, p.x[a], p.y[a], [&](std::uint32_t b) {
+      if (b <= a || b < first_new || !table(p.material[a], p.material[b]).bonded()) return;
+      if (p.fixed[a] && p.fixed[b]) return;
+      const double gap = std::hypot(p.x[b] - p.x[a], p.y[b] - p.y[a]) - p.radius[a] - p.radius[b];
+      if (gap <= tolerance * std::min(p.radius[a], p.radius[b])) found.push_back(b);
+    });
     std::sort(found.begin(), found.end());
     for (std::uint32_t b : found)
       bonds.add(a, b, std::hypot(p.x[b] - p.x[a], p.y[b] - p.y[a]) - p.radius[a] - p.radius[b]);

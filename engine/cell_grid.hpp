@@ -2,6 +2,7 @@
 // Uniform grid of square cells sized by the largest particle (seed paper, section 2, after
 // Munjiza 2012 / Nery 2018): with cell >= max(r_i + r_j) + skin, every pair that can touch lies
 // in the same or an adjacent cell.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -30,6 +31,25 @@ struct CellGrid {
   // The particles of cell (x, y); empty outside the grid.
   [[nodiscard]] CellRange range(std::int64_t x, std::int64_t y) const;
 };
+
+// Calls fn(x, y) for each cell of the 3 x 3 block around cell (cx, cy) that lies in a grid of
+// nx x ny cells, row by row: with cells at least one interaction range wide, every partner of a
+// point in (cx, cy) lies in one of them.
+template <class Fn>
+inline void for_each_neighbour_cell(std::int64_t cx, std::int64_t cy, std::int64_t nx, std::int64_t ny, Fn&& fn) {
+  for (std::int64_t y = std::max<std::int64_t>(cy - 1, 0); y <= std::min(cy + 1, ny - 1); ++y)
+    for (std::int64_t x = std::max<std::int64_t>(cx - 1, 0); x <= std::min(cx + 1, nx - 1); ++x) fn(x, y);
+}
+
+// Calls fn(j) for every particle j binned in the 3 x 3 cells around the point (x, y), in cell
+// order and ascending within a cell.
+template <class Fn>
+inline void for_each_near(const CellGrid& g, double x, double y, Fn&& fn) {
+  for_each_neighbour_cell(g.cx(x), g.cy(y), g.nx, g.ny, [&](std::int64_t cx, std::int64_t cy) {
+    const CellRange cell = g.range(cx, cy);
+    for (std::uint32_t k = cell.begin; k < cell.end; ++k) fn(g.members[k]);
+  });
+}
 
 // Bins all particles into square cells of side `cell`.
 void bin_particles(const Particles& p, double cell, CellGrid& grid, int threads = 0);

@@ -14,22 +14,14 @@ void for_each_neighbour(const Particles& p, const CellGrid& g, double skin, cons
                         std::uint32_t i, Fn&& fn) {
   const double xi = p.x[i], yi = p.y[i], ri = p.radius[i];
   const bool fixed_i = p.fixed[i] != 0;
-  const std::int64_t cx = g.cx(xi), cy = g.cy(yi);
-  for (std::int64_t y = std::max<std::int64_t>(cy - 1, 0); y <= std::min(cy + 1, g.ny - 1); ++y) {
-    for (std::int64_t x = std::max<std::int64_t>(cx - 1, 0); x <= std::min(cx + 1, g.nx - 1);
-         ++x) {
-      const CellRange cell = g.range(x, y);
-      for (std::uint32_t k = cell.begin; k < cell.end; ++k) {
-        const std::uint32_t j = g.members[k];
-        if (j <= i) continue;
-        if (fixed_i && p.fixed[j]) continue;
-        const double dx = p.x[j] - xi, dy = p.y[j] - yi, reach = ri + p.radius[j] + skin;
-        if (dx * dx + dy * dy >= reach * reach) continue;
-        if (bonds && bonds->bonded(i, j)) continue;
-        fn(j);
-      }
-    }
-  }
+  for_each_near(g, xi, yi, [&](std::uint32_t j) {
+    if (j <= i) return;
+    if (fixed_i && p.fixed[j]) return;
+    const double dx = p.x[j] - xi, dy = p.y[j] - yi, reach = ri + p.radius[j] + skin;
+    if (dx * dx + dy * dy >= reach * reach) return;
+    if (bonds && bonds->bonded(i, j)) return;
+    fn(j);
+  });
 }
 
 template <class T>

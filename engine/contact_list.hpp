@@ -53,6 +53,24 @@ struct ContactList {
   [[nodiscard]] std::size_t size() const { return partner.size(); }
 };
 
+// Calls fn(i, j, c) for every listed pair, i < j, c its index in the list, in list order.
+template <class Fn>
+inline void for_each_pair(const ContactList& l, Fn&& fn) {
+  for (std::uint32_t i = 0; i + 1 < l.offset.size(); ++i)
+    for (std::uint32_t c = l.offset[i]; c < l.offset[i + 1]; ++c) fn(i, l.partner[c], c);
+}
+
+// Calls fn(i, j, c, d2) for the listed pairs whose disks overlap now (d2: the squared centre
+// distance), by the contact kernel's own test.
+template <class Fn>
+inline void for_each_touching(const Particles& p, const ContactList& l, Fn&& fn) {
+  for_each_pair(l, [&](std::uint32_t i, std::uint32_t j, std::uint32_t c) {
+    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], reach = p.radius[i] + p.radius[j];
+    const double d2 = dx * dx + dy * dy;
+    if (d2 < reach * reach) fn(i, j, c, d2);
+  });
+}
+
 struct ContactListOptions {
   double skin = 0;
   bool tangential_history = false;

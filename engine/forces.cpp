@@ -168,11 +168,10 @@ std::vector<double> contact_force_magnitudes(const Particles& p, const PairTable
   std::vector<double> rot = list.rolling.empty() ? std::vector<double>(m, 0.0) : list.rolling;
   const auto pair = pair_kernel<contact::GenericLaw>(p, table, xi.data(), rot.data(), dt);
   std::vector<double> out(m, 0.0);
-  for (std::size_t i = 0; i + 1 < list.offset.size(); ++i)
-    for (std::uint32_t c = list.offset[i]; c < list.offset[i + 1]; ++c) {
-      PairLoads l;
-      if (pair(i, list.partner[c], c, l)) out[c] = std::hypot(l.fx, l.fy);
-    }
+  for_each_pair(list, [&](std::uint32_t i, std::uint32_t j, std::uint32_t c) {
+    PairLoads l;
+    if (pair(i, j, c, l)) out[c] = std::hypot(l.fx, l.fy);
+  });
   return out;
 }
 

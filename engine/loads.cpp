@@ -2,9 +2,9 @@
 
 namespace dssi {
 
-std::vector<std::uint32_t> group_sizes(const Particles& p, std::size_t n_groups) {
-  std::vector<std::uint32_t> sizes(n_groups, 0);
-  for (auto g : p.group) ++sizes[g];
+std::vector<std::uint32_t> group_sizes(const GroupIndex& groups) {
+  std::vector<std::uint32_t> sizes(groups.groups());
+  for (std::size_t g = 0; g < sizes.size(); ++g) sizes[g] = static_cast<std::uint32_t>(groups.of(g).size());
   return sizes;
 }
 

@@ -42,7 +42,7 @@ struct StepMotion {
 
 inline constexpr std::uint8_t kMoveVx = 1, kMoveVy = 2, kMoveOmega = 4, kMoveUx = 8, kMoveUy = 16;
 
-std::vector<std::uint32_t> group_sizes(const Particles& p, std::size_t n_groups);
+std::vector<std::uint32_t> group_sizes(const GroupIndex& groups);
 
 // Loads at time t, for the step that starts at t.
 void evaluate_loads(const std::vector<GroupLoad>& loads, const std::vector<std::uint32_t>& sizes,

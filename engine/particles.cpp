@@ -35,12 +35,36 @@ std::size_t Particles::add(const ParticleSpec& s) {
   return x.size() - 1;
 }
 
+void Particles::fix(std::size_t i) {
+  fixed[i] = 1;
+  inv_mass[i] = inv_inertia[i] = 0;
+  vx[i] = vy[i] = omega[i] = 0;
+}
+
+void Particles::set_inertia(std::size_t i, double m, double moment) {
+  mass[i] = m;
+  inertia[i] = moment;
+  inv_mass[i] = fixed[i] ? 0.0 : 1.0 / m;
+  inv_inertia[i] = fixed[i] ? 0.0 : 1.0 / moment;
+}
+
 void Particles::shrink_to_fit() {
   for (auto* v : {&x, &y, &theta, &vx, &vy, &omega, &fx, &fy, &torque, &radius, &inv_mass, &inv_inertia, &mass, &x0, &y0, &inertia})
     v->shrink_to_fit();
   material.shrink_to_fit();
   group.shrink_to_fit();
   fixed.shrink_to_fit();
+}
+
+GroupIndex index_groups(const Particles& p, std::size_t n_groups) {
+  GroupIndex g;
+  g.offset.assign(n_groups + 1, 0);
+  for (auto id : p.group) ++g.offset[id + 1];
+  for (std::size_t k = 0; k < n_groups; ++k) g.offset[k + 1] += g.offset[k];
+  g.members.resize(p.size());
+  std::vector<std::uint32_t> next(g.offset.begin(), g.offset.end() - 1);
+  for (std::uint32_t i = 0; i < p.size(); ++i) g.members[next[p.group[i]]++] = i;
+  return g;
 }
 
 double kinetic_energy(const Particles& p) {

@@ -11,6 +11,7 @@
 // of the last step (at t_n), kept for recorders.
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace dssi {
@@ -25,8 +26,8 @@ struct ParticleSpec {
   bool fixed = false;  // fixed boundary: never moves nor rotates
 };
 
-struct Particles {
-  // hot: read or written every step
+// Read or written every step.
+struct ParticleState {
   std::vector<double> x, y, theta;
   std::vector<double> vx, vy, omega;
   std::vector<double> fx, fy, torque;
@@ -35,20 +36,42 @@ struct Particles {
   // them still: a kick of f * 0 leaves v = 0 and the drift adds nothing.
   std::vector<double> inv_mass, inv_inertia;
   std::vector<double> mass;  // gravity force m g (0 effect on fixed ones through inv_mass)
+};
 
-  // cold: bookkeeping
+// Read by loads, recorders and the rare contact-list rebuild.
+struct ParticleBookkeeping {
   std::vector<double> x0, y0;  // reference positions (displacement recorders, prescribed motion)
   std::vector<double> inertia;
   std::vector<std::uint16_t> material, group;
   std::vector<std::uint8_t> fixed;
+};
 
+// The particle store: both, index for index. Its functions keep the invariant the update relies
+// on: a fixed particle has zero inverse mass and inertia and zero velocity.
+struct Particles : ParticleState, ParticleBookkeeping {
   [[nodiscard]] std::size_t size() const { return x.size(); }
+  // Makes particle i a fixed boundary where it stands.
+  void fix(std::size_t i);
+  // Gives particle i its own mass and moment of inertia ("each particle may be given specific
+  // inertia properties", seed paper); a fixed one keeps zero inverses.
+  void set_inertia(std::size_t i, double mass, double inertia);
   void reserve(std::size_t n);
   // Drops the spare capacity that growing by add() leaves (up to half of every array).
   void shrink_to_fit();
   // Returns the index of the new particle. Fixed particles get zero velocity.
   std::size_t add(const ParticleSpec& s);
 };
+
+// The particles of each group, ascending: built once, since a particle never changes group.
+struct GroupIndex {
+  std::vector<std::uint32_t> offset;   // n_groups + 1
+  std::vector<std::uint32_t> members;  // particle ids, by group, ascending within one
+  [[nodiscard]] std::span<const std::uint32_t> of(std::size_t g) const {
+    return {members.data() + offset[g], members.data() + offset[g + 1]};
+  }
+  [[nodiscard]] std::size_t groups() const { return offset.empty() ? 0 : offset.size() - 1; }
+};
+GroupIndex index_groups(const Particles& p, std::size_t n_groups);
 
 // Translational plus rotational kinetic energy of the free particles (fixed ones do not move),
 // summed in index order: the recorders, the stop criterion and the blow-up watch share it.

@@ -69,15 +69,11 @@ double pass_through_depth(const Particles& p, std::size_t i, std::size_t j) {
 
 Overlap deepest_overlap(const Particles& p, const ContactList& list) {
   Overlap worst;
-  const std::size_t n = p.size();
-  for (std::size_t i = 0; i + 1 < list.offset.size() && i < n; ++i)
-    for (std::uint32_t k = list.offset[i]; k < list.offset[i + 1]; ++k) {
-      const std::size_t j = list.partner[k];
-      const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
-      const double depth = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy);
-      const double ratio = depth / pass_through_depth(p, i, j);
-      if (ratio > worst.ratio) worst = {i, j, depth, ratio};
-    }
+  for_each_touching(p, list, [&](std::uint32_t i, std::uint32_t j, std::uint32_t, double d2) {
+    const double depth = p.radius[i] + p.radius[j] - std::sqrt(d2);
+    const double ratio = depth / pass_through_depth(p, i, j);
+    if (ratio > worst.ratio) worst = {i, j, depth, ratio};
+  });
   return worst;
 }
 

@@ -70,7 +70,8 @@ World::World(Scene scene, int threads) : scene_(std::move(scene)), threads_(thre
   list_options_.tangential_history = features_.tangential_history;
   list_options_.rolling_history = features_.rolling_history;
   contact_kernel_ = select_contact_kernel(features_);
-  group_sizes_ = group_sizes(p_, n_groups);
+  groups_ = index_groups(p_, n_groups);
+  group_sizes_ = group_sizes(groups_);
   for (const auto& l : scene_.loads)
     if (l.group >= n_groups) throw SceneError("load group id out of range", "loads");
   for (const auto& m : scene_.motions)
@@ -96,12 +97,11 @@ void World::restore_contact_history(const std::vector<SavedContact>& saved) {
 
 std::vector<SavedContact> World::saved_contacts() const {
   std::vector<SavedContact> out;
-  for (std::uint32_t i = 0; i + 1 < list_.offset.size(); ++i)
-    for (std::uint32_t c = list_.offset[i]; c < list_.offset[i + 1]; ++c) {
-      const double t = list_.tangential.empty() ? 0.0 : list_.tangential[c];
-      const double r = list_.rolling.empty() ? 0.0 : list_.rolling[c];
-      if (t != 0.0 || r != 0.0) out.push_back({i, list_.partner[c], t, r});
-    }
+  for_each_pair(list_, [&](std::uint32_t i, std::uint32_t j, std::uint32_t c) {
+    const double t = list_.tangential.empty() ? 0.0 : list_.tangential[c];
+    const double r = list_.rolling.empty() ? 0.0 : list_.rolling[c];
+    if (t != 0.0 || r != 0.0) out.push_back({i, j, t, r});
+  });
   return out;
 }
 
@@ -125,9 +125,7 @@ void World::freeze_escaped() {
     if (p_.fixed[i]) continue;
     const bool inside = p_.x[i] >= lo[0] && p_.x[i] <= hi[0] && p_.y[i] >= lo[1] && p_.y[i] <= hi[1];
     if (inside) continue;
-    p_.fixed[i] = 1;
-    p_.inv_mass[i] = p_.inv_inertia[i] = 0;
-    p_.vx[i] = p_.vy[i] = p_.omega[i] = 0;
+    p_.fix(i);
     ++escaped_;
   }
 }

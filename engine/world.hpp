@@ -47,6 +47,7 @@ class World {
   [[nodiscard]] const Scene& scene() const { return scene_; }
   [[nodiscard]] const PairTable& pairs() const { return table_; }
   [[nodiscard]] const ContactList& contacts() const { return list_; }
+  [[nodiscard]] const GroupIndex& groups() const { return groups_; }
   [[nodiscard]] const BondList& bonds() const { return bonds_; }
   [[nodiscard]] const contact::Features& features() const { return features_; }
   [[nodiscard]] const CriticalStep& critical_step() const { return critical_; }
@@ -84,6 +85,7 @@ class World {
   ContactList list_;
   BondList bonds_;
   ContactForceFn contact_kernel_ = nullptr;
+  GroupIndex groups_;
   std::vector<std::uint32_t> group_sizes_;
   StepLoads loads_;
   StepMotion motion_;

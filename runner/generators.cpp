@@ -5,6 +5,8 @@
 #include <functional>
 #include <random>
 
+#include "engine/cell_grid.hpp"
+
 namespace dssi::runner {
 
 std::vector<DiskGeom> make_row(double x, double y, double dx, double dy, int count, double radius,
@@ -61,27 +63,24 @@ std::vector<DiskGeom> make_random_packing(double x0, double y0, double x1, doubl
   std::sort(radii.begin(), radii.end(), std::greater<>());
   // a grid of cells d_max wide: a new disk can only overlap disks in the 3 x 3 cells around it
   const double cell = d_max;
-  const auto nx = static_cast<std::size_t>((x1 - x0) / cell) + 1, ny = static_cast<std::size_t>((y1 - y0) / cell) + 1;
-  std::vector<std::vector<std::uint32_t>> cells(nx * ny);
+  const auto nx = static_cast<std::int64_t>((x1 - x0) / cell) + 1, ny = static_cast<std::int64_t>((y1 - y0) / cell) + 1;
+  std::vector<std::vector<std::uint32_t>> cells(static_cast<std::size_t>(nx * ny));
   std::vector<DiskGeom> out;
   out.reserve(radii.size());
   for (double r : radii) {
     bool placed = false;
     for (int attempt = 0; attempt < 2000 && !placed; ++attempt) {
       const double x = x0 + r + (x1 - x0 - 2 * r) * u(rng), y = y0 + r + (y1 - y0 - 2 * r) * u(rng);
-      const auto cx = static_cast<std::size_t>((x - x0) / cell), cy = static_cast<std::size_t>((y - y0) / cell);
+      const auto cx = static_cast<std::int64_t>((x - x0) / cell), cy = static_cast<std::int64_t>((y - y0) / cell);
       bool free = true;
-      for (std::size_t j = cy > 0 ? cy - 1 : 0; free && j <= std::min(cy + 1, ny - 1); ++j)
-        for (std::size_t i = cx > 0 ? cx - 1 : 0; free && i <= std::min(cx + 1, nx - 1); ++i)
-          for (auto k : cells[j * nx + i]) {
-            const double dx = out[k].x - x, dy = out[k].y - y, reach = out[k].r + r;
-            if (dx * dx + dy * dy < reach * reach) {
-              free = false;
-              break;
-            }
-          }
+      for_each_neighbour_cell(cx, cy, nx, ny, [&](std::int64_t i, std::int64_t j) {
+        for (auto k : cells[static_cast<std::size_t>(j * nx + i)]) {
+          const double dx = out[k].x - x, dy = out[k].y - y, reach = out[k].r + r;
+          if (dx * dx + dy * dy < reach * reach) free = false;
+        }
+      });
       if (!free) continue;
-      cells[cy * nx + cx].push_back(static_cast<std::uint32_t>(out.size()));
+      cells[static_cast<std::size_t>(cy * nx + cx)].push_back(static_cast<std::uint32_t>(out.size()));
       out.push_back({x, y, r});
       placed = true;
     }

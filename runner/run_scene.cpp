@@ -103,12 +103,10 @@ void write_inputs(JsonWriter& j, const RunSpec& spec, const World& w) {
   j.end_array();
   j.key("groups").begin_array();
   for (std::size_t g = 0; g < s.groups.size(); ++g) {
-    std::uint64_t count = 0, fixed = 0;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (p.group[i] == g) {
-        ++count;
-        fixed += p.fixed[i];
-      }
+    const auto members = w.groups().of(g);
+    std::uint64_t fixed = 0;
+    for (auto i : members) fixed += p.fixed[i];
+    const auto count = static_cast<std::uint64_t>(members.size());
     j.begin_object().field("name", s.groups[g]).field("particles", count).field("fixed", fixed).end_object();
   }
   j.end_array();

@@ -256,15 +256,13 @@ class SceneParser {
     if (spec_.scene.particles.size() == before) return;
     // "each particle may be given specific inertia properties" (seed paper, abstract)
     Particles& p = spec_.scene.particles;
+    double mass = p.mass[before], inertia = p.inertia[before];
     if (auto m = in_.number(g, path, "mass")) {
-      p.mass[before] = in_.positive(g, path, "mass", *m);
-      p.inertia[before] = 0.5 * *m * r * r;
+      mass = in_.positive(g, path, "mass", *m);
+      inertia = 0.5 * *m * r * r;
     }
-    if (auto i = in_.number(g, path, "inertia")) p.inertia[before] = in_.positive(g, path, "inertia", *i);
-    if (!p.fixed[before]) {
-      p.inv_mass[before] = 1.0 / p.mass[before];
-      p.inv_inertia[before] = 1.0 / p.inertia[before];
-    }
+    if (auto i = in_.number(g, path, "inertia")) inertia = in_.positive(g, path, "inertia", *i);
+    p.set_inertia(before, mass, inertia);
   }
 
   // Disks from a CSV file (relative to the scene file) with a header naming x, y and radius

@@ -30,7 +30,7 @@ double field_of(const Particles& p, std::size_t i, Field f) {
 }
 
 // Extent of a group along y (height) or x (width), from the disks' outer edges.
-double extent(const Particles& p, const std::vector<std::uint32_t>& members, Field f) {
+double extent(const Particles& p, std::span<const std::uint32_t> members, Field f) {
   if (members.empty()) return 0;
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (auto i : members) {
@@ -48,16 +48,10 @@ bool is_resultant(Field f) { return f == Field::fx || f == Field::fy || f == Fie
 namespace {
 template <class Keep>
 std::size_t count_touching(const World& w, Keep keep) {
-  const Particles& p = w.particles();
-  const ContactList& l = w.contacts();
   std::size_t n = 0;
-  for (std::uint32_t i = 0; i + 1 < l.offset.size(); ++i)
-    for (std::uint32_t c = l.offset[i]; c < l.offset[i + 1]; ++c) {
-      const std::uint32_t j = l.partner[c];
-      if (!keep(i, j)) continue;
-      const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], reach = p.radius[i] + p.radius[j];
-      n += dx * dx + dy * dy < reach * reach;
-    }
+  for_each_touching(w.particles(), w.contacts(), [&](std::uint32_t i, std::uint32_t j, std::uint32_t, double) {
+    n += keep(i, j) ? 1 : 0;
+  });
   return n;
 }
 }  // namespace
@@ -73,7 +67,7 @@ std::size_t touching_contacts_between(const World& w, std::size_t a, std::size_t
   });
 }
 
-double evaluate(const Quantity& q, const World& w, const std::vector<std::vector<std::uint32_t>>& members) {
+double evaluate(const Quantity& q, const World& w) {
   const Particles& p = w.particles();
   switch (q.kind) {
     case Quantity::Kind::kinetic_energy:
@@ -93,7 +87,7 @@ double evaluate(const Quantity& q, const World& w, const std::vector<std::vector
       return static_cast<double>(touching_contacts_between(w, q.index, q.index2));
     case Quantity::Kind::particle: return field_of(p, q.index, q.field);
     case Quantity::Kind::group: {
-      const auto& m = members[q.index];
+      const auto m = w.groups().of(q.index);
       if (q.field == Field::height || q.field == Field::width) return extent(p, m, q.field);
       double s = 0;
       for (auto i : m) s += field_of(p, i, q.field);
@@ -103,10 +97,8 @@ double evaluate(const Quantity& q, const World& w, const std::vector<std::vector
   return 0;
 }
 
-SeriesRecorder::SeriesRecorder(const RunSpec& spec, const World& w, const std::filesystem::path& file)
-    : spec_(spec), members_(w.scene().groups.size()), file_(file), columns_(spec.quantities.size()) {
-  const Particles& p = w.particles();
-  for (std::uint32_t i = 0; i < p.size(); ++i) members_[p.group[i]].push_back(i);
+SeriesRecorder::SeriesRecorder(const RunSpec& spec, const World& /*w*/, const std::filesystem::path& file)
+    : spec_(spec), file_(file), columns_(spec.quantities.size()) {
   std::string header = "time";
   for (const auto& q : spec_.quantities) header += "," + q.column;
   // Forces and energies are for a slab of this thickness (2D: per metre when it is 1 m).
@@ -118,7 +110,7 @@ void SeriesRecorder::record(const World& w) {
   line_ = fmt::format("{}", w.time());
   times_.push_back(w.time());
   for (std::size_t k = 0; k < spec_.quantities.size(); ++k) {
-    const double v = evaluate(spec_.quantities[k], w, members_);
+    const double v = evaluate(spec_.quantities[k], w);
     columns_[k].push_back(v);
     line_ += fmt::format(",{}", v);
   }

@@ -14,7 +14,7 @@ namespace dssi::runner {
 // Value of one recorded quantity. Kinematic fields of a group are means over its particles;
 // force fields (fx, fy, torque) are sums, the group's resultant. Energies use the half-step
 // velocities the leapfrog scheme holds and count only particles that can move.
-double evaluate(const Quantity& q, const World& w, const std::vector<std::vector<std::uint32_t>>& members);
+double evaluate(const Quantity& q, const World& w);
 
 // Touching contacts; with groups a and b, only those between a particle of a and one of b.
 std::size_t touching_contacts(const World& w);
@@ -32,7 +32,6 @@ class SeriesRecorder {
 
  private:
   const RunSpec& spec_;
-  std::vector<std::vector<std::uint32_t>> members_;  // particles of each group
   AtomicFile file_;
   std::string line_;
   std::vector<double> times_;

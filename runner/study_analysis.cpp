@@ -19,13 +19,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::vector<std::uint32_t> members(const Particles& p, std::uint16_t g) {
-  std::vector<std::uint32_t> m;
-  for (std::uint32_t i = 0; i < p.size(); ++i)
-    if (p.group[i] == g) m.push_back(i);
-  return m;
-}
-
 struct Extent {
   double x_lo = kInf, x_hi = -kInf, y_lo = kInf, y_hi = -kInf;
   [[nodiscard]] double width() const { return x_hi - x_lo; }
@@ -33,7 +26,7 @@ struct Extent {
 };
 
 Extent extent_of(const std::vector<double>& x, const std::vector<double>& y,
-                 const std::vector<double>& r, const std::vector<std::uint32_t>& m) {
+                 const std::vector<double>& r, std::span<const std::uint32_t> m) {
   Extent e;
   for (auto i : m) {
     e.x_lo = std::min(e.x_lo, x[i] - r[i]);
@@ -104,20 +97,16 @@ std::vector<StudyResult> evaluate_analyses(const AnalysisSpec& a, const World& w
   }
   if (a.elastic) {
     const auto& s = *a.elastic;
-    const auto m = members(p, s.sample);
+    const auto m = w.groups().of(s.sample);
     const Snapshot& before = snapshot_at(snapshots, s.initial_time);
     const Extent e0 = extent_of(before.x, before.y, p.radius, m), e1 = extent_of(p.x, p.y, p.radius, m);
     const double thickness = w.scene().thickness;
     // the changes of height and width: from the boundaries when the scene names them
     auto mean = [&](const std::vector<double>& v, std::uint16_t g) {
       double sum = 0;
-      std::size_t n = 0;
-      for (std::uint32_t i = 0; i < p.size(); ++i)
-        if (p.group[i] == g) {
-          sum += v[i];
-          ++n;
-        }
-      return sum / static_cast<double>(n);
+      const auto members = w.groups().of(g);
+      for (auto i : members) sum += v[i];
+      return sum / static_cast<double>(members.size());
     };
     const double dh = s.top ? mean(p.y, *s.top) - mean(before.y, *s.top) : e1.height() - e0.height();
     const double dw = s.left && s.right ? (mean(p.x, *s.right) - mean(p.x, *s.left)) -
@@ -162,7 +151,7 @@ std::vector<StudyResult> evaluate_analyses(const AnalysisSpec& a, const World& w
     const auto& s = *a.settlement;
     const Snapshot& before = snapshot_at(snapshots, s.initial_time);
     // the top layer: the highest particle of the group in each bin one diameter wide
-    const auto m = members(p, s.group);
+    const auto m = w.groups().of(s.group);
     double r_max = 0, x_lo = kInf;
     for (auto i : m) {
       r_max = std::max(r_max, p.radius[i]);
@@ -205,7 +194,7 @@ std::vector<StudyResult> evaluate_analyses(const AnalysisSpec& a, const World& w
     std::vector<double> xs, ys, rs;
     // only grains above the base can be on the heap's surface: a grain fallen away below it
     // would otherwise move where the bins start (the bin phase moved the angle by 1 degree)
-    for (auto i : members(p, s.group)) {
+    for (auto i : w.groups().of(s.group)) {
       if (s.x_range && (p.x[i] < (*s.x_range)[0] || p.x[i] > (*s.x_range)[1])) continue;
       if (p.y[i] + p.radius[i] <= s.base) continue;
       xs.push_back(p.x[i]);

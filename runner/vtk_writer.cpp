@@ -65,16 +65,12 @@ void VtkWriter::write_frame(const World& w) {
   std::vector<std::uint32_t> a, c;
   std::vector<double> force;
   std::vector<int> bonded;
-  for (std::uint32_t i = 0; i + 1 < l.offset.size(); ++i)
-    for (std::uint32_t k = l.offset[i]; k < l.offset[i + 1]; ++k) {
-      const std::uint32_t j = l.partner[k];
-      const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], reach = p.radius[i] + p.radius[j];
-      if (dx * dx + dy * dy >= reach * reach) continue;
-      a.push_back(i);
-      c.push_back(j);
-      force.push_back(contact_force[k]);
-      bonded.push_back(0);
-    }
+  for_each_touching(p, l, [&](std::uint32_t i, std::uint32_t j, std::uint32_t k, double) {
+    a.push_back(i);
+    c.push_back(j);
+    force.push_back(contact_force[k]);
+    bonded.push_back(0);
+  });
   for (std::size_t k = 0; k < b.size(); ++k) {
     a.push_back(b.i[k]);
     c.push_back(b.j[k]);
