@@ -3,7 +3,12 @@ add_library(dssi_runner STATIC
   yaml_reader.cpp
   generators.cpp
   scene_file.cpp
+  scene/context.cpp
   scene/read_materials.cpp
+  scene/read_particles.cpp
+  scene/read_loads.cpp
+  scene/read_run.cpp
+  quantity.cpp
   model_table.cpp
   atomic_file.cpp
   series_recorder.cpp
@@ -14,7 +19,14 @@ add_library(dssi_runner STATIC
   analysis/settlement.cpp
   analysis/repose.cpp
   analysis/uplift.cpp
-  study_analysis.cpp
+  study/study.cpp
+  study/natural_frequency.cpp
+  study/steady_response.cpp
+  study/mean.cpp
+  study/uplift.cpp
+  study/elastic.cpp
+  study/settlement.cpp
+  study/repose.cpp
   vtk_writer.cpp
   state_file.cpp
   matrix/expression.cpp

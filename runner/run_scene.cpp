@@ -21,7 +21,7 @@
 #include "runner/json_writer.hpp"
 #include "runner/series_recorder.hpp"
 #include "runner/state_file.hpp"
-#include "runner/study_analysis.hpp"
+#include "runner/study/study.hpp"
 #include "runner/vtk_writer.hpp"
 #include "runner/yaml_reader.hpp"
 
@@ -289,7 +289,8 @@ RunOutcome run_scene(RunSpec spec, const RunOptions& opt) {
     }
     out.wall_seconds = elapsed();
     if (spec.save_state) write_state(opt.out / "state.csv", w);
-    results = evaluate_analyses(spec.analysis, w, series, snapshots, opt.out.string());
+    const std::string dir = opt.out.string();
+    results = evaluate_studies(spec.analysis, StudyInputs{w, series, snapshots, dir});
     series.commit();
     out.ok = true;
   } catch (const InputError&) {

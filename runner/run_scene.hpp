@@ -4,7 +4,7 @@
 #include <string>
 
 #include "runner/scene_file.hpp"
-#include "runner/study_analysis.hpp"
+#include "runner/study/study.hpp"
 
 namespace dssi::runner {
 

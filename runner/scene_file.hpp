@@ -6,26 +6,14 @@
 #include <vector>
 
 #include "engine/scene.hpp"
-#include "runner/analysis_spec.hpp"
 #include "runner/blow_up_watch.hpp"
+#include "runner/quantity.hpp"
+#include "runner/study/study_types.hpp"
 
 namespace dssi::runner {
 
 // dt as a fraction of the critical step for `accuracy: fast | balanced | accurate`.
 inline constexpr double kAccuracyFast = 0.7, kAccuracyBalanced = 0.35, kAccuracyAccurate = 0.1;
-
-enum class Field { x, y, vx, vy, omega, theta, ux, uy, fx, fy, torque, height, width };
-
-struct Quantity {
-  enum class Kind {
-    kinetic_energy, potential_energy, contacts, bonds, group, particle, contacts_between, max_overlap
-  };
-  Kind kind = Kind::kinetic_energy;
-  std::size_t index = 0;   // group id or particle id
-  std::size_t index2 = 0;  // second group of contacts_between
-  Field field = Field::x;
-  std::string column;     // CSV column name
-};
 
 struct RunSpec {
   std::string source;      // scene file path
@@ -39,7 +27,7 @@ struct RunSpec {
   std::map<std::string, std::string> key_locations;
   // what the scene gives but the run will not use, said in run.log and summary.json
   std::vector<std::string> warnings;
-  AnalysisSpec analysis;
+  std::vector<Study> analysis;  // the `analysis:` section, in the order it is evaluated
   std::uint64_t vtk_every = 0;  // steps between VTK frames (0: none)
   bool save_state = false;      // write DIR/state.csv at the end
   // Stop early once settled: kinetic energy below `stop_ratio` times the potential energy above

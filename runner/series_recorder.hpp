@@ -11,15 +11,6 @@
 
 namespace dssi::runner {
 
-// Value of one recorded quantity. Kinematic fields of a group are means over its particles;
-// force fields (fx, fy, torque) are sums, the group's resultant. Energies use the half-step
-// velocities the leapfrog scheme holds and count only particles that can move.
-double evaluate(const Quantity& q, const World& w);
-
-// Touching contacts; with groups a and b, only those between a particle of a and one of b.
-std::size_t touching_contacts(const World& w);
-std::size_t touching_contacts_between(const World& w, std::size_t a, std::size_t b);
-
 class SeriesRecorder {
  public:
   SeriesRecorder(const RunSpec& spec, const World& w, const std::filesystem::path& file);

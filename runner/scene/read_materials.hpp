@@ -8,11 +8,10 @@
 #include <vector>
 
 #include "engine/scene.hpp"
+#include "runner/quantity.hpp"
 #include "runner/yaml_reader.hpp"
 
 namespace dssi::runner {
-
-using NameIds = std::map<std::string, std::uint16_t>;
 
 // Appends the materials to scene.materials and their ids to `ids`; keys that the chosen models
 // do not use go to `warnings`.

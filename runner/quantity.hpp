@@ -1,0 +1,43 @@
+#pragma once
+// The recorded quantities of series.csv: their grammar (kinetic_energy, contacts.<a>.<b>,
+// group.<name>.<field>, particle.<index>.<field>, ...) and their evaluation on a world, side by
+// side, so that a new quantity is added in one place.
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "engine/world.hpp"
+
+namespace dssi::runner {
+
+using NameIds = std::map<std::string, std::uint16_t>;
+
+enum class Field { x, y, vx, vy, omega, theta, ux, uy, fx, fy, torque, height, width };
+
+struct Quantity {
+  enum class Kind {
+    kinetic_energy, potential_energy, contacts, bonds, group, particle, contacts_between, max_overlap
+  };
+  Kind kind = Kind::kinetic_energy;
+  std::size_t index = 0;   // group id or particle id
+  std::size_t index2 = 0;  // second group of contacts_between
+  Field field = Field::x;
+  std::string column;     // CSV column name
+};
+
+// The quantity `name` names, given the scene's groups and particle count; nullopt with `why`.
+std::optional<Quantity> parse_quantity(const std::string& name, const NameIds& groups, std::size_t particles,
+                                       std::string& why);
+
+// Value of one recorded quantity. Kinematic fields of a group are means over its particles;
+// force fields (fx, fy, torque) are sums, the group's resultant. Energies use the half-step
+// velocities the leapfrog scheme holds and count only particles that can move.
+double evaluate(const Quantity& q, const World& w);
+
+// Touching contacts; with groups a and b, only those between a particle of a and one of b.
+std::size_t touching_contacts(const World& w);
+std::size_t touching_contacts_between(const World& w, std::size_t a, std::size_t b);
+
+}  // namespace dssi::runner

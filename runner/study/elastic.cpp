@@ -1,0 +1,126 @@
+// `analysis: {elastic: ...}`: Young's modulus and Poisson's ratio of a sample loaded on its top, from its extents
+// or its boundaries, with the affine fit of its interior as a cross-check.
+#include "runner/study/study.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <map>
+
+#include "runner/analysis/elastic.hpp"
+#include "runner/analysis/frequency.hpp"
+#include "runner/analysis/repose.hpp"
+#include "runner/analysis/settlement.hpp"
+#include "runner/analysis/uplift.hpp"
+#include "runner/atomic_file.hpp"
+
+namespace dssi::runner {
+namespace {
+
+using YAML::Node;
+
+struct ElasticSpec {
+  std::uint16_t sample = 0;   // group whose height and width are measured
+  double initial_time = 0;    // before the load
+  double force = 0;           // N, the compressive load on the top at the end
+  bool hexagonal = false;     // compare with the lattice formulas of the sample's material
+  // Biaxial tests: the height change from the platen's mean y and the width change from the
+  // walls' mean x, instead of from the sample's outer particles.
+  std::optional<std::uint16_t> top, left, right;
+  std::optional<double> paper_young, paper_poisson;
+};
+
+std::vector<StudyResult> evaluate(const ElasticSpec& s, const StudyInputs& in) {
+  [[maybe_unused]] const World& w = in.world;
+  [[maybe_unused]] const Particles& p = w.particles();
+  [[maybe_unused]] const SeriesRecorder& series = in.series;
+  [[maybe_unused]] const auto& snapshots = in.snapshots;
+  [[maybe_unused]] const std::string& dir = in.dir;
+  std::vector<StudyResult> out;
+  const auto m = w.groups().of(s.sample);
+  const Snapshot& before = snapshot_at(snapshots, s.initial_time);
+  const Extent e0 = extent_of(before.x, before.y, p.radius, m), e1 = extent_of(p.x, p.y, p.radius, m);
+  const double thickness = w.scene().thickness;
+  // the changes of height and width: from the boundaries when the scene names them
+  auto mean = [&](const std::vector<double>& v, std::uint16_t g) {
+    double sum = 0;
+    const auto members = w.groups().of(g);
+    for (auto i : members) sum += v[i];
+    return sum / static_cast<double>(members.size());
+  };
+  const double dh = s.top ? mean(p.y, *s.top) - mean(before.y, *s.top) : e1.height() - e0.height();
+  const double dw = s.left && s.right ? (mean(p.x, *s.right) - mean(p.x, *s.left)) -
+                                            (mean(before.x, *s.right) - mean(before.x, *s.left))
+                                      : e1.width() - e0.width();
+  const auto c = analysis::elastic_from_sample(s.force, e0.width() * thickness, e0.height(),
+                                               e0.height() + dh, e0.width(), e0.width() + dw);
+  std::optional<double> e_hex, nu_hex;
+  if (s.hexagonal) {
+    // the lattice formulas are those of linear springs (verification note 5)
+    const ContactParams& cp = w.pairs()(p.material[m.front()], p.material[m.front()]);
+    if (cp.model[contact::kNormal] == contact::IndexOf<contact::NormalModels, contact::LinearNormal>::value) {
+      const double k_n = cp.get<contact::LinearNormal>().k_n, k_t = cp.get<contact::LinearTangential>().k_t;
+      e_hex = analysis::hexagonal_young(k_n, k_t, thickness);
+      nu_hex = analysis::hexagonal_poisson(k_n, k_t);
+    }
+  }
+  out.push_back({"young_modulus", "Pa", c.young, s.paper_young, e_hex});
+  out.push_back({"poisson_ratio", "-", c.poisson, s.paper_poisson, nu_hex});
+  // cross-check: affine fit of the displacements of the particles away from the free edges
+  std::vector<double> xs, ys, ux, uy;
+  double r_max = 0;
+  for (auto i : m) r_max = std::max(r_max, p.radius[i]);
+  const double margin = 4 * r_max;
+  for (auto i : m) {
+    if (before.x[i] < e0.x_lo + margin || before.x[i] > e0.x_hi - margin ||
+        before.y[i] < e0.y_lo + margin || before.y[i] > e0.y_hi - margin)
+      continue;
+    xs.push_back(before.x[i]);
+    ys.push_back(before.y[i]);
+    ux.push_back(p.x[i] - before.x[i]);
+    uy.push_back(p.y[i] - before.y[i]);
+  }
+  if (xs.size() >= 3) {
+    const auto g = analysis::fit_displacement_gradient(xs, ys, ux, uy);
+    const double stress = s.force / (e0.width() * thickness);
+    out.push_back({"young_modulus_affine", "Pa", stress / -g.h[1][1], s.paper_young, e_hex});
+    out.push_back({"poisson_ratio_affine", "-", -g.h[0][0] / g.h[1][1], s.paper_poisson, nu_hex});
+  }
+  return out;
+}
+
+Study make_study(const ElasticSpec& spec) {
+  Study study;
+  study.snapshot_times = {spec.initial_time};
+  study.evaluate = [spec](const StudyInputs& in) { return evaluate(spec, in); };
+  return study;
+}
+
+}  // namespace
+
+std::optional<Study> read_elastic(SectionReader& r, const Node& n, const std::string& p) {
+  YamlReader& in_ = r.in();
+  ElasticSpec e;
+  const auto g = r.named_group(n, p, "sample");
+  e.initial_time = r.time_in_run(n, p, "initial_time");
+  e.force = in_.positive(n, p, "force", in_.number(n, p, "force", true).value_or(1));
+  if (auto cmp = in_.text(n, p, "compare")) {
+    if (*cmp == "hexagonal") e.hexagonal = true;
+    else in_.error(n["compare"], join(p, "compare"), "expected hexagonal (the lattice formulas)");
+  }
+  if (n["top"]) e.top = r.named_group(n, p, "top");
+  if (n["left"] || n["right"]) {
+    e.left = r.named_group(n, p, "left");
+    e.right = r.named_group(n, p, "right");
+  }
+  e.paper_young = in_.number(n, p, "paper_young");
+  e.paper_poisson = in_.number(n, p, "paper_poisson");
+  if (!g) return std::nullopt;
+  e.sample = *g;
+  return make_study(e);
+}
+
+}  // namespace dssi::runner
