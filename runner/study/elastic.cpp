@@ -1,21 +1,10 @@
-// `analysis: {elastic: ...}`: Young's modulus and Poisson's ratio of a sample loaded on its top, from its extents
-// or its boundaries, with the affine fit of its interior as a cross-check.
+// `analysis: {elastic: ...}`: Young's modulus and Poisson's ratio of a sample loaded on its top,
+// from its extents or its boundaries, with the affine fit of its interior as a cross-check.
 #include "runner/study/study.hpp"
 
-#include <fmt/format.h>
-
 #include <algorithm>
-#include <cmath>
-#include <filesystem>
-#include <limits>
-#include <map>
 
 #include "runner/analysis/elastic.hpp"
-#include "runner/analysis/frequency.hpp"
-#include "runner/analysis/repose.hpp"
-#include "runner/analysis/settlement.hpp"
-#include "runner/analysis/uplift.hpp"
-#include "runner/atomic_file.hpp"
 
 namespace dssi::runner {
 namespace {
@@ -33,12 +22,10 @@ struct ElasticSpec {
   std::optional<double> paper_young, paper_poisson;
 };
 
-std::vector<StudyResult> evaluate(const ElasticSpec& s, const StudyInputs& in) {
-  [[maybe_unused]] const World& w = in.world;
-  [[maybe_unused]] const Particles& p = w.particles();
-  [[maybe_unused]] const SeriesRecorder& series = in.series;
-  [[maybe_unused]] const auto& snapshots = in.snapshots;
-  [[maybe_unused]] const std::string& dir = in.dir;
+std::vector<StudyResult> results_of(const ElasticSpec& s, const StudyInputs& in) {
+  const World& w = in.world;
+  const Particles& p = in.world.particles();
+  const auto& snapshots = in.snapshots;
   std::vector<StudyResult> out;
   const auto m = w.groups().of(s.sample);
   const Snapshot& before = snapshot_at(snapshots, s.initial_time);
@@ -92,13 +79,6 @@ std::vector<StudyResult> evaluate(const ElasticSpec& s, const StudyInputs& in) {
   return out;
 }
 
-Study make_study(const ElasticSpec& spec) {
-  Study study;
-  study.snapshot_times = {spec.initial_time};
-  study.evaluate = [spec](const StudyInputs& in) { return evaluate(spec, in); };
-  return study;
-}
-
 }  // namespace
 
 std::optional<Study> read_elastic(SectionReader& r, const Node& n, const std::string& p) {
@@ -120,7 +100,7 @@ std::optional<Study> read_elastic(SectionReader& r, const Node& n, const std::st
   e.paper_poisson = in_.number(n, p, "paper_poisson");
   if (!g) return std::nullopt;
   e.sample = *g;
-  return make_study(e);
+  return make_study(e, results_of, {e.initial_time});
 }
 
 }  // namespace dssi::runner

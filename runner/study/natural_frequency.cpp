@@ -1,21 +1,8 @@
-// `analysis: {natural_frequency: ...}`: the free vibration of a recorded signal: its frequency by FFT peak and by zero
-// crossings, and its damping ratio (runner/analysis/frequency.hpp).
+// `analysis: {natural_frequency: ...}`: the free vibration of a recorded signal: its frequency by
+// FFT peak and by zero crossings, and its damping ratio (runner/analysis/frequency.hpp).
 #include "runner/study/study.hpp"
 
-#include <fmt/format.h>
-
-#include <algorithm>
-#include <cmath>
-#include <filesystem>
-#include <limits>
-#include <map>
-
-#include "runner/analysis/elastic.hpp"
 #include "runner/analysis/frequency.hpp"
-#include "runner/analysis/repose.hpp"
-#include "runner/analysis/settlement.hpp"
-#include "runner/analysis/uplift.hpp"
-#include "runner/atomic_file.hpp"
 
 namespace dssi::runner {
 namespace {
@@ -29,24 +16,14 @@ struct NaturalFrequencySpec {
   std::optional<double> paper, analytic;
 };
 
-std::vector<StudyResult> evaluate(const NaturalFrequencySpec& s, const StudyInputs& in) {
-  [[maybe_unused]] const World& w = in.world;
-  [[maybe_unused]] const Particles& p = w.particles();
-  [[maybe_unused]] const SeriesRecorder& series = in.series;
-  [[maybe_unused]] const auto& snapshots = in.snapshots;
-  [[maybe_unused]] const std::string& dir = in.dir;
+std::vector<StudyResult> results_of(const NaturalFrequencySpec& s, const StudyInputs& in) {
+  const SeriesRecorder& series = in.series;
   std::vector<StudyResult> out;
   const auto e = analysis::dominant_frequency(analysis::window(signal(series, s.column), s.from, s.to), s.min_frequency);
   out.push_back({"natural_frequency_fft", "Hz", e.fft_hz, s.paper, s.analytic});
   out.push_back({"natural_frequency_zero_crossings", "Hz", e.zero_crossing_hz, s.paper, s.analytic});
   out.push_back({"damping_ratio", "-", e.damping_ratio, std::nullopt, std::nullopt});
   return out;
-}
-
-Study make_study(const NaturalFrequencySpec& spec) {
-  Study study;
-  study.evaluate = [spec](const StudyInputs& in) { return evaluate(spec, in); };
-  return study;
 }
 
 }  // namespace
@@ -60,7 +37,7 @@ std::optional<Study> read_natural_frequency(SectionReader& r, const Node& n, con
   f.analytic = in_.number(n, p, "analytic");
   if (!c) return std::nullopt;
   f.column = *c;
-  return make_study(f);
+  return make_study(f, results_of);
 }
 
 }  // namespace dssi::runner

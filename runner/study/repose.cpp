@@ -1,20 +1,7 @@
 // `analysis: {repose: ...}`: the angle of repose of a heap, each side fitted to its surface grains.
 #include "runner/study/study.hpp"
 
-#include <fmt/format.h>
-
-#include <algorithm>
-#include <cmath>
-#include <filesystem>
-#include <limits>
-#include <map>
-
-#include "runner/analysis/elastic.hpp"
-#include "runner/analysis/frequency.hpp"
 #include "runner/analysis/repose.hpp"
-#include "runner/analysis/settlement.hpp"
-#include "runner/analysis/uplift.hpp"
-#include "runner/atomic_file.hpp"
 
 namespace dssi::runner {
 namespace {
@@ -28,12 +15,9 @@ struct ReposeSpec {
   std::optional<double> paper;
 };
 
-std::vector<StudyResult> evaluate(const ReposeSpec& s, const StudyInputs& in) {
-  [[maybe_unused]] const World& w = in.world;
-  [[maybe_unused]] const Particles& p = w.particles();
-  [[maybe_unused]] const SeriesRecorder& series = in.series;
-  [[maybe_unused]] const auto& snapshots = in.snapshots;
-  [[maybe_unused]] const std::string& dir = in.dir;
+std::vector<StudyResult> results_of(const ReposeSpec& s, const StudyInputs& in) {
+  const World& w = in.world;
+  const Particles& p = in.world.particles();
   std::vector<StudyResult> out;
   std::vector<double> xs, ys, rs;
   // only grains above the base can be on the heap's surface: a grain fallen away below it
@@ -53,12 +37,6 @@ std::vector<StudyResult> evaluate(const ReposeSpec& s, const StudyInputs& in) {
   return out;
 }
 
-Study make_study(const ReposeSpec& spec) {
-  Study study;
-  study.evaluate = [spec](const StudyInputs& in) { return evaluate(spec, in); };
-  return study;
-}
-
 }  // namespace
 
 std::optional<Study> read_repose(SectionReader& reader, const Node& n, const std::string& p) {
@@ -71,7 +49,7 @@ std::optional<Study> read_repose(SectionReader& reader, const Node& n, const std
   r.x_range = in_.vec2(n, p, "x_range");
   if (!g) return std::nullopt;
   r.group = *g;
-  return make_study(r);
+  return make_study(r, results_of);
 }
 
 }  // namespace dssi::runner

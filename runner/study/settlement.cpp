@@ -1,20 +1,14 @@
-// `analysis: {settlement: ...}`: the settlement profile of a strip load against the elastic half-plane (Poulos),
-// written to profile.csv.
+// `analysis: {settlement: ...}`: the settlement profile of a strip load against the elastic half-
+// plane (Poulos), written to profile.csv.
 #include "runner/study/study.hpp"
 
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <limits>
 #include <map>
 
-#include "runner/analysis/elastic.hpp"
-#include "runner/analysis/frequency.hpp"
-#include "runner/analysis/repose.hpp"
 #include "runner/analysis/settlement.hpp"
-#include "runner/analysis/uplift.hpp"
 #include "runner/atomic_file.hpp"
 
 namespace dssi::runner {
@@ -29,12 +23,11 @@ struct SettlementSpec {
   double young_2d = 0, reference = 0;            // E_2D of the soil, reference distance D
 };
 
-std::vector<StudyResult> evaluate(const SettlementSpec& s, const StudyInputs& in) {
-  [[maybe_unused]] const World& w = in.world;
-  [[maybe_unused]] const Particles& p = w.particles();
-  [[maybe_unused]] const SeriesRecorder& series = in.series;
-  [[maybe_unused]] const auto& snapshots = in.snapshots;
-  [[maybe_unused]] const std::string& dir = in.dir;
+std::vector<StudyResult> results_of(const SettlementSpec& s, const StudyInputs& in) {
+  const World& w = in.world;
+  const Particles& p = in.world.particles();
+  const auto& snapshots = in.snapshots;
+  const std::string& dir = in.dir;
   std::vector<StudyResult> out;
   const Snapshot& before = snapshot_at(snapshots, s.initial_time);
   // the top layer: the highest particle of the group in each bin one diameter wide
@@ -78,13 +71,6 @@ std::vector<StudyResult> evaluate(const SettlementSpec& s, const StudyInputs& in
   return out;
 }
 
-Study make_study(const SettlementSpec& spec) {
-  Study study;
-  study.snapshot_times = {spec.initial_time};
-  study.evaluate = [spec](const StudyInputs& in) { return evaluate(spec, in); };
-  return study;
-}
-
 }  // namespace
 
 std::optional<Study> read_settlement(SectionReader& r, const Node& n, const std::string& p) {
@@ -99,7 +85,7 @@ std::optional<Study> read_settlement(SectionReader& r, const Node& n, const std:
   st.reference = in_.positive(n, p, "reference", in_.number(n, p, "reference", true).value_or(1));
   if (!g) return std::nullopt;
   st.group = *g;
-  return make_study(st);
+  return make_study(st, results_of, {st.initial_time});
 }
 
 }  // namespace dssi::runner

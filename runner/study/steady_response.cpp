@@ -1,21 +1,8 @@
-// `analysis: {steady_response: ...}`: the steady forced response: amplitude and phase at the forcing frequency, with the
-// free vibration fitted beside it (runner/analysis/frequency.hpp).
+// `analysis: {steady_response: ...}`: the steady forced response: amplitude and phase at the
+// forcing frequency, with the free vibration fitted beside it (runner/analysis/frequency.hpp).
 #include "runner/study/study.hpp"
 
-#include <fmt/format.h>
-
-#include <algorithm>
-#include <cmath>
-#include <filesystem>
-#include <limits>
-#include <map>
-
-#include "runner/analysis/elastic.hpp"
 #include "runner/analysis/frequency.hpp"
-#include "runner/analysis/repose.hpp"
-#include "runner/analysis/settlement.hpp"
-#include "runner/analysis/uplift.hpp"
-#include "runner/atomic_file.hpp"
 
 namespace dssi::runner {
 namespace {
@@ -29,12 +16,8 @@ struct SteadyResponseSpec {
   std::optional<double> analytic;  // expected steady amplitude
 };
 
-std::vector<StudyResult> evaluate(const SteadyResponseSpec& s, const StudyInputs& in) {
-  [[maybe_unused]] const World& w = in.world;
-  [[maybe_unused]] const Particles& p = w.particles();
-  [[maybe_unused]] const SeriesRecorder& series = in.series;
-  [[maybe_unused]] const auto& snapshots = in.snapshots;
-  [[maybe_unused]] const std::string& dir = in.dir;
+std::vector<StudyResult> results_of(const SteadyResponseSpec& s, const StudyInputs& in) {
+  const SeriesRecorder& series = in.series;
   std::vector<StudyResult> out;
   const auto win = analysis::window(signal(series, s.column), s.from, s.to);
   const auto r = analysis::steady_response(win, s.frequency, s.phase_origin);
@@ -43,12 +26,6 @@ std::vector<StudyResult> evaluate(const SteadyResponseSpec& s, const StudyInputs
   out.push_back({"steady_phase", "deg", r.phase_deg, std::nullopt, std::nullopt});
   out.push_back({"steady_free_frequency", "Hz", r.free_frequency, std::nullopt, std::nullopt});
   return out;
-}
-
-Study make_study(const SteadyResponseSpec& spec) {
-  Study study;
-  study.evaluate = [spec](const StudyInputs& in) { return evaluate(spec, in); };
-  return study;
 }
 
 }  // namespace
@@ -62,7 +39,7 @@ std::optional<Study> read_steady_response(SectionReader& r, const Node& n, const
   f.analytic = in_.number(n, p, "analytic");
   if (!c) return std::nullopt;
   f.column = *c;
-  return make_study(f);
+  return make_study(f, results_of);
 }
 
 }  // namespace dssi::runner

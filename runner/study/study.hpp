@@ -39,6 +39,12 @@ struct Extent {
 Extent extent_of(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& r,
                  std::span<const std::uint32_t> members);
 
+// The Study of an analysis's parameters and its evaluation, needing the state at `snapshots`.
+template <class Spec, class Evaluate>
+Study make_study(Spec spec, Evaluate evaluate, std::vector<double> snapshots = {}) {
+  return {std::move(snapshots), [spec, evaluate](const StudyInputs& in) { return evaluate(spec, in); }};
+}
+
 // ---- for the scene reader and the run ----
 void read_analysis(SceneContext& cx, const YAML::Node& analysis);
 std::vector<double> snapshot_times(const std::vector<Study>& studies);
