@@ -151,15 +151,11 @@ void World::step() {
   const bool motion = !scene_.motions.empty();
   if (motion) evaluate_motion(scene_.motions, group_sizes_.size(), t, dt, motion_);
   const bool bonds = !bonds_.empty();
-  double max_d2 = 0;
-  if (bonds && motion)
-    max_d2 = integrate_leapfrog<true, true>(p_, list_, bonds_, loads_, motion_, scene_.gravity, dt, threads_);
-  else if (bonds)
-    max_d2 = integrate_leapfrog<true, false>(p_, list_, bonds_, loads_, motion_, scene_.gravity, dt, threads_);
-  else if (motion)
-    max_d2 = integrate_leapfrog<false, true>(p_, list_, bonds_, loads_, motion_, scene_.gravity, dt, threads_);
-  else
-    max_d2 = integrate_leapfrog<false, false>(p_, list_, bonds_, loads_, motion_, scene_.gravity, dt, threads_);
+  // the update specialised on whether bonds and prescribed motion exist: [bonds][motion]
+  using Update = decltype(&integrate_leapfrog<false, false>);
+  static constexpr Update kUpdate[2][2] = {{&integrate_leapfrog<false, false>, &integrate_leapfrog<false, true>},
+                                           {&integrate_leapfrog<true, false>, &integrate_leapfrog<true, true>}};
+  const double max_d2 = kUpdate[bonds][motion](p_, list_, bonds_, loads_, motion_, scene_.gravity, dt, threads_);
   ++step_;
 
   // The list holds every pair within r_i + r_j + skin at build time; it stays complete while no

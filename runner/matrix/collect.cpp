@@ -17,6 +17,7 @@
 #include "runner/matrix/matrix_file.hpp"
 #include "runner/matrix/matrix_plan.hpp"
 #include "runner/matrix/yaml_path.hpp"
+#include "runner/text_number.hpp"
 
 namespace dssi::runner::matrix {
 namespace fs = std::filesystem;
@@ -120,7 +121,7 @@ Stats stats(const std::vector<double>& v) {
   return s;
 }
 
-double as_number(const std::string& s) { return is_number(s) ? std::stod(s) : NAN; }
+double as_number(const std::string& s) { return parse_number(s).value_or(NAN); }
 
 std::string value_of(const Row& r, const std::string& col) {
   if (auto it = r.text.find(col); it != r.text.end()) return it->second;
@@ -266,7 +267,7 @@ CollectReport collect_matrix(const fs::path& dir) {
       csv += (c ? "," : "") + csv_field(cell);
       const bool numeric = r.number.count(col) || (r.text.count(col) && is_number(v));
       if (r.number.count(col)) j.field(col, r.number.at(col));
-      else if (numeric) j.field(col, std::stod(v));
+      else if (numeric) j.field(col, parse_number(v).value_or(NAN));
       else if (col == "error" && v.empty()) continue;
       else j.field(col, v);
     }

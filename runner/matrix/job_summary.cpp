@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "runner/matrix/matrix_file.hpp"
+#include "runner/text_number.hpp"
 
 namespace dssi::runner::matrix {
 
@@ -22,7 +23,7 @@ std::optional<JobSummary> read_job_summary(const std::filesystem::path& dir) {
   s.status = root["status"].as<std::string>();
   if (root["error"] && root["error"].IsScalar()) s.error = root["error"].as<std::string>();
   auto number = [](const YAML::Node& n) {
-    return n.IsScalar() && is_number(n.Scalar()) ? std::stod(n.Scalar()) : NAN;
+    return n.IsScalar() ? parse_number(n.Scalar()).value_or(NAN) : NAN;
   };
   if (const auto r = root["results"]; r && r.IsMap())
     for (const auto& kv : r) {
@@ -32,7 +33,7 @@ std::optional<JobSummary> read_job_summary(const std::filesystem::path& dir) {
     }
   for (const auto& kv : root)
     if (kv.second.IsScalar() && is_number(kv.second.Scalar()))
-      s.numbers[kv.first.as<std::string>()] = std::stod(kv.second.Scalar());
+      s.numbers[kv.first.as<std::string>()] = parse_number(kv.second.Scalar()).value_or(NAN);
   return s;
 }
 

@@ -10,6 +10,7 @@
 #include "runner/matrix/job_summary.hpp"
 #include "runner/scene_file.hpp"
 #include "runner/yaml_reader.hpp"
+#include "runner/text_number.hpp"
 
 namespace dssi::runner::matrix {
 namespace fs = std::filesystem;
@@ -39,7 +40,7 @@ std::string emit(const Node& n) {
 
 Value value_of(const Node& n) {
   if (n.IsScalar()) {
-    if (is_number(n.Scalar())) return std::stod(n.Scalar());
+    if (auto v = parse_number(n.Scalar())) return *v;
     return n.Scalar();
   }
   YAML::Emitter e;

@@ -1,4 +1,5 @@
 #include "runner/matrix/yaml_path.hpp"
+#include "runner/text_number.hpp"
 
 #include <fmt/format.h>
 
@@ -92,7 +93,7 @@ std::string assign(YAML::Node& root, const Path& p, const YAML::Node& value) {
 std::string shortest(double v) {
   for (int digits = 6; digits <= 17; ++digits) {
     std::string s = fmt::format("{:.{}g}", v, digits);
-    if (std::stod(s) == v) return s;
+    if (parse_number(s) == v) return s;
   }
   return fmt::format("{}", v);
 }
