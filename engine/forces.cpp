@@ -40,8 +40,9 @@ struct PairKernel {
     const double dx = x[j] - x[i], dy = y[j] - y[i], reach = r[i] + r[j];
     const double d2 = dx * dx + dy * dy;
     if (d2 >= reach * reach) {
-      if constexpr (L::tangential_history) if (!L::generic || xi_hist) xi_hist[c] = 0;
-      if constexpr (L::rolling_history) if (!L::generic || rot_hist) rot_hist[c] = 0;
+      // (a Mixed slot may run where no pair keeps history: its pointer is then null)
+      if constexpr (L::tangential_history) if (!contact::is_mixed<typename L::Tangential> || xi_hist) xi_hist[c] = 0;
+      if constexpr (L::rolling_history) if (!contact::is_mixed<typename L::Rolling> || rot_hist) rot_hist[c] = 0;
       return false;
     }
     const double d = std::sqrt(d2);
@@ -130,17 +131,29 @@ void contact_forces(Particles& p, const PairTable& table, ContactList& list, dou
   }
 }
 
-// One specialised kernel per combination of the registry's models (normal x tangential x
-// rolling x dashpots on/off), generated from the lists: index = ((n * T + t) * R + r) * 2 + d.
+// One kernel per combination of the registry's models: normal x (tangential models + Mixed) x
+// (rolling models + Mixed) x dashpots on/off, generated from the lists:
+// index = ((n * T + t) * R + r) * 2 + d, with t = T - 1 and r = R - 1 for Mixed.
 constexpr std::size_t kNormalCount = contact::NormalModels::size;
-constexpr std::size_t kTangentialCount = contact::TangentialModels::size;
-constexpr std::size_t kRollingCount = contact::RollingModels::size;
+constexpr std::size_t kTangentialCount = contact::TangentialModels::size + 1;
+constexpr std::size_t kRollingCount = contact::RollingModels::size + 1;
 constexpr std::size_t kKernelCount = kNormalCount * kTangentialCount * kRollingCount * 2;
+
+// The model at index I of List, or Mixed<List> at index List::size.
+template <class List, std::size_t I>
+struct SlotAt {
+  using type = typename contact::ModelAt<List, I>::type;
+};
+template <class List, std::size_t I>
+  requires(I == List::size)
+struct SlotAt<List, I> {
+  using type = contact::Mixed<List>;
+};
 
 template <std::size_t I>
 using LawAt = contact::Law<typename contact::ModelAt<contact::NormalModels, I / (2 * kRollingCount * kTangentialCount)>::type,
-                           typename contact::ModelAt<contact::TangentialModels, (I / (2 * kRollingCount)) % kTangentialCount>::type,
-                           typename contact::ModelAt<contact::RollingModels, (I / 2) % kRollingCount>::type, I % 2 == 1>;
+                           typename SlotAt<contact::TangentialModels, (I / (2 * kRollingCount)) % kTangentialCount>::type,
+                           typename SlotAt<contact::RollingModels, (I / 2) % kRollingCount>::type, I % 2 == 1>;
 
 template <std::size_t... I>
 constexpr std::array<ContactForceFn, kKernelCount> make_kernels(std::index_sequence<I...>) {
@@ -148,13 +161,18 @@ constexpr std::array<ContactForceFn, kKernelCount> make_kernels(std::index_seque
 }
 constexpr auto kKernels = make_kernels(std::make_index_sequence<kKernelCount>{});
 
+// A slot's index in the table: its one model, or Mixed.
+std::size_t slot_index(const contact::Features& f, contact::Slot s, std::size_t count) {
+  return f.mixed(s) ? count - 1 : f.only(s);
+}
+
 }  // namespace
 
 ContactForceFn select_contact_kernel(const contact::Features& f) {
-  if (!f.uniform()) return generic_contact_kernel();
   using contact::kNormal, contact::kTangential, contact::kRolling;
-  const std::size_t index =
-      ((f.only(kNormal) * kTangentialCount + f.only(kTangential)) * kRollingCount + f.only(kRolling)) * 2 + (f.damping ? 1 : 0);
+  if (f.mixed(kNormal)) return generic_contact_kernel();
+  const std::size_t index = ((f.only(kNormal) * kTangentialCount + slot_index(f, kTangential, kTangentialCount)) * kRollingCount +
+                             slot_index(f, kRolling, kRollingCount)) * 2 + (f.damping ? 1 : 0);
   return kKernels[index];
 }
 
@@ -188,14 +206,15 @@ void compute_bond_forces(const Particles& p, const PairTable& table, BondList& b
     contact::ContactState s;
     s.k = contact::kinematics(dx, dy, d, p.vx[j] - p.vx[i], p.vy[j] - p.vy[i], p.omega[i], p.omega[j], ri, rj);
     s.dt = dt;
-    s.inertia_eff = 1.0 / (p.inv_inertia[i] + p.inv_inertia[j]);
     const ContactParams& cp = table(p.material[i], p.material[j]);
     // du: how much the surface gap has closed since the bond was made (negative in tension)
     const double du = bonds.rest_gap[b] - (d - ri - rj);
     const double f_n = LinearNormal::elastic_force<true>(cp.get<LinearNormal>(), du, s.k.v_n);
     const double f_t = LinearTangential::bonded_force<true>(cp.get<LinearTangential>(), s.k.v_t, dt, bonds.tangential[b]);
-    const double m_roll = contact::visit<contact::RollingModels>(
-        cp.runs[contact::kRolling], [&]<class M>() { return M::moment(cp.get<M>(), s, f_n, &bonds.rolling[b]); });
+    const double m_roll = contact::visit<contact::RollingModels>(cp.runs[contact::kRolling], [&]<class M>() {
+      if constexpr (M::needs_inertia) s.inertia_eff = 1.0 / (p.inv_inertia[i] + p.inv_inertia[j]);
+      return M::moment(cp.get<M>(), s, f_n, &bonds.rolling[b]);
+    });
     bonds.fj_x[b] = f_n * s.k.nx - f_t * s.k.ny;
     bonds.fj_y[b] = f_n * s.k.ny + f_t * s.k.nx;
     bonds.ti[b] = -ri * f_t + m_roll;

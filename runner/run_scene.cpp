@@ -178,9 +178,9 @@ std::string summary_json(const RunSpec& spec, const World* w, const RunOutcome& 
     j.key("kernel").begin_object();
     const contact::Features& f = w->features();
     for (auto slot : {contact::kNormal, contact::kTangential, contact::kRolling})
-      j.field(std::string(contact::kSlotKeys[slot]), std::popcount(f.models[slot]) > 1 ? "mixed" : model_name(slot, f.only(slot)));
+      j.field(std::string(contact::kSlotKeys[slot]), f.mixed(slot) ? "mixed" : model_name(slot, f.only(slot)));
     j.field("damping", f.damping).field("bonds", f.bonds);
-    j.field("generic", generic);
+    j.field("generic", generic || f.mixed(contact::kNormal));  // forced, or normal models mixed
     j.end_object();
     write_inputs(j, spec, *w);
   }

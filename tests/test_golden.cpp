@@ -69,7 +69,7 @@ struct Variant {
 };
 
 // The kernels of the linear normal law: tangential slot {off, on} x damping {off, on} x
-// rolling {none, constant, epsd, mixed: the generic law}; Hertz with linear and Mindlin
+// rolling {none, constant, epsd, mixed}; Hertz with linear and Mindlin
 // tangential laws; then bonds.
 const Variant kVariants[] = {
     {"plain", "- - none", "k_t: 0", "k_t: 0"},
@@ -85,16 +85,16 @@ const Variant kVariants[] = {
     {"epsd_friction", "T - epsd", "k_t: 2.5e5, mu_t: 0.4, mu_r: 0.1, rolling: epsd", "k_t: 2.5e5, mu_t: 0.4, mu_r: 0.1, rolling: epsd"},
     {"epsd_all", "T D epsd", "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1, rolling: epsd, rolling_damping_ratio: 0.2",
      "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1, rolling: epsd, rolling_damping_ratio: 0.2"},
-    {"mixed", "generic", "mu_r: 0.1, rolling: constant", "mu_r: 0.1, rolling: epsd, k_roll: 2.0e5"},
-    {"mixed_damped", "generic", "c_n: 30, mu_r: 0.1", "c_n: 30, mu_r: 0.1, rolling: epsd"},
-    {"mixed_friction", "generic", "k_t: 2.5e5, mu_t: 0.4, mu_r: 0.1", "k_t: 2.5e5, mu_t: 0.3, mu_r: 0.1, rolling: epsd"},
-    {"mixed_all", "generic", "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1", "k_t: 2.5e5, c_n: 20, c_t: 10, mu_t: 0.4, mu_r: 0.1, rolling: epsd"},
+    {"mixed", "- - mixed", "mu_r: 0.1, rolling: constant", "mu_r: 0.1, rolling: epsd, k_roll: 2.0e5"},
+    {"mixed_damped", "- D mixed", "c_n: 30, mu_r: 0.1", "c_n: 30, mu_r: 0.1, rolling: epsd"},
+    {"mixed_friction", "T - mixed", "k_t: 2.5e5, mu_t: 0.4, mu_r: 0.1", "k_t: 2.5e5, mu_t: 0.3, mu_r: 0.1, rolling: epsd"},
+    {"mixed_all", "T D mixed", "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1", "k_t: 2.5e5, c_n: 20, c_t: 10, mu_t: 0.4, mu_r: 0.1, rolling: epsd"},
     {"hertz", "hertz - - none", "normal: hertz, young: 1.0e8, poisson: 0.3", "normal: hertz, young: 1.0e8, poisson: 0.3"},
     {"hertz_friction", "hertz T D constant", "normal: hertz, young: 1.0e8, poisson: 0.3, restitution: 0.5, k_t: 2.5e5, mu_t: 0.4, mu_r: 0.1",
      "normal: hertz, young: 1.0e8, poisson: 0.2, restitution: 0.5, k_t: 2.5e5, mu_t: 0.4, mu_r: 0.1"},
     {"hertz_mindlin", "hertz T D epsd", "normal: hertz, young: 1.0e8, poisson: 0.3, restitution: 0.5, tangential: mindlin, mu_t: 0.4, mu_r: 0.1, rolling: epsd, k_roll: 2.0e5",
      "normal: hertz, young: 2.0e8, poisson: 0.25, restitution: 0.7, tangential: mindlin, mu_t: 0.4, mu_r: 0.1, rolling: epsd, k_roll: 2.0e5"},
-    {"bonds", "generic", "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1",
+    {"bonds", "T D mixed", "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1",
      "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1, rolling: epsd", true},
 };
 
@@ -119,9 +119,10 @@ std::string scene_text(const Variant& v) {
 
 std::string kernel_of(const contact::Features& f) {
   using namespace contact;
-  if (!f.uniform()) return "generic";
+  if (f.mixed(kNormal)) return "generic";
   const char* rolling[] = {"none", "constant", "epsd"};
-  return std::string(f.only(kNormal) ? "hertz " : "") + (f.only(kTangential) ? "T" : "-") + (f.damping ? " D " : " - ") + rolling[f.only(kRolling)];
+  return std::string(f.only(kNormal) ? "hertz " : "") + (f.mixed(kTangential) ? "mixed" : f.only(kTangential) ? "T" : "-") +
+         (f.damping ? " D " : " - ") + (f.mixed(kRolling) ? "mixed" : rolling[f.only(kRolling)]);
 }
 
 std::string particles_of(const std::string& state) { return state.substr(0, state.find("\ncontacts")); }

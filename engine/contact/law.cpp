@@ -4,11 +4,7 @@
 
 namespace dssi::contact {
 
-bool Features::uniform() const {
-  for (Slot s : {kNormal, kTangential, kRolling})
-    if (std::popcount(models[s]) > 1) return false;
-  return true;
-}
+bool Features::mixed(Slot s) const { return std::popcount(models[s]) > 1; }
 
 std::uint8_t Features::only(Slot s) const {
   return models[s] == 0 ? 0 : static_cast<std::uint8_t>(std::countr_zero(models[s]));
