@@ -35,8 +35,9 @@ struct PairKernel {
   const PairTable& table;
   double dt;
 
-  // Returns false (and clears the history) when i and j do not touch.
-  bool operator()(std::size_t i, std::uint32_t j, std::uint32_t c, PairLoads& out) const {
+  // Returns false (and clears the history) when i and j do not touch. Always inlined into the
+  // pass (a call per pair would keep its loads and state in memory).
+  [[gnu::always_inline]] bool operator()(std::size_t i, std::uint32_t j, std::uint32_t c, PairLoads& out) const {
     const double dx = x[j] - x[i], dy = y[j] - y[i], reach = r[i] + r[j];
     const double d2 = dx * dx + dy * dy;
     if (d2 >= reach * reach) {

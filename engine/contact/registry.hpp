@@ -62,17 +62,25 @@ struct ModelAt<ModelList<Ms...>, I> {
   using type = std::tuple_element_t<I, std::tuple<Ms...>>;
 };
 
-// Calls fn.template operator()<M>() for the model with run-time index `index` in List.
+// Calls fn.template operator()<M>() for the model with run-time index `index` in List: an
+// if-chain whose last model needs no test. Always inlined: in the contact kernel a call left
+// out of line would force the pair's state to memory.
+template <std::size_t I, class... Ms, class Fn>
+[[gnu::always_inline]] inline auto visit_from(std::uint8_t index, Fn& fn) {
+  using M = std::tuple_element_t<I, std::tuple<Ms...>>;
+  if constexpr (I + 1 == sizeof...(Ms)) {
+    return fn.template operator()<M>();
+  } else {
+    if (index == I) return fn.template operator()<M>();
+    return visit_from<I + 1, Ms...>(index, fn);
+  }
+}
 template <class... Ms, class Fn>
-inline auto visit(ModelList<Ms...>, std::uint8_t index, Fn&& fn) {
-  using R = decltype(fn.template operator()<std::tuple_element_t<0, std::tuple<Ms...>>>());
-  R out{};
-  std::uint8_t k = 0;
-  ((index == k++ ? (out = fn.template operator()<Ms>(), true) : false) || ...);
-  return out;
+[[gnu::always_inline]] inline auto visit(ModelList<Ms...>, std::uint8_t index, Fn&& fn) {
+  return visit_from<0, Ms...>(index, fn);
 }
 template <class List, class Fn>
-inline auto visit(std::uint8_t index, Fn&& fn) {
+[[gnu::always_inline]] inline auto visit(std::uint8_t index, Fn&& fn) {
   return visit(List{}, index, std::forward<Fn>(fn));
 }
 
