@@ -35,9 +35,8 @@ struct PairKernel {
   const PairTable& table;
   double dt;
 
-  // Returns false (and clears the history) when i and j do not touch. Always inlined into the
-  // pass (a call per pair would keep its loads and state in memory).
-  [[gnu::always_inline]] bool operator()(std::size_t i, std::uint32_t j, std::uint32_t c, PairLoads& out) const {
+  // Returns false (and clears the history) when i and j do not touch.
+  bool operator()(std::size_t i, std::uint32_t j, std::uint32_t c, PairLoads& out) const {
     const double dx = x[j] - x[i], dy = y[j] - y[i], reach = r[i] + r[j];
     const double d2 = dx * dx + dy * dy;
     if (d2 >= reach * reach) {
@@ -71,28 +70,25 @@ PairKernel<L> pair_kernel(const Particles& p, const PairTable& table, double* xi
           p.radius.data(), p.inv_mass.data(), p.inv_inertia.data(), p.material.data(), xi, rot, table, dt};
 }
 
+// One block of the force pass: its particles' accumulators zeroed, then every pair of theirs.
 template <class L>
-void contact_forces(Particles& p, const PairTable& table, ContactList& list, double dt, int threads) {
-  const std::size_t n = p.size();
-  const PairKernel<L> pair = pair_kernel<L>(p, table, list.tangential.empty() ? nullptr : list.tangential.data(),
-                                              list.rolling.empty() ? nullptr : list.rolling.data(), dt);
-  const std::uint32_t* __restrict off = list.offset.data();
-  const std::uint32_t* __restrict split = list.split.data();
-  const std::uint32_t* __restrict slot_base = list.slot_base.data();
-  const std::uint32_t* __restrict partner = list.partner.data();
-  double* __restrict fjx = list.fj_x.data();
-  double* __restrict fjy = list.fj_y.data();
-  double* __restrict tj = list.tj.data();
-  double* __restrict fx = p.fx.data();
-  double* __restrict fy = p.fy.data();
-  double* __restrict torque = p.torque.data();
+struct BlockPass {
+  PairKernel<L> pair;
+  const std::uint32_t *off_, *split_, *slot_base_, *partner_;
+  double *fjx_, *fjy_, *tj_, *fx_, *fy_, *torque_;
 
-  const std::size_t block = std::size_t{1} << list.block_bits;
-  const auto blocks = static_cast<std::int64_t>((n + block - 1) / block);
-#pragma omp parallel for schedule(static) if (worth_parallel(n)) num_threads(thread_count(threads))
-  for (std::int64_t b = 0; b < blocks; ++b) {
-    const std::size_t begin = static_cast<std::size_t>(b) * block;
-    const std::size_t end = std::min(n, begin + block);
+  void operator()(std::size_t begin, std::size_t end) const {
+    // restrict-qualified locals: GCC honours them, and not on the struct's members
+    const std::uint32_t* __restrict off = off_;
+    const std::uint32_t* __restrict split = split_;
+    const std::uint32_t* __restrict slot_base = slot_base_;
+    const std::uint32_t* __restrict partner = partner_;
+    double* __restrict fjx = fjx_;
+    double* __restrict fjy = fjy_;
+    double* __restrict tj = tj_;
+    double* __restrict fx = fx_;
+    double* __restrict fy = fy_;
+    double* __restrict torque = torque_;
     std::fill(fx + begin, fx + end, 0.0);
     std::fill(fy + begin, fy + end, 0.0);
     std::fill(torque + begin, torque + end, 0.0);
@@ -129,6 +125,35 @@ void contact_forces(Particles& p, const PairTable& table, ContactList& list, dou
       fy[i] += fyi;
       torque[i] += ti;
     }
+  }
+};
+
+// Where a slot switches models per pair (Mixed), GCC left a model's force function, then the
+// pair operator, out of line, and the calls pushed each pair's state to memory (forces 15 %
+// slower on a biaxial sample of EPSD soil on constant-rolling boundaries): such a block is
+// flattened, everything inlined into its loop. The other kernels keep the compiler's own
+// choices, which forcing inlining everywhere made 4 % slower (frictionless bed).
+template <class L>
+[[gnu::flatten]] void flattened_block(const BlockPass<L>& pass, std::size_t begin, std::size_t end) {
+  pass(begin, end);
+}
+
+template <class L>
+void contact_forces(Particles& p, const PairTable& table, ContactList& list, double dt, int threads) {
+  const std::size_t n = p.size();
+  const BlockPass<L> pass{pair_kernel<L>(p, table, list.tangential.empty() ? nullptr : list.tangential.data(),
+                                         list.rolling.empty() ? nullptr : list.rolling.data(), dt),
+                          list.offset.data(), list.split.data(), list.slot_base.data(), list.partner.data(),
+                          list.fj_x.data(),   list.fj_y.data(),  list.tj.data(),        p.fx.data(),
+                          p.fy.data(),        p.torque.data()};
+  const std::size_t block = std::size_t{1} << list.block_bits;
+  const auto blocks = static_cast<std::int64_t>((n + block - 1) / block);
+#pragma omp parallel for schedule(static) if (worth_parallel(n)) num_threads(thread_count(threads))
+  for (std::int64_t b = 0; b < blocks; ++b) {
+    const std::size_t begin = static_cast<std::size_t>(b) * block;
+    const std::size_t end = std::min(n, begin + block);
+    if constexpr (contact::has_mixed_slot<L>) flattened_block(pass, begin, end);
+    else pass(begin, end);
   }
 }
 

@@ -25,7 +25,7 @@ struct ConstantRolling {
   static Params make(const KeyValues& pair, const KeyValues&, const KeyValues&) { return {pair("mu_r")}; }
   static constexpr bool history = false, needs_inertia = false;
   static bool active(const Params& p) { return p.mu_r > 0; }
-  [[gnu::always_inline]] static double moment(const Params& p, const ContactState& s, double f_n, double*) {
+  static double moment(const Params& p, const ContactState& s, double f_n, double*) {
     if (s.k.omega_rel == 0.0) return 0.0;
     return -std::copysign(p.mu_r * s.k.r_eff * std::abs(f_n), s.k.omega_rel);
   }

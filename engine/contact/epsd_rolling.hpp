@@ -30,7 +30,7 @@ struct EpsdRolling {
   }
   static constexpr bool history = true, needs_inertia = true;
   static bool active(const Params& p) { return p.mu_r > 0; }
-  [[gnu::always_inline]] static double moment(const Params& p, const ContactState& s, double f_n, double* rotation) {
+  static double moment(const Params& p, const ContactState& s, double f_n, double* rotation) {
     const double r_eff = s.k.r_eff;
     const double k_r = p.k_roll * r_eff * r_eff;
     *rotation += s.k.omega_rel * s.dt;

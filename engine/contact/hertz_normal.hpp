@@ -93,7 +93,7 @@ struct HertzNormal {
   static bool damped(const Params& p) { return p.alpha > 0; }
 
   template <bool kDamping>
-  [[gnu::always_inline]] static double force(const Params& p, const ContactState& s) {
+  static double force(const Params& p, const ContactState& s) {
     const double root = std::sqrt(s.k.r_eff * s.overlap);  // sqrt(R* du)
     double f = (4.0 / 3.0) * p.e_star * root * s.overlap;
     if constexpr (kDamping) f -= p.alpha * std::sqrt(s.m_eff * (4.0 / 3.0) * p.e_star * root) * s.k.v_n;

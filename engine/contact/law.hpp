@@ -57,6 +57,10 @@ struct Law {
   static constexpr bool needs_inertia = R::needs_inertia;
 };
 
+template <class L>
+inline constexpr bool has_mixed_slot =
+    is_mixed<typename L::Normal> || is_mixed<typename L::Tangential> || is_mixed<typename L::Rolling>;
+
 // Every model of every slot, chosen per pair at run time.
 using GenericLaw = Law<Mixed<NormalModels>, Mixed<TangentialModels>, Mixed<RollingModels>, true>;
 
@@ -77,19 +81,19 @@ inline PairForce touching_contact(const ContactParams& p, const ContactState& s,
   constexpr bool d = L::damping;
   PairForce out;
   if constexpr (is_mixed<N>)
-    out.f_n = visit<NormalModels>(p.runs[kNormal], [&]<class M>() [[gnu::always_inline]] {
+    out.f_n = visit<NormalModels>(p.runs[kNormal], [&]<class M>() {
       return M::template force<d>(p.get<M>(), s);
     });
   else
     out.f_n = N::template force<d>(p.get<N>(), s);
   if constexpr (is_mixed<T>)
-    out.f_t = visit<TangentialModels>(p.runs[kTangential], [&]<class M>() [[gnu::always_inline]] {
+    out.f_t = visit<TangentialModels>(p.runs[kTangential], [&]<class M>() {
       return M::template force<d>(p.get<M>(), s, out.f_n, xi);
     });
   else
     out.f_t = T::template force<d>(p.get<T>(), s, out.f_n, xi);
   if constexpr (is_mixed<R>)
-    out.m_roll = visit<RollingModels>(p.runs[kRolling], [&]<class M>() [[gnu::always_inline]] {
+    out.m_roll = visit<RollingModels>(p.runs[kRolling], [&]<class M>() {
       return M::moment(p.get<M>(), s, out.f_n, rotation);
     });
   else

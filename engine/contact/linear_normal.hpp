@@ -32,18 +32,15 @@ struct LinearNormal {
   static bool active(const Params&) { return true; }
   static bool damped(const Params& p) { return p.c_n > 0; }
 
-  // Force functions are always inlined: where a kernel switches models per pair (Mixed), GCC
-  // left EPSD's out of line, and the call pushed the pair's state to memory (forces 15 %
-  // slower on a biaxial sample of EPSD soil on constant-rolling boundaries).
   // v_n < 0 while the disks approach, so -c_n v_n adds to the repulsion.
   template <bool kDamping>
-  [[gnu::always_inline]] static double elastic_force(const Params& p, double du, double v_n) {
+  static double elastic_force(const Params& p, double du, double v_n) {
     double f = p.k_n * du;
     if constexpr (kDamping) f -= p.c_n * v_n;
     return f;
   }
   template <bool kDamping>
-  [[gnu::always_inline]] static double force(const Params& p, const ContactState& s) {
+  static double force(const Params& p, const ContactState& s) {
     return std::max(0.0, elastic_force<kDamping>(p, s.overlap, s.k.v_n));
   }
 

@@ -21,7 +21,7 @@ namespace dssi::contact {
 // The capped spring-dashpot shared by the linear and the Mindlin law; returns the force on j
 // along t and updates xi.
 template <bool kDamping>
-[[gnu::always_inline]] inline double coulomb_spring(double k_t, double c_t, double mu_t, double f_n, double v_t, double dt,
+inline double coulomb_spring(double k_t, double c_t, double mu_t, double f_n, double v_t, double dt,
                              double& xi) {
   xi += v_t * dt;
   double f = -k_t * xi;
@@ -53,12 +53,12 @@ struct LinearTangential {
   static bool active(const Params& p) { return (p.k_t > 0 || p.c_t > 0) && p.mu_t > 0; }
   static bool damped(const Params& p) { return p.c_t > 0; }
   template <bool kDamping>
-  [[gnu::always_inline]] static double force(const Params& p, const ContactState& s, double f_n, double* xi) {
+  static double force(const Params& p, const ContactState& s, double f_n, double* xi) {
     return coulomb_spring<kDamping>(p.k_t, p.c_t, p.mu_t, f_n, s.k.v_t, s.dt, *xi);
   }
   // A bond's tangential spring: elastic until the bond breaks, no slip.
   template <bool kDamping>
-  [[gnu::always_inline]] static double bonded_force(const Params& p, double v_t, double dt, double& xi) {
+  static double bonded_force(const Params& p, double v_t, double dt, double& xi) {
     xi += v_t * dt;
     double f = -p.k_t * xi;
     if constexpr (kDamping) f -= p.c_t * v_t;

@@ -40,7 +40,7 @@ struct MindlinTangential {
   static bool active(const Params& p) { return p.mu_t > 0; }
   static bool damped(const Params& p) { return p.alpha > 0; }
   template <bool kDamping>
-  [[gnu::always_inline]] static double force(const Params& p, const ContactState& s, double f_n, double* xi) {
+  static double force(const Params& p, const ContactState& s, double f_n, double* xi) {
     const double k_t = 8 * p.g_star * std::sqrt(s.k.r_eff * s.overlap);
     const double c_t = kDamping ? p.alpha * std::sqrt(s.m_eff * k_t) : 0.0;
     return coulomb_spring<kDamping>(k_t, c_t, p.mu_t, f_n, s.k.v_t, s.dt, *xi);

@@ -16,7 +16,7 @@ struct NoRolling {
   static Params make(const KeyValues&, const KeyValues&, const KeyValues&) { return {}; }
   static constexpr bool history = false, needs_inertia = false;
   static bool active(const Params&) { return true; }
-  [[gnu::always_inline]] static double moment(const Params&, const ContactState&, double, double*) { return 0.0; }
+  static double moment(const Params&, const ContactState&, double, double*) { return 0.0; }
   static double spring(const Params&) { return 0.0; }
 };
 

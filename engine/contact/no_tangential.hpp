@@ -18,7 +18,7 @@ struct NoTangential {
   static bool active(const Params&) { return true; }
   static bool damped(const Params&) { return false; }
   template <bool kDamping>
-  [[gnu::always_inline]] static double force(const Params&, const ContactState&, double, double*) { return 0.0; }
+  static double force(const Params&, const ContactState&, double, double*) { return 0.0; }
   static StiffnessBound bound(const Params&, double, double) { return {}; }
 };
 

@@ -63,10 +63,9 @@ struct ModelAt<ModelList<Ms...>, I> {
 };
 
 // Calls fn.template operator()<M>() for the model with run-time index `index` in List: an
-// if-chain whose last model needs no test. Always inlined: in the contact kernel a call left
-// out of line would force the pair's state to memory.
+// if-chain whose last model needs no test.
 template <std::size_t I, class... Ms, class Fn>
-[[gnu::always_inline]] inline auto visit_from(std::uint8_t index, Fn& fn) {
+inline auto visit_from(std::uint8_t index, Fn& fn) {
   using M = std::tuple_element_t<I, std::tuple<Ms...>>;
   if constexpr (I + 1 == sizeof...(Ms)) {
     return fn.template operator()<M>();
@@ -76,11 +75,11 @@ template <std::size_t I, class... Ms, class Fn>
   }
 }
 template <class... Ms, class Fn>
-[[gnu::always_inline]] inline auto visit(ModelList<Ms...>, std::uint8_t index, Fn&& fn) {
+inline auto visit(ModelList<Ms...>, std::uint8_t index, Fn&& fn) {
   return visit_from<0, Ms...>(index, fn);
 }
 template <class List, class Fn>
-[[gnu::always_inline]] inline auto visit(std::uint8_t index, Fn&& fn) {
+inline auto visit(std::uint8_t index, Fn&& fn) {
   return visit(List{}, index, std::forward<Fn>(fn));
 }
 
