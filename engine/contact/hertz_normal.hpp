@@ -16,6 +16,8 @@
 // du, which the linear model already is (docs/physics.md, "Hertz-Mindlin on disks").
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
 
 #include "engine/contact/parameters.hpp"
 #include "engine/contact/state.hpp"
@@ -54,15 +56,20 @@ inline double hertz_restitution(double alpha) {
 }
 
 // The alpha whose impact returns restitution e in (0, 1]; bisection on the monotone e(alpha).
+// Remembered per e: the normal and the Mindlin slot of every Hertz pair ask for it.
 inline double hertz_damping_for_restitution(double e) {
   if (e >= 1) return 0.0;
+  static std::mutex lock;
+  static std::map<double, double> solved;
+  const std::lock_guard<std::mutex> guard(lock);
+  if (const auto it = solved.find(e); it != solved.end()) return it->second;
   double lo = 0, hi = 1;
   while (hertz_restitution(hi) > e && hi < 1e6) hi *= 2;
   for (int it = 0; it < 40; ++it) {
     const double mid = 0.5 * (lo + hi);
     (hertz_restitution(mid) > e ? lo : hi) = mid;
   }
-  return 0.5 * (lo + hi);
+  return solved[e] = 0.5 * (lo + hi);
 }
 
 struct HertzNormal {
