@@ -34,6 +34,19 @@ void VtkWriter::write_frame(const World& w) {
   const Particles& p = w.particles();
   const std::size_t n = p.size();
   const std::size_t frame = particle_frames_.size();
+  // touching contacts (by geometry) and intact bonds per particle: z < 2 marks a rattler, whose
+  // kinetic energy no contact damps (how a sample that will not settle is taken apart)
+  std::vector<std::int32_t> coordination(n, 0);
+  for_each_touching(p, w.contacts(), [&](std::uint32_t i, std::uint32_t j, std::uint32_t, double) {
+    ++coordination[i];
+    ++coordination[j];
+  });
+  const BondList& bonds = w.bonds();
+  for (std::size_t k = 0; k < bonds.size(); ++k) {
+    if (bonds.broken[k]) continue;
+    ++coordination[bonds.i[k]];
+    ++coordination[bonds.j[k]];
+  }
   std::string s = header();
   s += fmt::format("<Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\">\n<Points>\n", n, n);
   data_array(s, "Float64", "position", 3, n, [&](auto i) { return fmt::format("{} {} 0", p.x[i], p.y[i]); });
@@ -46,6 +59,14 @@ void VtkWriter::write_frame(const World& w) {
   data_array(s, "Float64", "displacement", 3, n, [&](auto i) { return fmt::format("{} {} 0", p.x[i] - p.x0[i], p.y[i] - p.y0[i]); });
   data_array(s, "Float64", "omega", 1, n, [&](auto i) { return fmt::format("{}", p.omega[i]); });
   data_array(s, "Float64", "force", 3, n, [&](auto i) { return fmt::format("{} {} 0", p.fx[i], p.fy[i]); });
+  // per particle and unit thickness, as the recorded kinetic_energy (0 for fixed particles)
+  data_array(s, "Float64", "kinetic_energy_translational", 1, n, [&](auto i) {
+    return fmt::format("{}", p.fixed[i] ? 0.0 : 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]));
+  });
+  data_array(s, "Float64", "kinetic_energy_rotational", 1, n, [&](auto i) {
+    return fmt::format("{}", p.fixed[i] ? 0.0 : 0.5 * p.inertia[i] * p.omega[i] * p.omega[i]);
+  });
+  data_array(s, "Int32", "coordination", 1, n, [&](auto i) { return std::to_string(coordination[i]); });
   data_array(s, "Int32", "material", 1, n, [&](auto i) { return std::to_string(p.material[i]); });
   data_array(s, "Int32", "group", 1, n, [&](auto i) { return std::to_string(p.group[i]); });
   data_array(s, "Int32", "fixed", 1, n, [&](auto i) { return std::to_string(p.fixed[i]); });

@@ -26,6 +26,17 @@ RunSpec spec_from(const fs::path& dir, const std::string& yaml) {
   return load_scene_file(test::write_file(dir, "scene.yaml", yaml).string());
 }
 
+// The values of a VTK DataArray, by name.
+std::vector<double> vtk_array(const std::string& vtp, const std::string& name) {
+  const auto at = vtp.find("Name=\"" + name + "\"");
+  REQUIRE(at != std::string::npos);
+  const auto begin = vtp.find('>', at) + 1;
+  std::istringstream values(vtp.substr(begin, vtp.find('<', begin) - begin));
+  std::vector<double> out;
+  for (double v; values >> v;) out.push_back(v);
+  return out;
+}
+
 }  // namespace
 
 TEST_CASE("a particle leaving the domain is frozen where it left and counted - the rest go on") {
@@ -69,7 +80,7 @@ materials:
 particles:
   - row: {material: sand, start: [0, 0], count: 5, radius: 0.01, fixed: true}
   - row: {material: glue, start: [0.01, 0.0173], count: 3, radius: 0.01}
-record: {every: 2.5e-3, quantities: [contacts]}
+record: {every: 2.5e-3, quantities: [contacts, kinetic_energy]}
 vtk: {every: 2.5e-3, contacts: true}
 )");
   RunOptions opt;
@@ -88,16 +99,34 @@ vtk: {every: 2.5e-3, contacts: true}
   CHECK(last.find("NumberOfPoints=\"8\"") != std::string::npos);
   for (const char* name : {"radius", "velocity", "displacement", "omega", "force", "material", "group", "fixed"})
     CHECK(last.find(std::string("Name=\"") + name + "\"") != std::string::npos);
+  // coordination at t = 0: fixed disks at x = 0..0.08 touch 1, 2, 2, 1, 0 glued disks; the glued
+  // ones touch two fixed disks each and hold 1, 2, 1 bonds
+  const std::string first = test::read_file(opt.out / "vtk" / "particles_000000.vtp");
+  CHECK(vtk_array(first, "coordination") == std::vector<double>{1, 2, 2, 1, 0, 3, 4, 3});
   // contact lines: the glued row's 2 bonds plus the touching contacts the recorder counted at the
   // same time; at t = 0 each glued disk overlaps the two fixed disks below it (6 contacts)
   std::vector<int> recorded;
+  std::vector<double> kinetic;
   {
     std::istringstream rows(test::read_file(opt.out / "series.csv"));
     std::string row;
     std::getline(rows, row);  // header
-    while (std::getline(rows, row)) recorded.push_back(std::stoi(row.substr(row.find(',') + 1)));
+    while (std::getline(rows, row)) {
+      const auto cells = runner::split_cells(row);
+      recorded.push_back(std::stoi(std::string(cells[1])));
+      kinetic.push_back(std::stod(std::string(cells[2])));
+    }
   }
   REQUIRE(recorded.size() == 5);
+  // the per-particle kinetic energies add up to the recorded total (the fixed row's are 0)
+  for (int k = 1; k < 5; ++k) {
+    const std::string frame = test::read_file(opt.out / "vtk" / fmt::format("particles_{:06}.vtp", k));
+    double sum = 0;
+    for (const char* name : {"kinetic_energy_translational", "kinetic_energy_rotational"})
+      for (double e : vtk_array(frame, name)) sum += e;
+    CHECK(sum == doctest::Approx(kinetic[static_cast<std::size_t>(k)]).epsilon(1e-12));
+    CHECK(kinetic[static_cast<std::size_t>(k)] > 0);
+  }
   CHECK(recorded[0] == 6);
   for (int k = 0; k < 5; ++k) {
     const std::string contacts = test::read_file(opt.out / "vtk" / ("contacts_00000" + std::to_string(k) + ".vtp"));
