@@ -7,6 +7,7 @@ add_library(dssi_engine STATIC
   cell_grid.cpp
   contact_list.cpp
   bond_list.cpp
+  wall.cpp
   contact/law.cpp
   contact/registry.cpp
   forces.cpp

@@ -8,6 +8,7 @@
 #include "engine/loads.hpp"
 #include "engine/materials.hpp"
 #include "engine/particles.hpp"
+#include "engine/wall.hpp"
 
 namespace dssi {
 
@@ -39,6 +40,7 @@ struct Scene {
   Particles particles;
   std::vector<GroupLoad> loads;
   std::vector<GroupMotion> motions;
+  std::vector<Wall> walls;
   std::vector<SavedContact> contact_history;  // applied to the first contact list
   // Particles [0, restored_particles) come from a saved state: their bonds are saved_bonds, and
   // new bonds are made only for pairs involving a later particle.

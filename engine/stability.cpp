@@ -10,12 +10,13 @@
 namespace dssi {
 
 CriticalStep critical_time_step(const Particles& p, const PairTable& table,
-                                const std::vector<std::uint8_t>& kinematic) {
+                                const std::vector<std::uint8_t>& kinematic, const std::vector<bool>& partners) {
   using namespace contact;
   const std::size_t nm = table.n;
   constexpr double inf = std::numeric_limits<double>::infinity();
   std::vector<double> m_min(nm, inf), q_max(nm, 0.0), r_light(nm, 0.0);
   std::vector<bool> present(nm, false);
+  for (std::size_t a = 0; a < std::min(nm, partners.size()); ++a) present[a] = partners[a];
   for (std::size_t i = 0; i < p.size(); ++i) {
     const auto a = p.material[i];
     present[a] = true;

@@ -16,6 +16,23 @@ std::vector<bool> materials_present(const Particles& p, std::size_t n_materials)
   return present;
 }
 
+std::vector<bool> wall_materials(const std::vector<Wall>& walls, std::size_t n_materials) {
+  std::vector<bool> present(n_materials, false);
+  for (const auto& w : walls)
+    if (w.material < n_materials) present[w.material] = true;
+  return present;
+}
+
+namespace {
+// Materials some contact may pair: the particles' and the walls'.
+std::vector<bool> materials_in_contact(const Particles& p, const std::vector<Wall>& walls, std::size_t n_materials) {
+  std::vector<bool> present = materials_present(p, n_materials);
+  const std::vector<bool> of_walls = wall_materials(walls, n_materials);
+  for (std::size_t m = 0; m < n_materials; ++m) present[m] = present[m] || of_walls[m];
+  return present;
+}
+}  // namespace
+
 std::vector<std::uint8_t> kinematic_particles(const Particles& p, const std::vector<GroupMotion>& motions) {
   std::vector<std::uint8_t> kinematic(p.size(), 0);
   for (const auto& m : motions)
@@ -26,8 +43,10 @@ std::vector<std::uint8_t> kinematic_particles(const Particles& p, const std::vec
 }
 
 CriticalStep scene_critical_step(const Scene& scene) {
-  const PairTable table = resolve_pairs(scene.materials, scene.pairs, materials_present(scene.particles, scene.materials.size()));
-  return critical_time_step(scene.particles, table, kinematic_particles(scene.particles, scene.motions));
+  const std::size_t nm = scene.materials.size();
+  const PairTable table = resolve_pairs(scene.materials, scene.pairs, materials_in_contact(scene.particles, scene.walls, nm));
+  return critical_time_step(scene.particles, table, kinematic_particles(scene.particles, scene.motions),
+                            wall_materials(scene.walls, nm));
 }
 
 World::World(Scene scene, int threads) : scene_(std::move(scene)), threads_(threads) {
@@ -41,10 +60,14 @@ World::World(Scene scene, int threads) : scene_(std::move(scene)), threads_(thre
   for (auto m : p_.material)
     if (m >= scene_.materials.size()) throw SceneError("particle material id out of range", "particles");
 
-  const std::vector<bool> present = materials_present(p_, scene_.materials.size());
-  table_ = resolve_pairs(scene_.materials, scene_.pairs, present);
+  const std::size_t nm = scene_.materials.size();
+  // the pair kernel serves the particles' materials only; the walls run their own pass
+  const std::vector<bool> present = materials_present(p_, nm);
+  table_ = resolve_pairs(scene_.materials, scene_.pairs, materials_in_contact(p_, scene_.walls, nm));
   features_ = contact::features_of(table_, present);
-  critical_ = critical_time_step(p_, table_, kinematic_particles(p_, scene_.motions));
+  walls_ = make_walls(std::move(scene_.walls), p_.size(), nm);
+  scene_.walls.clear();
+  critical_ = critical_time_step(p_, table_, kinematic_particles(p_, scene_.motions), wall_materials(walls_.walls, nm));
   if (scene_.dt > critical_.dt && !scene_.allow_unstable_dt) {
     const auto& a = scene_.materials[critical_.material_a].name;
     const auto& b = scene_.materials[critical_.material_b].name;
@@ -145,6 +168,7 @@ void World::step() {
   double t1 = omp_get_wtime();
   contact_kernel_(p_, table_, list_, dt, threads_);
   if (!bonds_.empty()) compute_bond_forces(p_, table_, bonds_, dt, threads_);
+  if (!walls_.empty()) wall_contact_forces(p_, table_, walls_, dt, threads_);
   double t2 = omp_get_wtime();
 
   evaluate_loads(scene_.loads, group_sizes_, t, loads_);
@@ -156,6 +180,7 @@ void World::step() {
   static constexpr Update kUpdate[2][2] = {{&integrate_leapfrog<false, false>, &integrate_leapfrog<false, true>},
                                            {&integrate_leapfrog<true, false>, &integrate_leapfrog<true, true>}};
   const double max_d2 = kUpdate[bonds][motion](p_, list_, bonds_, loads_, motion_, scene_.gravity, dt, threads_);
+  if (!walls_.empty()) advance_walls(walls_, dt);
   ++step_;
 
   // The list holds every pair within r_i + r_j + skin at build time; it stays complete while no

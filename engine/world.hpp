@@ -26,6 +26,8 @@ struct PhaseTimes {
 
 // Which materials some particle has, by id.
 std::vector<bool> materials_present(const Particles& p, std::size_t n_materials);
+// Which materials some flat wall has, by id.
+std::vector<bool> wall_materials(const std::vector<Wall>& walls, std::size_t n_materials);
 // Particles whose every motion component is prescribed: driven, not integrated (the critical
 // step leaves them out).
 std::vector<std::uint8_t> kinematic_particles(const Particles& p, const std::vector<GroupMotion>& motions);
@@ -49,6 +51,7 @@ class World {
   [[nodiscard]] const ContactList& contacts() const { return list_; }
   [[nodiscard]] const GroupIndex& groups() const { return groups_; }
   [[nodiscard]] const BondList& bonds() const { return bonds_; }
+  [[nodiscard]] const WallSet& walls() const { return walls_; }
   [[nodiscard]] const contact::Features& features() const { return features_; }
   [[nodiscard]] const CriticalStep& critical_step() const { return critical_; }
   [[nodiscard]] const PhaseTimes& phase_times() const { return times_; }
@@ -84,6 +87,7 @@ class World {
   CellGrid grid_;
   ContactList list_;
   BondList bonds_;
+  WallSet walls_;
   ContactForceFn contact_kernel_ = nullptr;
   GroupIndex groups_;
   std::vector<std::uint32_t> group_sizes_;

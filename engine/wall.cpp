@@ -1,0 +1,137 @@
+#include "engine/wall.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/contact/law.hpp"
+#include "engine/parallel.hpp"
+#include "engine/scene_error.hpp"
+
+namespace dssi {
+namespace {
+
+// Reactions are summed per block of this many particles, then over the blocks in order: a
+// fixed tree, so the wall's force does not depend on how the particles were split over threads.
+constexpr std::size_t kReactionBlock = 1024;
+
+struct WallHit {
+  double nx, ny, overlap;  // n from the wall's closest point to the centre
+};
+
+// The contact of disk (x, y, r) with wall w, if they touch.
+bool touch(const Wall& w, double x, double y, double r, WallHit& hit) {
+  if (w.kind == Wall::Kind::half_plane) {
+    const double s = (x - w.ax) * w.nx + (y - w.ay) * w.ny;  // signed distance from the face
+    if (s >= r) return false;
+    hit = {w.nx, w.ny, r - s};
+    return true;
+  }
+  const double ex = w.bx - w.ax, ey = w.by - w.ay;
+  const double t = std::clamp(((x - w.ax) * ex + (y - w.ay) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+  const double dx = x - (w.ax + t * ex), dy = y - (w.ay + t * ey);
+  const double d2 = dx * dx + dy * dy;
+  if (d2 >= r * r) return false;
+  const double d = std::sqrt(d2);
+  if (d == 0) {
+    // the centre on the segment itself: push along the segment's left normal
+    const double len = std::hypot(ex, ey);
+    hit = {-ey / len, ex / len, r};
+    return true;
+  }
+  hit = {dx / d, dy / d, r - d};
+  return true;
+}
+
+}  // namespace
+
+WallSet make_walls(std::vector<Wall> walls, std::size_t particles, std::size_t materials) {
+  WallSet set;
+  for (std::size_t k = 0; k < walls.size(); ++k) {
+    Wall& w = walls[k];
+    const std::string key = "walls[" + std::to_string(k) + "]";
+    if (w.material >= materials) throw SceneError("wall '" + w.name + "': material id out of range", key + ".material");
+    if (w.kind == Wall::Kind::segment) {
+      if (!(std::hypot(w.bx - w.ax, w.by - w.ay) > 0)) throw SceneError("wall '" + w.name + "': the segment has no length", key);
+    } else {
+      const double len = std::hypot(w.nx, w.ny);
+      if (!(len > 0)) throw SceneError("wall '" + w.name + "': the normal is zero", key + ".normal");
+      w.nx /= len;
+      w.ny /= len;
+    }
+  }
+  set.walls = std::move(walls);
+  const std::size_t m = set.walls.size();
+  set.tangential.assign(m * particles, 0.0);
+  set.rolling.assign(m * particles, 0.0);
+  set.fx.assign(m, 0.0);
+  set.fy.assign(m, 0.0);
+  set.ux.assign(m, 0.0);
+  set.uy.assign(m, 0.0);
+  return set;
+}
+
+void wall_contact_forces(Particles& p, const PairTable& table, WallSet& set, double dt, int threads) {
+  using Law = contact::GenericLaw;
+  const std::size_t n = p.size(), m = set.walls.size();
+  const std::size_t blocks = (n + kReactionBlock - 1) / kReactionBlock;
+  std::vector<double> partial(2 * m * blocks, 0.0);  // [block][wall][x, y]
+#pragma omp parallel for schedule(static) if (worth_parallel(n)) num_threads(thread_count(threads))
+  for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(blocks); ++bb) {
+    const auto b = static_cast<std::size_t>(bb);
+    double* reaction = &partial[2 * m * b];
+    for (std::size_t i = b * kReactionBlock; i < std::min(n, (b + 1) * kReactionBlock); ++i) {
+      if (p.fixed[i]) continue;
+      for (std::size_t k = 0; k < m; ++k) {
+        const Wall& w = set.walls[k];
+        double* xi = &set.tangential[k * n + i];
+        double* rot = &set.rolling[k * n + i];
+        WallHit hit;
+        if (!touch(w, p.x[i], p.y[i], p.radius[i], hit)) {
+          *xi = *rot = 0;
+          continue;
+        }
+        contact::ContactState s;
+        // the wall as disk i of radius 0 at the closest point (n is already a unit vector)
+        s.k = contact::kinematics(hit.nx, hit.ny, 1.0, p.vx[i] - w.vx, p.vy[i] - w.vy, 0.0, p.omega[i], 0.0, p.radius[i]);
+        s.k.distance = p.radius[i] - hit.overlap;
+        s.k.r_eff = p.radius[i];
+        s.overlap = hit.overlap;
+        s.dt = dt;
+        s.m_eff = p.mass[i];
+        s.inertia_eff = p.inertia[i];
+        const contact::PairForce f = contact::touching_contact<Law>(table(w.material, p.material[i]), s, xi, rot);
+        const double fx = f.f_n * s.k.nx - f.f_t * s.k.ny;
+        const double fy = f.f_n * s.k.ny + f.f_t * s.k.nx;
+        p.fx[i] += fx;
+        p.fy[i] += fy;
+        p.torque[i] += -p.radius[i] * f.f_t - f.m_roll;
+        reaction[2 * k] -= fx;
+        reaction[2 * k + 1] -= fy;
+      }
+    }
+  }
+  for (std::size_t k = 0; k < m; ++k) {
+    double fx = 0, fy = 0;
+    for (std::size_t b = 0; b < blocks; ++b) {
+      fx += partial[2 * (m * b + k)];
+      fy += partial[2 * (m * b + k) + 1];
+    }
+    set.fx[k] = fx;
+    set.fy[k] = fy;
+  }
+}
+
+void advance_walls(WallSet& set, double dt) {
+  for (std::size_t k = 0; k < set.walls.size(); ++k) {
+    Wall& w = set.walls[k];
+    const double dx = w.vx * dt, dy = w.vy * dt;
+    w.ax += dx;
+    w.ay += dy;
+    w.bx += dx;
+    w.by += dy;
+    set.ux[k] += dx;
+    set.uy[k] += dy;
+  }
+}
+
+}  // namespace dssi
