@@ -7,6 +7,7 @@ add_library(dssi_runner STATIC
   scene/read_materials.cpp
   scene/read_particles.cpp
   scene/read_loads.cpp
+  scene/read_walls.cpp
   scene/read_run.cpp
   quantity.cpp
   model_table.cpp

@@ -9,7 +9,7 @@
 namespace dssi::runner {
 
 std::optional<Quantity> parse_quantity(const std::string& name, const NameIds& groups, std::size_t particles,
-                                     std::string& why) {
+                                     std::string& why, const NameIds& walls) {
   static const std::map<std::string, Field> fields = {
       {"x", Field::x}, {"y", Field::y}, {"vx", Field::vx}, {"vy", Field::vy},
       {"omega", Field::omega}, {"theta", Field::theta}, {"ux", Field::ux}, {"uy", Field::uy},
@@ -35,6 +35,25 @@ std::optional<Quantity> parse_quantity(const std::string& name, const NameIds& g
     q.kind = Quantity::Kind::contacts_between;
     q.index = a->second;
     q.index2 = b->second;
+  } else if (name.rfind("wall.", 0) == 0) {
+    // wall.<name>.<fx|fy|ux|uy>
+    const auto b = name.rfind('.');
+    const std::string wall = b > 5 ? name.substr(5, b - 5) : "", tail = name.substr(b + 1);
+    const auto it = walls.find(wall);
+    if (it == walls.end()) {
+      why = "no wall named '" + wall + "'";
+      return std::nullopt;
+    }
+    static const std::map<std::string, Field> wall_fields = {
+        {"fx", Field::fx}, {"fy", Field::fy}, {"ux", Field::ux}, {"uy", Field::uy}};
+    const auto f = wall_fields.find(tail);
+    if (f == wall_fields.end()) {
+      why = "a wall's fields are fx fy (the particles' force on it) and ux uy (its displacement); not '" + tail + "'";
+      return std::nullopt;
+    }
+    q.kind = Quantity::Kind::wall;
+    q.index = it->second;
+    q.field = f->second;
   } else {
     // group.<name>.<field> or particle.<index>.<field>
     const auto a = name.find('.'), b = name.rfind('.');
@@ -44,7 +63,7 @@ std::optional<Quantity> parse_quantity(const std::string& name, const NameIds& g
     const auto f = fields.find(tail);
     if ((head != "group" && head != "particle") || mid.empty() || f == fields.end()) {
       why = std::string("unknown quantity '") + name + "' (kinetic_energy, potential_energy, contacts, bonds, max_overlap, "
-                          "contacts.<group>.<group>, group.<name>.<field>, particle.<index>.<field>; fields: x y vx vy omega theta ux uy fx fy torque, "
+                          "contacts.<group>.<group>, group.<name>.<field>, particle.<index>.<field>, wall.<name>.<field>; fields: x y vx vy omega theta ux uy fx fy torque, "
                           "and for groups height width)";
       return std::nullopt;
     }
@@ -155,6 +174,15 @@ double evaluate(const Quantity& q, const World& w) {
     case Quantity::Kind::contacts_between:
       return static_cast<double>(touching_contacts_between(w, q.index, q.index2));
     case Quantity::Kind::particle: return field_of(p, q.index, q.field);
+    case Quantity::Kind::wall: {
+      const WallSet& ws = w.walls();
+      switch (q.field) {
+        case Field::fx: return ws.fx[q.index];
+        case Field::fy: return ws.fy[q.index];
+        case Field::ux: return ws.ux[q.index];
+        default: return ws.uy[q.index];
+      }
+    }
     case Quantity::Kind::group: {
       const auto m = w.groups().of(q.index);
       if (q.field == Field::height || q.field == Field::width) return extent(p, m, q.field);

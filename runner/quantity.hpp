@@ -18,18 +18,20 @@ enum class Field { x, y, vx, vy, omega, theta, ux, uy, fx, fy, torque, height, w
 
 struct Quantity {
   enum class Kind {
-    kinetic_energy, potential_energy, contacts, bonds, group, particle, contacts_between, max_overlap
+    kinetic_energy, potential_energy, contacts, bonds, group, particle, contacts_between, max_overlap, wall
   };
   Kind kind = Kind::kinetic_energy;
-  std::size_t index = 0;   // group id or particle id
+  std::size_t index = 0;   // group id, particle id or wall index
   std::size_t index2 = 0;  // second group of contacts_between
   Field field = Field::x;
   std::string column;     // CSV column name
 };
 
-// The quantity `name` names, given the scene's groups and particle count; nullopt with `why`.
+// The quantity `name` names, given the scene's groups, particle count and flat walls; nullopt
+// with `why`. A wall's fields: fx, fy (the force the particles put on it, N per unit thickness)
+// and ux, uy (its displacement).
 std::optional<Quantity> parse_quantity(const std::string& name, const NameIds& groups, std::size_t particles,
-                                       std::string& why);
+                                       std::string& why, const NameIds& walls = {});
 
 // Value of one recorded quantity. Kinematic fields of a group are means over its particles;
 // force fields (fx, fy, torque) are sums, the group's resultant. Energies use the half-step

@@ -8,6 +8,7 @@
 #include "runner/scene/read_materials.hpp"
 #include "runner/scene/read_particles.hpp"
 #include "runner/scene/read_run.hpp"
+#include "runner/scene/read_walls.hpp"
 #include "runner/study/study.hpp"
 
 namespace dssi::runner {
@@ -18,7 +19,7 @@ using YAML::Node;
 constexpr std::string_view kTopKeys[] = {
     "name",      "description", "thickness", "gravity", "dt",       "duration", "steps",      "allow_unstable_dt",
     "search",    "bond_tolerance", "materials", "pairs", "particles", "loads",   "motion",     "record",
-    "analysis",  "vtk",         "save_state", "stop",   "domain",   "accuracy"};
+    "analysis",  "vtk",         "save_state", "stop",   "domain",   "accuracy", "walls"};
 
 // The scene-wide scalars: name, thickness, gravity, dt, search.
 void read_globals(SceneContext& cx, const Node& root) {
@@ -53,6 +54,7 @@ RunSpec parse(const std::string& path, const std::string* text) {
   read_particles(cx, root["particles"]);
   if (root["loads"]) read_loads(cx, root["loads"]);
   if (root["motion"]) read_motion(cx, root["motion"]);
+  if (root["walls"]) read_walls(cx, root["walls"]);
   if (root["accuracy"]) read_accuracy(cx, root);  // needs the whole scene: its critical step
   read_duration(cx, root);                        // needs dt
   read_record(cx, root["record"]);                // needs the duration

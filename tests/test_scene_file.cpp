@@ -253,3 +253,53 @@ TEST_CASE("docs/physics.md lists the contact models and keys the registry has") 
   // regenerate with: build/release/dssi models, pasted between the markers
   CHECK(docs.substr(a + begin.size(), b - a - begin.size()) == contact_model_table());
 }
+
+TEST_CASE("walls: a box of flat walls carries the sample's weight; bad walls are named by key") {
+  const auto dir = test::fresh_dir("walls");
+  // 40 disks settled in a box of one half-plane floor and two segment walls: at rest the floor's
+  // recorded reaction is the disks' weight (the frictionless walls carry none of it)
+  const std::string box = R"(dt: 2.0e-5
+duration: 1.5
+gravity: [0, -9.81]
+materials:
+  sand: {density: 2500, k_n: 1.0e6, c_n: 200, k_t: 5.0e5, c_t: 80, mu_t: 0.3, mu_r: 0.05, rolling: epsd}
+  steel: {density: 7800, k_n: 1.0e7, c_n: 200}
+particles:
+  - random: {material: sand, group: sand, lower: [0.005, 0.005], upper: [0.095, 0.1], count: 40, diameter: [0.008, 0.01], seed: 3}
+walls:
+  - {name: floor, material: steel, plane: {point: [0, 0], normal: [0, 2]}}
+  - {name: left, material: steel, segment: {from: [0, 0], to: [0, 0.2]}}
+  - {name: right, material: steel, segment: {from: [0.1, 0], to: [0.1, 0.2]}}
+record:
+  every: 0.01
+  quantities: [kinetic_energy, wall.floor.fy, wall.floor.fx, wall.left.fy, wall.right.uy]
+)";
+  const RunSpec spec = load_scene_file(test::write_file(dir, "box.yaml", box).string());
+  REQUIRE(spec.scene.walls.size() == 3);
+  CHECK(spec.scene.walls[0].kind == Wall::Kind::half_plane);
+  CHECK(spec.scene.walls[2].bx == 0.1);
+  double weight = 0;
+  for (double m : spec.scene.particles.mass) weight += m * 9.81;
+  World w(spec.scene);
+  w.run(spec.steps);
+  CHECK(kinetic_energy(w.particles()) < 1e-9 * weight * 0.1);  // at rest (J against weight x 0.1 m)
+  CHECK(w.walls().fy[0] == doctest::Approx(-weight).epsilon(1e-6));
+  // a frictionless wall takes no vertical force (to the rounding of its closest point)
+  CHECK(std::abs(w.walls().fy[1]) < 1e-12 * weight);
+  for (auto [bad, what] : std::initializer_list<std::pair<const char*, const char*>>{
+           {"  - {name: lid, material: steel, plane: {point: [0, 0], normal: [0, 0]}}\n", "walls[3].plane.normal: the normal is zero"},
+           {"  - {name: lid, material: tin, segment: {from: [0, 0], to: [1, 0]}}\n", "walls[3].material: no material named 'tin'"},
+           {"  - {name: lid, material: steel, segment: {from: [1, 0], to: [1, 0]}}\n", "walls[3].segment.to: the segment has no length"},
+           {"  - {name: left, material: steel, segment: {from: [0, 0], to: [1, 0]}}\n", "walls[3].name: a second wall named 'left'"},
+           {"  - {name: lid, material: steel}\n", "walls[3]: a wall needs a segment"}}) {
+    std::string text = box;
+    text.insert(text.find("record:"), bad);
+    const std::string msg = error_of(test::write_file(dir, "bad.yaml", text));
+    CAPTURE(msg);
+    CHECK(msg.find(what) != std::string::npos);
+  }
+  std::string text = box;
+  text.replace(text.find("wall.right.uy"), 13, "wall.roof.uy");
+  CHECK(error_of(test::write_file(dir, "bad.yaml", text)).find("no wall named 'roof'") != std::string::npos);
+  fs::remove_all(dir);
+}
