@@ -105,4 +105,18 @@ inline double damping_for(double zeta, double k, double m_eff) {
   return 2 * zeta * std::sqrt(k * m_eff);
 }
 
+// The rolling tests' material for one disk of mass m on a floor: k_n = 1e6, k_t = 2e5, both
+// modes damped at zeta = 0.3 (the tangential one is 3 k_t / m for a solid disk).
+inline MaterialSpec floor_contact(double m, double mu_t, double mu_r, RollingModel rolling) {
+  MaterialSpec spec;
+  spec.k_n = 1e6;
+  spec.k_t = 2e5;
+  spec.c_n = damping_for(0.3, spec.k_n, m);
+  spec.c_t = damping_for(0.3, spec.k_t, m / 3);
+  spec.mu_t = mu_t;
+  spec.mu_r = mu_r;
+  spec.rolling = rolling;
+  return spec;
+}
+
 }  // namespace dssi::test

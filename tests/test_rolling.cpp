@@ -24,14 +24,7 @@ struct Setup {
 // A disk resting on the floor at its static overlap, gravity tilted by `tilt` (the incline).
 World floor_scene(const Setup& u) {
   const double m = test::disk_mass(kR, 2500);
-  test::MaterialSpec spec;
-  spec.k_n = 1e6;
-  spec.k_t = 2e5;
-  spec.c_n = test::damping_for(0.3, spec.k_n, m);
-  spec.c_t = test::damping_for(0.3, spec.k_t, m / 3);  // tangential mode: 3 k_t / m
-  spec.mu_t = u.mu_t;
-  spec.mu_r = kMuR;
-  spec.rolling = u.model;
+  const test::MaterialSpec spec = test::floor_contact(m, u.mu_t, kMuR, u.model);
   Scene s = test::empty_scene(kDt, {test::material(spec)});
   s.gravity = {kG * std::sin(u.tilt), -kG * std::cos(u.tilt)};
   s.particles.add(test::disk(s, 0, -kFloor, kFloor, 0, true));

@@ -96,14 +96,7 @@ struct Incline {
 // A disk resting on a half-plane tilted by `tilt` (gravity straight down), at its static overlap.
 World incline_scene(const Incline& u) {
   const double m = test::disk_mass(kR, 2500);
-  test::MaterialSpec spec;
-  spec.k_n = 1e6;
-  spec.k_t = 2e5;
-  spec.c_n = test::damping_for(0.3, spec.k_n, m);
-  spec.c_t = test::damping_for(0.3, spec.k_t, m / 3);  // tangential mode: 3 k_t / m
-  spec.mu_t = u.mu_t;
-  spec.mu_r = u.mu_r;
-  spec.rolling = u.rolling;
+  const test::MaterialSpec spec = test::floor_contact(m, u.mu_t, u.mu_r, u.rolling);
   Scene s = test::empty_scene(1e-5, {test::material(spec)});
   s.gravity = {0, -kG};
   const Wall w = floor_plane(u.tilt);
