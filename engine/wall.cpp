@@ -74,7 +74,8 @@ void wall_contact_forces(Particles& p, const PairTable& table, WallSet& set, dou
   using Law = contact::GenericLaw;
   const std::size_t n = p.size(), m = set.walls.size();
   const std::size_t blocks = (n + kReactionBlock - 1) / kReactionBlock;
-  std::vector<double> partial(2 * m * blocks, 0.0);  // [block][wall][x, y]
+  std::vector<double>& partial = set.partial;  // [block][wall][x, y]
+  partial.assign(2 * m * blocks, 0.0);
 #pragma omp parallel for schedule(static) if (worth_parallel(n)) num_threads(thread_count(threads))
   for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(blocks); ++bb) {
     const auto b = static_cast<std::size_t>(bb);

@@ -38,6 +38,7 @@ struct WallSet {
   // force the particles put on each wall this step (N per unit thickness), and the wall's
   // displacement since the start
   std::vector<double> fx, fy, ux, uy;
+  std::vector<double> partial;  // the reactions' per-block sums, kept between steps
   [[nodiscard]] bool empty() const { return walls.empty(); }
 };
 
