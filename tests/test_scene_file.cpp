@@ -254,7 +254,7 @@ TEST_CASE("docs/physics.md lists the contact models and keys the registry has") 
   CHECK(docs.substr(a + begin.size(), b - a - begin.size()) == contact_model_table());
 }
 
-TEST_CASE("walls: a box of flat walls carries the sample's weight; bad walls are named by key") {
+TEST_CASE("walls: a box of flat walls carries the sample's weight - bad walls are named by key") {
   const auto dir = test::fresh_dir("walls");
   // 40 disks settled in a box of one half-plane floor and two segment walls: at rest the floor's
   // recorded reaction is the disks' weight (the frictionless walls carry none of it)

@@ -157,7 +157,7 @@ TEST_CASE("a disk on a tilted wall slides by Coulomb above tan(theta) = 3 mu_t a
   }
 }
 
-TEST_CASE("a wall's recorded reaction is the weight it carries, and its position follows its velocity") {
+TEST_CASE("a wall's recorded reaction is the weight it carries - its position follows its velocity") {
   World w = incline_scene({});
   w.run(20000);  // 0.2 s: the bounce of the start (zeta 0.3) has died out
   const double m = test::disk_mass(kR, 2500);
@@ -178,7 +178,7 @@ TEST_CASE("a wall's recorded reaction is the weight it carries, and its position
   CHECK(free.walls().fx[0] == 0.0);
 }
 
-TEST_CASE("the wall pass is thread-independent: 3,000 disks in a box of four segments") {
+TEST_CASE("the wall pass is thread-independent: 3000 disks in a box of four segments") {
   // overlapping random disks thrown apart against the walls (the floor 1 km long)
   auto run = [](int threads) {
     test::MaterialSpec spec;
