@@ -27,7 +27,7 @@ void read_globals(SceneContext& cx, const Node& root) {
   Scene& s = cx.spec.scene;
   cx.spec.name = in.text(root, "", "name").value_or("scene");
   // unset keys keep Scene's defaults (engine/scene.hpp): each written once
-  s.thickness = in.positive(root, "", "thickness", in.number(root, "", "thickness").value_or(s.thickness));
+  s.thickness = in.positive_number(root, "", "thickness", s.thickness);
   if (auto g = in.vec2(root, "", "gravity")) s.gravity = {(*g)[0], (*g)[1]};
   if (root["dt"] && root["accuracy"]) in.error(root["accuracy"], "accuracy", "give dt or accuracy, not both");
   if (!root["accuracy"])
@@ -35,10 +35,10 @@ void read_globals(SceneContext& cx, const Node& root) {
   if (root["dt"]) cx.spec.dt_location = in.location(root["dt"]);
   if (root["accuracy"]) cx.spec.dt_location = in.location(root["accuracy"]);
   s.allow_unstable_dt = in.boolean(root, "", "allow_unstable_dt").value_or(false);
-  s.bond_tolerance = in.non_negative(root, "", "bond_tolerance", in.number(root, "", "bond_tolerance").value_or(s.bond_tolerance));
+  s.bond_tolerance = in.non_negative_number(root, "", "bond_tolerance", s.bond_tolerance);
   if (const Node search = root["search"]) {
     if (in.check_map(search, "search", {"skin"}))
-      s.skin = in.non_negative(search, "search", "skin", in.number(search, "search", "skin").value_or(s.skin));
+      s.skin = in.non_negative_number(search, "search", "skin", s.skin);
   }
 }
 

@@ -164,4 +164,15 @@ double YamlReader::non_negative(const YAML::Node& map, const std::string& path, 
   return v;
 }
 
+double YamlReader::positive_number(const YAML::Node& map, const std::string& path, const char* key,
+                                   std::optional<double> fallback) {
+  // a missing required key is reported by number(); the 1 only keeps the check quiet
+  return positive(map, path, key, number(map, path, key, !fallback).value_or(fallback.value_or(1)));
+}
+
+double YamlReader::non_negative_number(const YAML::Node& map, const std::string& path, const char* key,
+                                       std::optional<double> fallback) {
+  return non_negative(map, path, key, number(map, path, key, !fallback).value_or(fallback.value_or(0)));
+}
+
 }  // namespace dssi::runner

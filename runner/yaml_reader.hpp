@@ -57,6 +57,11 @@ class YamlReader {
   // Constraints; return the value unchanged, reporting when it breaks the rule.
   double positive(const YAML::Node& map, const std::string& path, const char* key, double v);
   double non_negative(const YAML::Node& map, const std::string& path, const char* key, double v);
+  // The number at `key`, checked: `fallback` when the key is absent, an error when there is none.
+  double positive_number(const YAML::Node& map, const std::string& path, const char* key,
+                         std::optional<double> fallback = std::nullopt);
+  double non_negative_number(const YAML::Node& map, const std::string& path, const char* key,
+                             std::optional<double> fallback = std::nullopt);
 
   [[nodiscard]] const std::string& file() const { return file_; }
   // "file:line:col" of every key of every map checked so far, by its path ("materials.soil.k_n")

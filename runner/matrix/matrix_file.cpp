@@ -403,7 +403,7 @@ class MatrixParser {
         const std::string sp = join(tp, "stabilise");
         if (in_.check_map(st, sp, {"y", "tolerance"})) {
           s.stabilise = in_.text(st, sp, "y", true).value_or("");
-          s.tolerance = in_.positive(st, sp, "tolerance", in_.number(st, sp, "tolerance").value_or(0.02));
+          s.tolerance = in_.positive_number(st, sp, "tolerance", 0.02);
         }
       }
       s.peak = in_.text(t, tp, "peak").value_or("");

@@ -58,7 +58,7 @@ class LoadsReader : public SectionReader {
       if (!in_.check_map(a, p, {"amplitude", "frequency", "phase", "start", "end"})) return f;
       TimeTerm s{TimeTerm::Kind::sine};
       s.amplitude = in_.number(a, p, "amplitude", true).value_or(0);
-      s.frequency = in_.non_negative(a, p, "frequency", in_.number(a, p, "frequency", true).value_or(0));
+      s.frequency = in_.non_negative_number(a, p, "frequency");
       s.phase = in_.number(a, p, "phase").value_or(0);
       s.t0 = in_.number(a, p, "start").value_or(0);
       s.end = in_.number(a, p, "end").value_or(-1);

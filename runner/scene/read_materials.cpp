@@ -108,7 +108,7 @@ void read_materials(YamlReader& in, const Node& mats, Scene& scene, NameIds& ids
     if (!in.check_map(m, path, allowed)) continue;
     Material mat;
     mat.name = name;
-    mat.density = in.positive(m, path, "density", in.number(m, path, "density", true).value_or(1));
+    mat.density = in.positive_number(m, path, "density");
     Entry e = read_entry(in, m, path);
     for (std::size_t s = 0; s < kSlotCount; ++s)
       if (e.model[s]) mat.model[s] = *e.model[s];

@@ -88,7 +88,7 @@ class ParticlesReader : public SectionReader {
   }
 
   double radius(const Node& g, const std::string& path) {
-    return in_.positive(g, path, "radius", in_.number(g, path, "radius", true).value_or(1));
+    return in_.positive_number(g, path, "radius");
   }
 
   int count(const Node& g, const std::string& path, const char* key) {

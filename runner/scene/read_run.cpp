@@ -90,9 +90,9 @@ class RunReader : public SectionReader {
   void stop(const Node& st) {
     if (!in_.check_map(st, "stop", {"kinetic_energy_ratio", "kinetic_energy_below", "after", "max_overlap"})) return;
     if (auto m = in_.number(st, "stop", "max_overlap")) spec_.blow_up.max_overlap = in_.positive(st, "stop", "max_overlap", *m);
-    spec_.stop_ratio = in_.non_negative(st, "stop", "kinetic_energy_ratio", in_.number(st, "stop", "kinetic_energy_ratio").value_or(0));
-    spec_.stop_energy = in_.non_negative(st, "stop", "kinetic_energy_below", in_.number(st, "stop", "kinetic_energy_below").value_or(0));
-    spec_.stop_after = in_.non_negative(st, "stop", "after", in_.number(st, "stop", "after").value_or(0));
+    spec_.stop_ratio = in_.non_negative_number(st, "stop", "kinetic_energy_ratio", 0);
+    spec_.stop_energy = in_.non_negative_number(st, "stop", "kinetic_energy_below", 0);
+    spec_.stop_after = in_.non_negative_number(st, "stop", "after", 0);
     if (spec_.stop_ratio > 0 && spec_.scene.gravity.x == 0 && spec_.scene.gravity.y == 0)
       in_.error(st, "stop.kinetic_energy_ratio", "needs gravity (it compares with the potential energy); use kinetic_energy_below");
     if (spec_.stop_ratio == 0 && spec_.stop_energy == 0 && !st["max_overlap"])
@@ -113,7 +113,7 @@ class RunReader : public SectionReader {
 
   void vtk(const Node& v) {
     if (!in_.check_map(v, "vtk", {"every", "contacts"})) return;
-    const double every = in_.positive(v, "vtk", "every", in_.number(v, "vtk", "every", true).value_or(1));
+    const double every = in_.positive_number(v, "vtk", "every");
     spec_.vtk_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(every / (spec_.scene.dt > 0 ? spec_.scene.dt : 1))));
     spec_.vtk_contacts = in_.boolean(v, "vtk", "contacts").value_or(false);
   }

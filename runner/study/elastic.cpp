@@ -86,7 +86,7 @@ std::optional<Study> read_elastic(SectionReader& r, const Node& n, const std::st
   ElasticSpec e;
   const auto g = r.named_group(n, p, "sample");
   e.initial_time = r.time_in_run(n, p, "initial_time");
-  e.force = in_.positive(n, p, "force", in_.number(n, p, "force", true).value_or(1));
+  e.force = in_.positive_number(n, p, "force");
   if (auto cmp = in_.text(n, p, "compare")) {
     if (*cmp == "hexagonal") e.hexagonal = true;
     else in_.error(n["compare"], join(p, "compare"), "expected hexagonal (the lattice formulas)");

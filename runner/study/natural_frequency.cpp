@@ -32,7 +32,7 @@ std::optional<Study> read_natural_frequency(SectionReader& r, const Node& n, con
   YamlReader& in_ = r.in();
   NaturalFrequencySpec f;
   const auto c = r.windowed(n, p, f.from, f.to);
-  f.min_frequency = in_.non_negative(n, p, "min_frequency", in_.number(n, p, "min_frequency").value_or(0));
+  f.min_frequency = in_.non_negative_number(n, p, "min_frequency", 0);
   f.paper = in_.number(n, p, "paper");
   f.analytic = in_.number(n, p, "analytic");
   if (!c) return std::nullopt;

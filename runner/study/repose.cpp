@@ -43,7 +43,7 @@ std::optional<Study> read_repose(SectionReader& reader, const Node& n, const std
   YamlReader& in_ = reader.in();
   ReposeSpec r;
   const auto g = reader.named_group(n, p, "group");
-  r.bin_width = in_.positive(n, p, "bin_width", in_.number(n, p, "bin_width", true).value_or(1));
+  r.bin_width = in_.positive_number(n, p, "bin_width");
   r.base = in_.number(n, p, "base").value_or(0);
   r.paper = in_.number(n, p, "paper");
   r.x_range = in_.vec2(n, p, "x_range");

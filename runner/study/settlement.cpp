@@ -79,10 +79,10 @@ std::optional<Study> read_settlement(SectionReader& r, const Node& n, const std:
   const auto g = r.named_group(n, p, "group");
   st.initial_time = r.time_in_run(n, p, "initial_time");
   st.center = in_.number(n, p, "center", true).value_or(0);
-  st.half_width = in_.positive(n, p, "half_width", in_.number(n, p, "half_width", true).value_or(1));
+  st.half_width = in_.positive_number(n, p, "half_width");
   st.force = in_.number(n, p, "force", true).value_or(0);
-  st.young_2d = in_.positive(n, p, "young_2d", in_.number(n, p, "young_2d", true).value_or(1));
-  st.reference = in_.positive(n, p, "reference", in_.number(n, p, "reference", true).value_or(1));
+  st.young_2d = in_.positive_number(n, p, "young_2d");
+  st.reference = in_.positive_number(n, p, "reference");
   if (!g) return std::nullopt;
   st.group = *g;
   return make_study(st, results_of, {st.initial_time});

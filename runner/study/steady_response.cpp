@@ -34,7 +34,7 @@ std::optional<Study> read_steady_response(SectionReader& r, const Node& n, const
   YamlReader& in_ = r.in();
   SteadyResponseSpec f;
   const auto c = r.windowed(n, p, f.from, f.to);
-  f.frequency = in_.positive(n, p, "frequency", in_.number(n, p, "frequency", true).value_or(1));
+  f.frequency = in_.positive_number(n, p, "frequency");
   f.phase_origin = in_.number(n, p, "phase_origin").value_or(0);
   f.analytic = in_.number(n, p, "analytic");
   if (!c) return std::nullopt;
