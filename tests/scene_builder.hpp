@@ -105,6 +105,18 @@ inline double damping_for(double zeta, double k, double m_eff) {
   return 2 * zeta * std::sqrt(k * m_eff);
 }
 
+// Steps through one impact of particle i: until a force on it has appeared and vanished again
+// (the compression-only contact has ended), at most max_steps.
+inline void step_through_impact(World& w, std::size_t i, int max_steps) {
+  bool touched = false;
+  for (int n = 0; n < max_steps; ++n) {
+    w.step();
+    const bool force = w.particles().fx[i] != 0.0 || w.particles().fy[i] != 0.0;
+    touched |= force;
+    if (touched && !force) return;
+  }
+}
+
 // The rolling tests' material for one disk of mass m on a floor: k_n = 1e6, k_t = 2e5, both
 // modes damped at zeta = 0.3 (the tangential one is 3 k_t / m for a solid disk).
 inline MaterialSpec floor_contact(double m, double mu_t, double mu_r, RollingModel rolling) {

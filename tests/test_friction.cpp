@@ -33,13 +33,7 @@ Rebound impact(double vx, double vn, double w, double mu, double c_n, double c_t
   d.omega = w;
   s.particles.add(d);
   World world(std::move(s));
-  bool touched = false;
-  for (int n = 0; n < 200000; ++n) {
-    world.step();
-    const auto& p = world.particles();
-    touched |= p.fy[1] != 0.0;
-    if (touched && p.fy[1] == 0.0 && p.vy[1] > 0) break;
-  }
+  test::step_through_impact(world, 1, 200000);
   const auto& p = world.particles();
   return {vx, -vn, w, p.vx[1], p.vy[1], p.omega[1]};
 }

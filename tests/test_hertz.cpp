@@ -148,13 +148,7 @@ TEST_CASE("mindlin oblique impact - gross sliding: tangential and spin rebound m
       s.particles.add(d);
       World world(std::move(s));
       REQUIRE(world.features().only(contact::kTangential) == *contact::model_index(contact::kTangential, "mindlin"));
-      bool touched = false;
-      for (int n = 0; n < 2000000; ++n) {
-        world.step();
-        const auto& p = world.particles();
-        touched |= p.fy[1] != 0.0;
-        if (touched && p.fy[1] == 0.0 && p.vy[1] > 0) break;
-      }
+      test::step_through_impact(world, 1, 2000000);
       const auto& p = world.particles();
       const double e = p.vy[1] / vn;
       const double vs = vx + w0 * kR;

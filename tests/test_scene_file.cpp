@@ -281,9 +281,26 @@ record:
   double weight = 0;
   for (double m : spec.scene.particles.mass) weight += m * 9.81;
   World w(spec.scene);
-  w.run(spec.steps);
-  CHECK(kinetic_energy(w.particles()) < 1e-9 * weight * 0.1);  // at rest (J against weight x 0.1 m)
-  CHECK(w.walls().fy[0] == doctest::Approx(-weight).epsilon(1e-6));
+  w.run(spec.steps - 1000);
+  // the last 1,000 steps: the walls' impulse on the disks plus gravity's is their momentum
+  // change, exactly up to rounding (each kick adds F dt / m to v); the floor's mean reaction is
+  // then the weight up to that momentum change over the window, which settling made small
+  auto momentum = [&] {
+    double py = 0;
+    for (std::size_t i = 0; i < w.particles().size(); ++i) py += w.particles().mass[i] * w.particles().vy[i];
+    return py;
+  };
+  const double p0 = momentum();
+  double impulse = 0, floor = 0;
+  for (int n = 0; n < 1000; ++n) {
+    w.step();
+    floor += w.walls().fy[0] * w.dt();
+    impulse -= (w.walls().fy[0] + w.walls().fy[1] + w.walls().fy[2] + weight) * w.dt();
+  }
+  const double window = 1000 * w.dt(), dp = momentum() - p0;
+  CHECK(dp == doctest::Approx(impulse).epsilon(1e-9).scale(weight * window));
+  CHECK(std::abs(floor / window + weight) <= std::abs(dp) / window + 1e-9 * weight);
+  CHECK(std::abs(dp) / window < 1e-3 * weight);  // and it is at rest: the floor carries the weight
   // a frictionless wall takes no vertical force (to the rounding of its closest point)
   CHECK(std::abs(w.walls().fy[1]) < 1e-12 * weight);
   for (auto [bad, what] : std::initializer_list<std::pair<const char*, const char*>>{

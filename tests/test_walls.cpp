@@ -53,13 +53,7 @@ double bounce(const Wall& wall, double zeta, double omega_dt, double wall_speed 
   w.vy = wall_speed;
   s.walls.push_back(w);
   World world(std::move(s));
-  bool touched = false;
-  for (int n = 0; n < 200000; ++n) {
-    world.step();
-    const bool force = world.particles().fy[0] != 0.0;
-    touched |= force;
-    if (touched && !force) break;
-  }
+  test::step_through_impact(world, 0, 200000);
   return world.particles().vy[0] / (wall_speed > 0 ? wall_speed : v0);
 }
 
@@ -80,9 +74,9 @@ TEST_CASE("a wall moving at V kicks a resting disk to (1 + e) V") {
   for (double zeta : {0.0, 0.3}) {
     CAPTURE(zeta);
     Wall w = floor_plane();
-    w.ay = 1e-7 - 0.05 * 1e-3;  // 50 steps' travel below the touching position at V = 0.05 m/s
+    w.ay = 1e-7 - 0.05 * 1e-3;  // 1 ms of the wall's travel below the touching position
     const double got = bounce(w, zeta, 0.02, 0.05);
-    CHECK(std::abs(got - (1 + clipped_restitution(zeta))) < 2e-3 * 2);
+    CHECK(std::abs(got - (1 + clipped_restitution(zeta))) < 2e-3);  // the bound on e
   }
 }
 
