@@ -10,16 +10,13 @@
 namespace dssi {
 
 CriticalStep critical_time_step(const Particles& p, const PairTable& table,
-                                const std::vector<std::uint8_t>& kinematic, const std::vector<bool>& partners) {
+                                const std::vector<std::uint8_t>& kinematic, const std::vector<bool>& in_contact) {
   using namespace contact;
   const std::size_t nm = table.n;
   constexpr double inf = std::numeric_limits<double>::infinity();
   std::vector<double> m_min(nm, inf), q_max(nm, 0.0), r_light(nm, 0.0);
-  std::vector<bool> present(nm, false);
-  for (std::size_t a = 0; a < std::min(nm, partners.size()); ++a) present[a] = partners[a];
   for (std::size_t i = 0; i < p.size(); ++i) {
     const auto a = p.material[i];
-    present[a] = true;
     if (p.fixed[i] || (!kinematic.empty() && kinematic[i])) continue;
     if (p.mass[i] < m_min[a]) {
       m_min[a] = p.mass[i];
@@ -32,7 +29,7 @@ CriticalStep critical_time_step(const Particles& p, const PairTable& table,
   for (std::size_t a = 0; a < nm; ++a) {
     if (m_min[a] == inf) continue;  // no free particle of this material
     for (std::size_t b = 0; b < nm; ++b) {
-      if (!present[b]) continue;
+      if (!in_contact[b]) continue;
       const ContactParams& c = table(a, b);
       // damping ratios are those of the pair mode of two such particles (m_eff = m / 2): the
       // larger ratio gives the smaller stable step

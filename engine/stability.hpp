@@ -23,10 +23,11 @@ struct CriticalStep {
 // omega dt <= 2 (sqrt(1 + zeta^2) - zeta). Exact for a hexagonal packing with k_t = 0 and
 // conservative otherwise. Fixed particles count as infinitely heavy, and so do `kinematic` ones
 // (every component of their motion prescribed: their dynamics is never integrated).
-// `partners`: materials some particle may touch although no particle has them (flat walls).
+// `in_contact`: the materials that meet in contacts, the particles' and the flat walls'
+// (World's materials_in_contact).
 CriticalStep critical_time_step(const Particles& p, const PairTable& table,
-                                const std::vector<std::uint8_t>& kinematic = {},
-                                const std::vector<bool>& partners = {});
+                                const std::vector<std::uint8_t>& kinematic,
+                                const std::vector<bool>& in_contact);
 
 struct ContactList;
 

@@ -16,22 +16,12 @@ std::vector<bool> materials_present(const Particles& p, std::size_t n_materials)
   return present;
 }
 
-std::vector<bool> wall_materials(const std::vector<Wall>& walls, std::size_t n_materials) {
-  std::vector<bool> present(n_materials, false);
+std::vector<bool> materials_in_contact(const Particles& p, const std::vector<Wall>& walls, std::size_t n_materials) {
+  std::vector<bool> present = materials_present(p, n_materials);
   for (const auto& w : walls)
     if (w.material < n_materials) present[w.material] = true;
   return present;
 }
-
-namespace {
-// Materials some contact may pair: the particles' and the walls'.
-std::vector<bool> materials_in_contact(const Particles& p, const std::vector<Wall>& walls, std::size_t n_materials) {
-  std::vector<bool> present = materials_present(p, n_materials);
-  const std::vector<bool> of_walls = wall_materials(walls, n_materials);
-  for (std::size_t m = 0; m < n_materials; ++m) present[m] = present[m] || of_walls[m];
-  return present;
-}
-}  // namespace
 
 std::vector<std::uint8_t> kinematic_particles(const Particles& p, const std::vector<GroupMotion>& motions) {
   std::vector<std::uint8_t> kinematic(p.size(), 0);
@@ -43,10 +33,9 @@ std::vector<std::uint8_t> kinematic_particles(const Particles& p, const std::vec
 }
 
 CriticalStep scene_critical_step(const Scene& scene) {
-  const std::size_t nm = scene.materials.size();
-  const PairTable table = resolve_pairs(scene.materials, scene.pairs, materials_in_contact(scene.particles, scene.walls, nm));
-  return critical_time_step(scene.particles, table, kinematic_particles(scene.particles, scene.motions),
-                            wall_materials(scene.walls, nm));
+  const std::vector<bool> in_contact = materials_in_contact(scene.particles, scene.walls, scene.materials.size());
+  const PairTable table = resolve_pairs(scene.materials, scene.pairs, in_contact);
+  return critical_time_step(scene.particles, table, kinematic_particles(scene.particles, scene.motions), in_contact);
 }
 
 World::World(Scene scene, int threads) : scene_(std::move(scene)), threads_(threads) {
@@ -61,13 +50,13 @@ World::World(Scene scene, int threads) : scene_(std::move(scene)), threads_(thre
     if (m >= scene_.materials.size()) throw SceneError("particle material id out of range", "particles");
 
   const std::size_t nm = scene_.materials.size();
+  const std::vector<bool> in_contact = materials_in_contact(p_, scene_.walls, nm);
+  table_ = resolve_pairs(scene_.materials, scene_.pairs, in_contact);
   // the pair kernel serves the particles' materials only; the walls run their own pass
-  const std::vector<bool> present = materials_present(p_, nm);
-  table_ = resolve_pairs(scene_.materials, scene_.pairs, materials_in_contact(p_, scene_.walls, nm));
-  features_ = contact::features_of(table_, present);
+  features_ = contact::features_of(table_, materials_present(p_, nm));
+  critical_ = critical_time_step(p_, table_, kinematic_particles(p_, scene_.motions), in_contact);
   walls_ = make_walls(std::move(scene_.walls), p_.size(), nm);
   scene_.walls.clear();
-  critical_ = critical_time_step(p_, table_, kinematic_particles(p_, scene_.motions), wall_materials(walls_.walls, nm));
   if (scene_.dt > critical_.dt && !scene_.allow_unstable_dt) {
     const auto& a = scene_.materials[critical_.material_a].name;
     const auto& b = scene_.materials[critical_.material_b].name;

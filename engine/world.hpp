@@ -26,8 +26,8 @@ struct PhaseTimes {
 
 // Which materials some particle has, by id.
 std::vector<bool> materials_present(const Particles& p, std::size_t n_materials);
-// Which materials some flat wall has, by id.
-std::vector<bool> wall_materials(const std::vector<Wall>& walls, std::size_t n_materials);
+// Which materials meet in contacts: some particle's or some flat wall's.
+std::vector<bool> materials_in_contact(const Particles& p, const std::vector<Wall>& walls, std::size_t n_materials);
 // Particles whose every motion component is prescribed: driven, not integrated (the critical
 // step leaves them out).
 std::vector<std::uint8_t> kinematic_particles(const Particles& p, const std::vector<GroupMotion>& motions);
