@@ -44,6 +44,11 @@ bool touch(const Wall& w, double x, double y, double r, WallHit& hit) {
 
 }  // namespace
 
+bool touches(const Wall& w, double x, double y, double r) {
+  WallHit hit;
+  return touch(w, x, y, r, hit);
+}
+
 WallSet make_walls(std::vector<Wall> walls, std::size_t particles, std::size_t materials) {
   WallSet set;
   for (std::size_t k = 0; k < walls.size(); ++k) {

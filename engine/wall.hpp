@@ -42,6 +42,9 @@ struct WallSet {
   [[nodiscard]] bool empty() const { return walls.empty(); }
 };
 
+// Whether the disk (x, y, r) touches wall w.
+bool touches(const Wall& w, double x, double y, double r);
+
 // Checks the walls' geometry and makes their state; throws SceneError naming the wall.
 WallSet make_walls(std::vector<Wall> walls, std::size_t particles, std::size_t materials);
 

@@ -34,8 +34,9 @@ void VtkWriter::write_frame(const World& w) {
   const Particles& p = w.particles();
   const std::size_t n = p.size();
   const std::size_t frame = particle_frames_.size();
-  // touching contacts (by geometry) and intact bonds per particle: z < 2 marks a rattler, whose
-  // kinetic energy no contact damps (how a sample that will not settle is taken apart)
+  // touching contacts (by geometry, walls included) and intact bonds per particle: z < 2 marks a
+  // rattler, whose kinetic energy no contact damps (how a sample that will not settle is taken
+  // apart)
   std::vector<std::int32_t> coordination(n, 0);
   for_each_touching(p, w.contacts(), [&](std::uint32_t i, std::uint32_t j, std::uint32_t, double) {
     ++coordination[i];
@@ -47,6 +48,9 @@ void VtkWriter::write_frame(const World& w) {
     ++coordination[bonds.i[k]];
     ++coordination[bonds.j[k]];
   }
+  for (const Wall& wall : w.walls().walls)
+    for (std::size_t i = 0; i < n; ++i)
+      if (!p.fixed[i] && touches(wall, p.x[i], p.y[i], p.radius[i])) ++coordination[i];
   std::string s = header();
   s += fmt::format("<Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\">\n<Points>\n", n, n);
   data_array(s, "Float64", "position", 3, n, [&](auto i) { return fmt::format("{} {} 0", p.x[i], p.y[i]); });

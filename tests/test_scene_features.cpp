@@ -12,6 +12,7 @@
 #include "runner/scene_file.hpp"
 #include "runner/state_file.hpp"
 #include "runner/text_number.hpp"
+#include "runner/vtk_writer.hpp"
 #include "runner/yaml_reader.hpp"
 #include "scene_builder.hpp"
 #include "temp_files.hpp"
@@ -240,4 +241,29 @@ TEST_CASE("the shared number parser: whole text - finite - subnormals kept") {
   CHECK_FALSE(parse_number("inf"));
   CHECK_FALSE(parse_number("nan"));
   CHECK(split_cells("a,,b").size() == 3);
+}
+
+TEST_CASE("VTK coordination counts flat-wall contacts beside disk contacts and bonds") {
+  const auto dir = test::fresh_dir("vtk_walls");
+  // disk 0 sits in the corner (floor and left wall), disk 1 on the floor touching disk 0,
+  // disk 2 touches only disk 1, disk 3 is free, disk 4 presses through the floor's face
+  const RunSpec spec = spec_from(dir, R"(dt: 1.0e-5
+steps: 1
+materials:
+  sand: {density: 2500, k_n: 1.0e6}
+particles:
+  - disk: {material: sand, x: 0.0099, y: 0.0099, radius: 0.01}
+  - disk: {material: sand, x: 0.0297, y: 0.0099, radius: 0.01}
+  - disk: {material: sand, x: 0.0297, y: 0.0298, radius: 0.01}
+  - disk: {material: sand, x: 0.2, y: 0.2, radius: 0.01}
+  - disk: {material: sand, x: 0.3, y: -0.005, radius: 0.01}
+walls:
+  - {name: floor, material: sand, plane: {point: [0, 0], normal: [0, 1]}}
+  - {name: left, material: sand, segment: {from: [0, 0], to: [0, 1]}}
+)");
+  World w(spec.scene);
+  VtkWriter(dir / "out", false).write_frame(w);
+  const std::string frame = test::read_file(dir / "out" / "vtk" / "particles_000000.vtp");
+  CHECK(vtk_array(frame, "coordination") == std::vector<double>{3, 3, 1, 0, 1});
+  fs::remove_all(dir);
 }
