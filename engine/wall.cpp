@@ -44,6 +44,15 @@ bool touch(const Wall& w, double x, double y, double r, WallHit& hit) {
 
 }  // namespace
 
+double wall_length(const Wall& w) {
+  return w.kind == Wall::Kind::segment ? std::hypot(w.bx - w.ax, w.by - w.ay) : 0.0;
+}
+
+double segment_stress(const Wall& w, double fx, double fy) {
+  const double len = wall_length(w);
+  return std::abs(-fx * (w.by - w.ay) + fy * (w.bx - w.ax)) / (len * len);
+}
+
 bool touches(const Wall& w, double x, double y, double r) {
   WallHit hit;
   return touch(w, x, y, r, hit);
@@ -63,6 +72,15 @@ WallSet make_walls(std::vector<Wall> walls, std::size_t particles, std::size_t m
       w.nx /= len;
       w.ny /= len;
     }
+    if (w.servo.on) {
+      const double len = std::hypot(w.servo.dx, w.servo.dy);
+      if (!(len > 0)) throw SceneError("wall '" + w.name + "': the servo's direction is zero", key + ".servo.direction");
+      if (!(w.servo.max_speed > 0)) throw SceneError("wall '" + w.name + "': the servo's max_speed must be positive", key + ".servo.max_speed");
+      if (!(w.servo.alpha > 0 && w.servo.alpha <= 1))
+        throw SceneError("wall '" + w.name + "': the servo's gain_factor must be in (0, 1]", key + ".servo.gain_factor");
+      w.servo.dx /= len;
+      w.servo.dy /= len;
+    }
   }
   set.walls = std::move(walls);
   const std::size_t m = set.walls.size();
@@ -72,6 +90,8 @@ WallSet make_walls(std::vector<Wall> walls, std::size_t particles, std::size_t m
   set.fy.assign(m, 0.0);
   set.ux.assign(m, 0.0);
   set.uy.assign(m, 0.0);
+  set.stiffness.assign(m, 0.0);
+  set.servo_stiffness.assign(m, 0.0);
   return set;
 }
 
@@ -79,12 +99,12 @@ void wall_contact_forces(Particles& p, const PairTable& table, WallSet& set, dou
   using Law = contact::GenericLaw;
   const std::size_t n = p.size(), m = set.walls.size();
   const std::size_t blocks = (n + kReactionBlock - 1) / kReactionBlock;
-  std::vector<double>& partial = set.partial;  // [block][wall][x, y]
-  partial.assign(2 * m * blocks, 0.0);
+  std::vector<double>& partial = set.partial;  // [block][wall][fx, fy, stiffness]
+  partial.assign(3 * m * blocks, 0.0);
 #pragma omp parallel for schedule(static) if (worth_parallel(n)) num_threads(thread_count(threads))
   for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(blocks); ++bb) {
     const auto b = static_cast<std::size_t>(bb);
-    double* reaction = &partial[2 * m * b];
+    double* reaction = &partial[3 * m * b];
     for (std::size_t i = b * kReactionBlock; i < std::min(n, (b + 1) * kReactionBlock); ++i) {
       if (p.fixed[i]) continue;
       for (std::size_t k = 0; k < m; ++k) {
@@ -105,31 +125,49 @@ void wall_contact_forces(Particles& p, const PairTable& table, WallSet& set, dou
         s.dt = dt;
         s.m_eff = p.mass[i];
         s.inertia_eff = p.inertia[i];
-        const contact::PairForce f = contact::touching_contact<Law>(table(w.material, p.material[i]), s, xi, rot);
+        const ContactParams& params = table(w.material, p.material[i]);
+        const contact::PairForce f = contact::touching_contact<Law>(params, s, xi, rot);
         const double fx = f.f_n * s.k.nx - f.f_t * s.k.ny;
         const double fy = f.f_n * s.k.ny + f.f_t * s.k.nx;
         p.fx[i] += fx;
         p.fy[i] += fy;
         p.torque[i] += -p.radius[i] * f.f_t - f.m_roll;
-        reaction[2 * k] -= fx;
-        reaction[2 * k + 1] -= fy;
+        reaction[3 * k] -= fx;
+        reaction[3 * k + 1] -= fy;
+        if (w.servo.on)
+          reaction[3 * k + 2] += contact::visit<contact::NormalModels>(params.runs[contact::kNormal], [&]<class M>() {
+            // K dt + C: the stiffness and the dashpot 2 zeta sqrt(k m) the model reports
+            const contact::StiffnessBound model = M::bound(params.get<M>(), p.radius[i], p.mass[i]);
+            return model.stiffness * dt + 2 * model.damping_ratio * std::sqrt(model.stiffness * p.mass[i]);
+          });
       }
     }
   }
   for (std::size_t k = 0; k < m; ++k) {
-    double fx = 0, fy = 0;
+    double fx = 0, fy = 0, stiffness = 0;
     for (std::size_t b = 0; b < blocks; ++b) {
-      fx += partial[2 * (m * b + k)];
-      fy += partial[2 * (m * b + k) + 1];
+      fx += partial[3 * (m * b + k)];
+      fy += partial[3 * (m * b + k) + 1];
+      stiffness += partial[3 * (m * b + k) + 2];
     }
     set.fx[k] = fx;
     set.fy[k] = fy;
+    set.stiffness[k] = stiffness;
   }
 }
 
 void advance_walls(WallSet& set, double dt) {
   for (std::size_t k = 0; k < set.walls.size(); ++k) {
     Wall& w = set.walls[k];
+    if (w.servo.on) {
+      const WallServo& s = w.servo;
+      const double push = -(set.fx[k] * s.dx + set.fy[k] * s.dy);
+      if (set.stiffness[k] > 0) set.servo_stiffness[k] = set.stiffness[k];
+      const double response = set.servo_stiffness[k];  // K dt + C
+      const double speed = response > 0 ? std::clamp(s.alpha / response * (s.target - push), -s.max_speed, s.max_speed) : s.max_speed;
+      w.vx = speed * s.dx;
+      w.vy = speed * s.dy;
+    }
     const double dx = w.vx * dt, dy = w.vy * dt;
     w.ax += dx;
     w.ay += dy;

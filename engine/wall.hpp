@@ -18,6 +18,27 @@
 
 namespace dssi {
 
+// A force servo: the wall advances along `direction` (unit, into the sample) at
+//   v = clamp(gain (target - P), -max_speed, max_speed),   gain = alpha / (K dt + C),
+// where P is the particles' push on the wall against `direction`, and K and C are the sums over
+// the wall's contacts of their normal stiffness and dashpot (n k_n and n c_n for n linear
+// contacts; a Hertz contact counts the stiffness the critical step takes).
+// Where the wall's contacts are the only compliance, P_n = K u_n + C v_{n-1}, so the error
+// e = P - target obeys e_{n+1} = (1 - alpha) e_n + beta e_{n-1}, beta = alpha C / (K dt + C):
+// without dashpots it falls by (1 - alpha) every step (a time constant of dt / -ln(1 - alpha)),
+// and for 0 < alpha <= 1, 0 <= beta < alpha both roots lie inside the unit circle (Jury). A
+// dashpot counted as stiffness alone would not be: the gain would send the wall back and forth
+// between contact and none. A softer sample behind the contacts slows the servo by the ratio of
+// its stiffness to K. Touching nothing, the wall keeps the gain of its last contacts, and before
+// its first contact it advances at max_speed.
+struct WallServo {
+  bool on = false;
+  double target = 0;           // push, N per unit thickness
+  double dx = 0, dy = -1;      // direction of advance (unit)
+  double max_speed = 0;        // m/s
+  double alpha = 0.5;          // 0 < alpha <= 1
+};
+
 struct Wall {
   enum class Kind { segment, half_plane };
   std::string name;
@@ -27,8 +48,15 @@ struct Wall {
   // solid, into the space the disks occupy (a disk behind the face is pushed out along it).
   double ax = 0, ay = 0, bx = 0, by = 0;
   double nx = 0, ny = 1;
-  double vx = 0, vy = 0;  // prescribed velocity, m/s
+  double vx = 0, vy = 0;  // prescribed velocity, m/s (set by the servo each step where it has one)
+  WallServo servo;
 };
+
+// Length of a segment (0 for a half-plane).
+double wall_length(const Wall& w);
+// The normal stress the particles put on a segment: |F . n| / length (Pa, with the force per unit
+// thickness) for its reaction F.
+double segment_stress(const Wall& w, double fx, double fy);
 
 // The walls of a world and what they carry between steps.
 struct WallSet {
@@ -38,7 +66,9 @@ struct WallSet {
   // force the particles put on each wall this step (N per unit thickness), and the wall's
   // displacement since the start
   std::vector<double> fx, fy, ux, uy;
-  std::vector<double> partial;  // the reactions' per-block sums, kept between steps
+  // servo walls: K dt + C of this step's contacts, and the last nonzero one (the servo's gain)
+  std::vector<double> stiffness, servo_stiffness;
+  std::vector<double> partial;    // the per-block sums, kept between steps
   [[nodiscard]] bool empty() const { return walls.empty(); }
 };
 
@@ -53,7 +83,8 @@ WallSet make_walls(std::vector<Wall> walls, std::size_t particles, std::size_t m
 // thread count.
 void wall_contact_forces(Particles& p, const PairTable& table, WallSet& walls, double dt, int threads);
 
-// Moves each wall by its velocity over one step.
+// Sets each servo wall's velocity from this step's reaction, then moves every wall by its
+// velocity over one step.
 void advance_walls(WallSet& walls, double dt);
 
 }  // namespace dssi

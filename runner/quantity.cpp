@@ -9,7 +9,7 @@
 namespace dssi::runner {
 
 std::optional<Quantity> parse_quantity(const std::string& name, const NameIds& groups, std::size_t particles,
-                                     std::string& why, const NameIds& walls) {
+                                     std::string& why, std::span<const Wall> walls) {
   static const std::map<std::string, Field> fields = {
       {"x", Field::x}, {"y", Field::y}, {"vx", Field::vx}, {"vy", Field::vy},
       {"omega", Field::omega}, {"theta", Field::theta}, {"ux", Field::ux}, {"uy", Field::uy},
@@ -39,20 +39,24 @@ std::optional<Quantity> parse_quantity(const std::string& name, const NameIds& g
     // wall.<name>.<fx|fy|ux|uy>
     const auto b = name.rfind('.');
     const std::string wall = b > 5 ? name.substr(5, b - 5) : "", tail = name.substr(b + 1);
-    const auto it = walls.find(wall);
+    const auto it = std::find_if(walls.begin(), walls.end(), [&](const Wall& w) { return w.name == wall; });
     if (it == walls.end()) {
       why = "no wall named '" + wall + "'";
       return std::nullopt;
     }
     static const std::map<std::string, Field> wall_fields = {
-        {"fx", Field::fx}, {"fy", Field::fy}, {"ux", Field::ux}, {"uy", Field::uy}};
+        {"fx", Field::fx}, {"fy", Field::fy}, {"ux", Field::ux}, {"uy", Field::uy}, {"stress", Field::stress}};
     const auto f = wall_fields.find(tail);
     if (f == wall_fields.end()) {
-      why = "a wall's fields are fx fy (the particles' force on it) and ux uy (its displacement); not '" + tail + "'";
+      why = "a wall's fields are fx fy (the particles' force on it), ux uy (its displacement) and, for a segment, stress; not '" + tail + "'";
+      return std::nullopt;
+    }
+    if (f->second == Field::stress && it->kind != Wall::Kind::segment) {
+      why = "wall '" + wall + "' is a plane: it has no length, so no stress (record fx, fy)";
       return std::nullopt;
     }
     q.kind = Quantity::Kind::wall;
-    q.index = it->second;
+    q.index = static_cast<std::size_t>(it - walls.begin());
     q.field = f->second;
   } else {
     // group.<name>.<field> or particle.<index>.<field>
@@ -113,6 +117,7 @@ double field_of(const Particles& p, std::size_t i, Field f) {
     case Field::torque: return p.torque[i];
     case Field::height:
     case Field::width: return 0;  // group extents, computed over the group below
+    case Field::stress: return 0;  // walls only
   }
   return 0;
 }
@@ -180,6 +185,7 @@ double evaluate(const Quantity& q, const World& w) {
         case Field::fx: return ws.fx[q.index];
         case Field::fy: return ws.fy[q.index];
         case Field::ux: return ws.ux[q.index];
+        case Field::stress: return segment_stress(ws.walls[q.index], ws.fx[q.index], ws.fy[q.index]);
         default: return ws.uy[q.index];
       }
     }

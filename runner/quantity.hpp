@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "engine/world.hpp"
@@ -14,7 +15,7 @@ namespace dssi::runner {
 
 using NameIds = std::map<std::string, std::uint16_t>;
 
-enum class Field { x, y, vx, vy, omega, theta, ux, uy, fx, fy, torque, height, width };
+enum class Field { x, y, vx, vy, omega, theta, ux, uy, fx, fy, torque, height, width, stress };
 
 struct Quantity {
   enum class Kind {
@@ -28,10 +29,10 @@ struct Quantity {
 };
 
 // The quantity `name` names, given the scene's groups, particle count and flat walls; nullopt
-// with `why`. A wall's fields: fx, fy (the force the particles put on it, N per unit thickness)
-// and ux, uy (its displacement).
+// with `why`. A wall's fields: fx, fy (the force the particles put on it, N per unit thickness),
+// ux, uy (its displacement) and, for a segment, stress (|F . n| / length).
 std::optional<Quantity> parse_quantity(const std::string& name, const NameIds& groups, std::size_t particles,
-                                       std::string& why, const NameIds& walls = {});
+                                       std::string& why, std::span<const Wall> walls = {});
 
 // Value of one recorded quantity. Kinematic fields of a group are means over its particles;
 // force fields (fx, fy, torque) are sums, the group's resultant. Energies use the half-step

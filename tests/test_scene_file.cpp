@@ -274,41 +274,74 @@ record:
   every: 0.01
   quantities: [kinetic_energy, wall.floor.fy, wall.floor.fx, wall.left.fy, wall.right.uy]
 )";
-  const RunSpec spec = load_scene_file(test::write_file(dir, "box.yaml", box).string());
-  REQUIRE(spec.scene.walls.size() == 3);
-  CHECK(spec.scene.walls[0].kind == Wall::Kind::half_plane);
-  CHECK(spec.scene.walls[2].bx == 0.1);
-  double weight = 0;
-  for (double m : spec.scene.particles.mass) weight += m * 9.81;
-  World w(spec.scene);
-  w.run(spec.steps - 1000);
-  // the last 1,000 steps: the walls' impulse on the disks plus gravity's is their momentum
-  // change, exactly up to rounding (each kick adds F dt / m to v); the floor's mean reaction is
-  // then the weight up to that momentum change over the window, which settling made small
-  auto momentum = [&] {
-    double py = 0;
-    for (std::size_t i = 0; i < w.particles().size(); ++i) py += w.particles().mass[i] * w.particles().vy[i];
-    return py;
+  // Over the last 1,000 steps the walls' impulse on the disks plus gravity's is their momentum
+  // change, exactly up to rounding (each kick adds F dt / m to v). The floor's mean reaction is
+  // then the weight plus the lid's mean push, up to that momentum change over the window, which
+  // settling made small.
+  struct Balance {
+    double weight = 0, dp = 0, impulse = 0, floor = 0, lid = 0, window = 0;
   };
-  const double p0 = momentum();
-  double impulse = 0, floor = 0;
-  for (int n = 0; n < 1000; ++n) {
-    w.step();
-    floor += w.walls().fy[0] * w.dt();
-    impulse -= (w.walls().fy[0] + w.walls().fy[1] + w.walls().fy[2] + weight) * w.dt();
+  auto settle = [&](const std::string& text) {
+    const RunSpec spec = load_scene_file(test::write_file(dir, "box.yaml", text).string());
+    Balance b;
+    for (double m : spec.scene.particles.mass) b.weight += m * 9.81;
+    World w(spec.scene);
+    w.run(spec.steps - 1000);
+    auto momentum = [&] {
+      double py = 0;
+      for (std::size_t i = 0; i < w.particles().size(); ++i) py += w.particles().mass[i] * w.particles().vy[i];
+      return py;
+    };
+    const double p0 = momentum();
+    const WallSet& walls = w.walls();
+    for (int n = 0; n < 1000; ++n) {
+      w.step();
+      b.floor += walls.fy[0] * w.dt();
+      if (walls.walls.size() > 3) b.lid += walls.fy[3] * w.dt();  // the disks push the lid up
+      b.impulse -= b.weight * w.dt();
+      for (double f : walls.fy) b.impulse -= f * w.dt();
+    }
+    b.window = 1000 * w.dt();
+    b.dp = momentum() - p0;
+    // a frictionless wall takes no vertical force (to the rounding of its closest point)
+    CHECK(std::abs(walls.fy[1]) < 1e-12 * b.weight);
+    return b;
+  };
+  {
+    const RunSpec spec = load_scene_file(test::write_file(dir, "box.yaml", box).string());
+    REQUIRE(spec.scene.walls.size() == 3);
+    CHECK(spec.scene.walls[0].kind == Wall::Kind::half_plane);
+    CHECK(spec.scene.walls[2].bx == 0.1);
   }
-  const double window = 1000 * w.dt(), dp = momentum() - p0;
-  CHECK(dp == doctest::Approx(impulse).epsilon(1e-9).scale(weight * window));
-  CHECK(std::abs(floor / window + weight) <= std::abs(dp) / window + 1e-9 * weight);
-  CHECK(std::abs(dp) / window < 1e-3 * weight);  // and it is at rest: the floor carries the weight
-  // a frictionless wall takes no vertical force (to the rounding of its closest point)
-  CHECK(std::abs(w.walls().fy[1]) < 1e-12 * weight);
+  SUBCASE("the floor carries the weight") {
+    const Balance b = settle(box);
+    CHECK(b.dp == doctest::Approx(b.impulse).epsilon(1e-9).scale(b.weight * b.window));
+    CHECK(std::abs(b.floor / b.window + b.weight) <= std::abs(b.dp) / b.window + 1e-9 * b.weight);
+    CHECK(std::abs(b.dp) / b.window < 1e-3 * b.weight);  // and it is at rest
+  }
+  SUBCASE("under a servo lid at 1 kPa the floor carries the weight plus the lid's 100 N") {
+    std::string text = box;
+    text.insert(text.find("record:"),
+                "  - {name: lid, material: steel, segment: {from: [0, 0.12], to: [0.1, 0.12]}, "
+                "servo: {stress: 1000, direction: [0, -1], max_speed: 0.2}}\n");
+    text.replace(text.find("wall.right.uy"), 13, "wall.lid.stress");
+    const Balance b = settle(text);
+    CHECK(b.dp == doctest::Approx(b.impulse).epsilon(1e-9).scale(b.weight * b.window));
+    CHECK(std::abs(b.floor / b.window + b.weight + b.lid / b.window) <= std::abs(b.dp) / b.window + 1e-9 * b.weight);
+    CHECK(b.lid / b.window == doctest::Approx(100).epsilon(1e-3));  // at rest the servo holds its target
+  }
   for (auto [bad, what] : std::initializer_list<std::pair<const char*, const char*>>{
            {"  - {name: lid, material: steel, plane: {point: [0, 0], normal: [0, 0]}}\n", "walls[3].plane.normal: the normal is zero"},
            {"  - {name: lid, material: tin, segment: {from: [0, 0], to: [1, 0]}}\n", "walls[3].material: no material named 'tin'"},
            {"  - {name: lid, material: steel, segment: {from: [1, 0], to: [1, 0]}}\n", "walls[3].segment.to: the segment has no length"},
            {"  - {name: left, material: steel, segment: {from: [0, 0], to: [1, 0]}}\n", "walls[3].name: a second wall named 'left'"},
-           {"  - {name: lid, material: steel}\n", "walls[3]: a wall needs a segment"}}) {
+           {"  - {name: lid, material: steel}\n", "walls[3]: a wall needs a segment"},
+           {"  - {name: lid, material: steel, plane: {point: [0, 1], normal: [0, -1]}, servo: {stress: 1, direction: [0, -1], max_speed: 1}}\n",
+            "walls[3].servo.stress: a stress target needs a segment"},
+           {"  - {name: lid, material: steel, segment: {from: [0, 1], to: [1, 1]}, velocity: [0, 1], servo: {force: 1, direction: [0, -1], max_speed: 1}}\n",
+            "walls[3].servo: a wall has a velocity or a servo, not both"},
+           {"  - {name: lid, material: steel, segment: {from: [0, 1], to: [1, 1]}, servo: {force: 1, direction: [0, -1], max_speed: 1, gain_factor: 2}}\n",
+            "walls[3].servo.gain_factor: must be at most 1"}}) {
     std::string text = box;
     text.insert(text.find("record:"), bad);
     const std::string msg = error_of(test::write_file(dir, "bad.yaml", text));
@@ -318,5 +351,8 @@ record:
   std::string text = box;
   text.replace(text.find("wall.right.uy"), 13, "wall.roof.uy");
   CHECK(error_of(test::write_file(dir, "bad.yaml", text)).find("no wall named 'roof'") != std::string::npos);
+  text = box;
+  text.replace(text.find("wall.right.uy"), 13, "wall.floor.stress");
+  CHECK(error_of(test::write_file(dir, "bad.yaml", text)).find("wall 'floor' is a plane") != std::string::npos);
   fs::remove_all(dir);
 }

@@ -206,3 +206,48 @@ TEST_CASE("the wall pass is thread-independent: 3000 disks in a box of four segm
   CHECK(one.walls().fy == two.walls().fy);
   CHECK(one.walls().tangential == two.walls().tangential);
 }
+
+TEST_CASE("a servo wall closes at max_speed - then its force error follows the servo's recurrence") {
+  // Five disks held still (every motion component prescribed) under a servo segment: the five
+  // linear contacts are the only compliance, K = 5 k_n and C = 5 c_n, so once the speed is below
+  // its cap e_{n+1} = (1 - alpha) e_n + beta e_{n-1}, beta = alpha C / (K dt + C) (engine/wall.hpp):
+  // halving every step without dashpots.
+  const double k = 1e6, target = 50, max_speed = 0.01, dt = 1e-5, alpha = 0.5;
+  for (double c : {0.0, 20.0}) {
+    CAPTURE(c);
+    test::MaterialSpec spec;
+    spec.k_n = k;
+    spec.c_n = c;
+    Scene s = test::empty_scene(dt, {test::material(spec)});
+    for (int i = 0; i < 5; ++i) s.particles.add(test::disk(s, 0.025 * i, 0, kR));
+    GroupMotion held;
+    held.x = held.y = held.rotation = MotionKind::velocity;
+    s.motions = {held};
+    Wall lid = floor_segment(0.2);
+    lid.ay = lid.by = kR + 1e-4;  // 0.1 mm above the disks: 1,000 steps at max_speed
+    lid.servo = {.on = true, .target = target, .dx = 0, .dy = -1, .max_speed = max_speed, .alpha = alpha};
+    s.walls.push_back(lid);
+    World w(std::move(s));
+    w.run(500);
+    CHECK(w.walls().uy[0] == doctest::Approx(-max_speed * w.time()).epsilon(1e-12));
+    CHECK(w.walls().fy[0] == 0.0);
+    std::vector<double> error;
+    for (int n = 0; n < 3000; ++n) {
+      w.step();
+      if (w.walls().fy[0] > 0) error.push_back(w.walls().fy[0] - target);
+    }
+    REQUIRE(error.size() > 100);
+    const double response = 5 * k * dt + 5 * c;
+    CHECK(w.walls().stiffness[0] == doctest::Approx(response).epsilon(1e-9));
+    const double beta = alpha * 5 * c / response;
+    // the cap holds while |error| > max_speed (K dt + C) / alpha; from then on the recurrence
+    std::size_t n0 = 1;
+    while (std::abs(error[n0 - 1]) >= max_speed * response / alpha || std::abs(error[n0]) >= max_speed * response / alpha) ++n0;
+    for (std::size_t n = n0; n + 1 < n0 + 30; ++n) {
+      CAPTURE(n - n0);
+      const double expect = (1 - alpha) * error[n] + beta * error[n - 1];
+      CHECK(std::abs(error[n + 1] - expect) <= 1e-6 * (std::abs(error[n]) + std::abs(error[n - 1])) + 1e-10 * target);
+    }
+    CHECK(std::abs(error.back()) < 1e-10 * target);
+  }
+}

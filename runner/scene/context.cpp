@@ -41,7 +41,7 @@ std::uint16_t SectionReader::group_id(const std::string& name) {
 
 void SectionReader::quantity(const std::string& name, const Node& at, const std::string& path) {
   std::string why;
-  if (auto q = parse_quantity(name, group_ids_, spec_.scene.particles.size(), why, wall_ids_)) spec_.quantities.push_back(*q);
+  if (auto q = parse_quantity(name, group_ids_, spec_.scene.particles.size(), why, spec_.scene.walls)) spec_.quantities.push_back(*q);
   else in_.error(at, path, why);
 }
 

@@ -18,7 +18,7 @@ struct SceneContext {
   explicit SceneContext(const std::string& path) : in(path) { spec.source = path; }
   YamlReader in;
   RunSpec spec;
-  NameIds material_ids, group_ids, wall_ids;
+  NameIds material_ids, group_ids;
   bool state_loaded = false;  // one state: entry per scene
 };
 
@@ -26,7 +26,7 @@ class SectionReader {
  public:
   explicit SectionReader(SceneContext& cx)
       : in_(cx.in), spec_(cx.spec), material_ids_(cx.material_ids), group_ids_(cx.group_ids),
-        wall_ids_(cx.wall_ids), state_loaded_(cx.state_loaded) {}
+        state_loaded_(cx.state_loaded) {}
 
   [[nodiscard]] YamlReader& in() { return in_; }
   [[nodiscard]] const RunSpec& spec() const { return spec_; }
@@ -54,7 +54,6 @@ class SectionReader {
   RunSpec& spec_;
   NameIds& material_ids_;
   NameIds& group_ids_;
-  NameIds& wall_ids_;
   bool& state_loaded_;
 };
 

@@ -1,5 +1,6 @@
 #include "runner/scene/read_walls.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace dssi::runner {
@@ -21,12 +22,13 @@ class WallsReader : public SectionReader {
 
  private:
   void wall(const Node& e, const std::string& path) {
-    if (!in_.check_map(e, path, {"name", "material", "segment", "plane", "velocity"})) return;
+    if (!in_.check_map(e, path, {"name", "material", "segment", "plane", "velocity", "servo"})) return;
     Wall w;
     const auto name = in_.text(e, path, "name", true);
     const auto material = material_id(e, path, "material");
     if (!name || !material) return;
-    if (wall_ids_.count(*name)) {
+    const auto& walls = spec_.scene.walls;
+    if (std::any_of(walls.begin(), walls.end(), [&](const Wall& other) { return other.name == *name; })) {
       in_.error(e["name"], join(path, "name"), "a second wall named '" + *name + "'");
       return;
     }
@@ -64,8 +66,45 @@ class WallsReader : public SectionReader {
       return;
     }
     if (auto v = in_.vec2(e, path, "velocity")) w.vx = (*v)[0], w.vy = (*v)[1];
-    wall_ids_[w.name] = static_cast<std::uint16_t>(spec_.scene.walls.size());
+    if (const Node s = e["servo"]) {
+      if (e["velocity"]) {
+        in_.error(s, join(path, "servo"), "a wall has a velocity or a servo, not both");
+        return;
+      }
+      if (!servo(s, join(path, "servo"), w)) return;
+    }
     spec_.scene.walls.push_back(w);
+  }
+
+  // servo: {force: N | stress: Pa, direction: [x, y], max_speed: m/s, gain_factor: 0.5}
+  bool servo(const Node& s, const std::string& p, Wall& w) {
+    if (!in_.check_map(s, p, {"force", "stress", "direction", "max_speed", "gain_factor"})) return false;
+    if (s["force"].IsDefined() == s["stress"].IsDefined()) {
+      in_.error(s, p, "a servo needs its target as force: N or stress: Pa (one of them)");
+      return false;
+    }
+    WallServo& v = w.servo;
+    v.on = true;
+    if (s["stress"]) {
+      if (w.kind != Wall::Kind::segment) {
+        in_.error(s["stress"], join(p, "stress"), "a stress target needs a segment (its length); give a plane a force");
+        return false;
+      }
+      v.target = in_.non_negative_number(s, p, "stress") * wall_length(w);
+    } else {
+      v.target = in_.non_negative_number(s, p, "force");
+    }
+    const auto d = in_.vec2(s, p, "direction", true);
+    if (!d) return false;
+    if ((*d)[0] == 0 && (*d)[1] == 0) {
+      in_.error(s["direction"], join(p, "direction"), "the direction of advance is zero");
+      return false;
+    }
+    v.dx = (*d)[0], v.dy = (*d)[1];
+    v.max_speed = in_.positive_number(s, p, "max_speed");
+    v.alpha = in_.positive_number(s, p, "gain_factor", v.alpha);
+    if (v.alpha > 1) in_.error(s["gain_factor"], join(p, "gain_factor"), "must be at most 1 (the error would overshoot)");
+    return true;
   }
 };
 
