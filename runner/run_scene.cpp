@@ -110,6 +110,24 @@ void write_inputs(JsonWriter& j, const RunSpec& spec, const World& w) {
     j.begin_object().field("name", s.groups[g]).field("particles", count).field("fixed", fixed).end_object();
   }
   j.end_array();
+  // flat walls as they stand at the end of the run, with what moves them
+  j.key("walls").begin_array();
+  for (const Wall& wall : w.walls().walls) {
+    j.begin_object().field("name", wall.name).field("material", s.materials[wall.material].name);
+    if (wall.kind == Wall::Kind::segment) {
+      j.field("kind", std::string("segment"));
+      j.key("from").begin_array().value(wall.ax).value(wall.ay).end_array();
+      j.key("to").begin_array().value(wall.bx).value(wall.by).end_array();
+    } else {
+      j.field("kind", std::string("plane"));
+      j.key("point").begin_array().value(wall.ax).value(wall.ay).end_array();
+      j.key("normal").begin_array().value(wall.nx).value(wall.ny).end_array();
+    }
+    if (wall.servo.on) j.field("servo_force", wall.servo.target);
+    else j.key("velocity").begin_array().value(wall.vx).value(wall.vy).end_array();
+    j.end_object();
+  }
+  j.end_array();
   j.field("loads", static_cast<std::uint64_t>(s.loads.size()));
   j.field("motions", static_cast<std::uint64_t>(s.motions.size()));
   j.end_object();

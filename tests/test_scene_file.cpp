@@ -356,3 +356,39 @@ record:
   CHECK(error_of(test::write_file(dir, "bad.yaml", text)).find("wall 'floor' is a plane") != std::string::npos);
   fs::remove_all(dir);
 }
+
+TEST_CASE("summary.json lists the walls - where they ended and what moved them") {
+  const auto dir = test::fresh_dir("walls_summary");
+  // no particle touches the lid: its servo closes at max_speed, 0.1 m/s x 0.01 s = 1 mm
+  const RunSpec spec = load_scene_file(test::write_file(dir, "s.yaml", R"(dt: 2.0e-5
+duration: 0.01
+materials:
+  sand: {density: 2500, k_n: 1.0e6}
+particles:
+  - disk: {material: sand, x: 0.02, y: 0.02, radius: 0.01}
+walls:
+  - {name: floor, material: sand, plane: {point: [0, 0], normal: [0, 1]}, velocity: [0.5, 0]}
+  - {name: lid, material: sand, segment: {from: [0, 0.1], to: [0.1, 0.1]}, servo: {force: 5, direction: [0, -1], max_speed: 0.1}}
+)").string());
+  RunOptions opt;
+  opt.out = dir / "out";
+  opt.progress_seconds = 1e9;
+  REQUIRE(run_scene(spec, opt).ok);
+  std::string json = test::read_file(opt.out / "summary.json");
+  json.erase(std::remove_if(json.begin(), json.end(), [](char c) { return c == ' ' || c == '\n'; }), json.end());
+  CAPTURE(json.substr(json.find("\"walls\"")));
+  // the value after `prefix`, which must be in the summary
+  auto number_after = [&](const std::string& prefix) {
+    const auto at = json.find(prefix);
+    REQUIRE(at != std::string::npos);
+    return std::stod(json.substr(at + prefix.size()));
+  };
+  // 500 steps of 0.5 m/s x dt, summed: equal to 5 mm up to the rounding of the sum
+  CHECK(number_after(R"("name":"floor","material":"sand","kind":"plane","point":[)") == doctest::Approx(0.005).epsilon(1e-12));
+  CHECK(json.find(R"("normal":[0,1],"velocity":[0.5,0])") != std::string::npos);
+  const double y = number_after(R"("name":"lid","material":"sand","kind":"segment","from":[0,)");
+  CHECK(y == doctest::Approx(0.1 - 0.1 * 0.01).epsilon(1e-12));
+  const auto lid = json.find(R"("name":"lid")");
+  CHECK(json.find(R"("servo_force":5)", lid) != std::string::npos);
+  fs::remove_all(dir);
+}
