@@ -21,6 +21,12 @@ struct SavedBond {
   std::uint32_t i = 0, j = 0;  // i < j
   double rest_gap = 0, tangential = 0, rolling = 0;
 };
+// A flat wall's contact history with particle i, by the wall's name.
+struct SavedWallContact {
+  std::string wall;
+  std::uint32_t i = 0;
+  double tangential = 0, rolling = 0;
+};
 
 struct Scene {
   double thickness = 1.0;  // out-of-plane thickness (m): mass = rho * pi r^2 * thickness
@@ -42,6 +48,7 @@ struct Scene {
   std::vector<GroupMotion> motions;
   std::vector<Wall> walls;
   std::vector<SavedContact> contact_history;  // applied to the first contact list
+  std::vector<SavedWallContact> wall_history;  // applied to the walls of the same names
   // Particles [0, restored_particles) come from a saved state: their bonds are saved_bonds, and
   // new bonds are made only for pairs involving a later particle.
   std::size_t restored_particles = 0;

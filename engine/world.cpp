@@ -57,6 +57,16 @@ World::World(Scene scene, int threads) : scene_(std::move(scene)), threads_(thre
   critical_ = critical_time_step(p_, table_, kinematic_particles(p_, scene_.motions), in_contact);
   walls_ = make_walls(std::move(scene_.walls), p_.size(), nm);
   scene_.walls.clear();
+  for (const auto& h : scene_.wall_history) {
+    if (h.i >= p_.size()) throw SceneError("saved wall contact with an invalid particle", "particles");
+    const auto& ws = walls_.walls;
+    const auto it = std::find_if(ws.begin(), ws.end(), [&](const Wall& w) { return w.name == h.wall; });
+    if (it == ws.end()) continue;  // this scene has no such wall: its history has ended
+    const auto k = static_cast<std::size_t>(it - ws.begin());
+    walls_.tangential[k * p_.size() + h.i] = h.tangential;
+    walls_.rolling[k * p_.size() + h.i] = h.rolling;
+  }
+  scene_.wall_history.clear();
   if (scene_.dt > critical_.dt && !scene_.allow_unstable_dt) {
     const auto& a = scene_.materials[critical_.material_a].name;
     const auto& b = scene_.materials[critical_.material_b].name;
@@ -121,6 +131,17 @@ std::vector<SavedBond> World::saved_bonds() const {
   std::vector<SavedBond> out;
   for (std::size_t b = 0; b < bonds_.size(); ++b)
     out.push_back({bonds_.i[b], bonds_.j[b], bonds_.rest_gap[b], bonds_.tangential[b], bonds_.rolling[b]});
+  return out;
+}
+
+std::vector<SavedWallContact> World::saved_wall_contacts() const {
+  std::vector<SavedWallContact> out;
+  const std::size_t n = p_.size();
+  for (std::size_t k = 0; k < walls_.walls.size(); ++k)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double t = walls_.tangential[k * n + i], r = walls_.rolling[k * n + i];
+      if (t != 0.0 || r != 0.0) out.push_back({walls_.walls[k].name, static_cast<std::uint32_t>(i), t, r});
+    }
   return out;
 }
 

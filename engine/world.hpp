@@ -65,6 +65,7 @@ class World {
   // The state a later scene needs to resume exactly: every pair with history, every bond.
   [[nodiscard]] std::vector<SavedContact> saved_contacts() const;
   [[nodiscard]] std::vector<SavedBond> saved_bonds() const;
+  [[nodiscard]] std::vector<SavedWallContact> saved_wall_contacts() const;
 
   // For benchmarks and tests: run the kernel with every slot compiled in (same physics), with
   // the history storage it needs.

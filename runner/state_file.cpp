@@ -25,6 +25,11 @@ void write_state(const std::filesystem::path& path, const World& w) {
   out += "bonds\ni,j,rest_gap,tangential,rolling\n";
   for (const auto& b : w.saved_bonds())
     out += fmt::format("{},{},{},{},{}\n", b.i, b.j, b.rest_gap, b.tangential, b.rolling);
+  // only where the scene has walls, so that a state without them stays as it was
+  if (!w.walls().empty()) {
+    out += "walls\nwall,i,tangential,rolling\n";
+    for (const auto& c : w.saved_wall_contacts()) out += fmt::format("{},{},{},{}\n", c.wall, c.i, c.tangential, c.rolling);
+  }
   write_file_atomically(path, out);
 }
 
@@ -58,7 +63,7 @@ LoadedState read_state(const std::filesystem::path& path) {
       st.thickness = num(thv, where);
       continue;
     }
-    if (line == "particles" || line == "contacts" || line == "bonds") {
+    if (line == "particles" || line == "contacts" || line == "bonds" || line == "walls") {
       section = line;
       header_seen = false;
       continue;
@@ -92,8 +97,11 @@ LoadedState read_state(const std::filesystem::path& path) {
       if (f.size() != 5) throw std::runtime_error(where + ": a bond needs 5 fields");
       st.bonds.push_back({static_cast<std::uint32_t>(num(f[0], where)), static_cast<std::uint32_t>(num(f[1], where)),
                           num(f[2], where), num(f[3], where), num(f[4], where)});
+    } else if (section == "walls") {
+      if (f.size() != 4) throw std::runtime_error(where + ": a wall contact needs 4 fields");
+      st.walls.push_back({std::string(f[0]), static_cast<std::uint32_t>(num(f[1], where)), num(f[2], where), num(f[3], where)});
     } else {
-      throw std::runtime_error(where + ": data before a section name (particles, contacts, bonds)");
+      throw std::runtime_error(where + ": data before a section name (particles, contacts, bonds, walls)");
     }
   }
   return st;

@@ -29,6 +29,7 @@ struct LoadedState {
   std::vector<std::string> materials, groups;  // names, per particle
   std::vector<SavedContact> contacts;           // indices relative to the state's first particle
   std::vector<SavedBond> bonds;
+  std::vector<SavedWallContact> walls;          // flat walls' history, by wall name
   double thickness = 1;
 };
 

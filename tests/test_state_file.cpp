@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <cmath>
@@ -69,6 +70,32 @@ TEST_CASE("a state file round-trips: save at step 8000 and run 2000 more = run 1
   CHECK(st.particles.size() > 300);
   CHECK(st.contacts.size() > 100);
   CHECK(st.bonds.size() == 6 * 1 + 5 * 2);  // a 6 x 2 rectangular block: 10 along rows, 6 across
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a state file carries flat walls' history: resumed = straight - bit for bit") {
+  // the same settling grains in a box of flat walls (friction and EPSD rolling against them):
+  // the wall contacts' springs must survive the save
+  auto scene = [](const std::string& steps, const std::string& particles) {
+    return "gravity: [0, -9.81]\ndt: 2.0e-5\nsteps: " + steps + "\nsearch: {skin: 0.0005}\nsave_state: true\n" +
+           kMaterials + "particles:\n" + particles + R"(walls:
+  - {name: floor, material: wall, plane: {point: [0, 0], normal: [0, 1]}}
+  - {name: left, material: wall, segment: {from: [0, 0], to: [0, 0.3]}}
+  - {name: right, material: wall, segment: {from: [0.2, 0], to: [0.2, 0.3]}}
+)";
+  };
+  const std::string grains =
+      "  - random: {material: sand, lower: [0.002, 0.002], upper: [0.198, 0.15], count: 300, diameter: [0.006, 0.009], seed: 4}\n";
+  const fs::path dir = dssi::test::fresh_dir("roundtrip_walls");
+  REQUIRE(run_text(dir, "first", scene("8000", grains)).ok);
+  REQUIRE(run_text(dir, "straight", scene("10000", grains)).ok);
+  REQUIRE(run_text(dir, "resumed", scene("2000", "  - state: {file: first/state.csv}\n")).ok);
+  const std::string a = body(dir / "straight" / "state.csv"), b = body(dir / "resumed" / "state.csv");
+  CHECK(a.find("\nwalls\n") != std::string::npos);
+  CHECK(a == b);
+  const LoadedState st = read_state(dir / "first" / "state.csv");
+  CHECK(st.walls.size() > 20);  // grains on the floor and against the side walls
+  CHECK(std::any_of(st.walls.begin(), st.walls.end(), [](const auto& c) { return c.wall == "left"; }));
   fs::remove_all(dir);
 }
 

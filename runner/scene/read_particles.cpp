@@ -355,6 +355,7 @@ class ParticlesReader : public SectionReader {
     }
     spec_.scene.contact_history = st.contacts;
     spec_.scene.saved_bonds = st.bonds;
+    spec_.scene.wall_history = st.walls;
     spec_.scene.restored_particles = st.particles.size();
     if (st.thickness != spec_.scene.thickness)
       in_.error(g["file"], join(path, "file"), fmt::format("the state was made with thickness {} m, this scene has {} m", st.thickness, spec_.scene.thickness));
@@ -384,6 +385,11 @@ class ParticlesReader : public SectionReader {
         b.i = static_cast<std::uint32_t>(new_index[b.i]);
         b.j = static_cast<std::uint32_t>(new_index[b.j]);
         kept.bonds.push_back(b);
+      }
+    for (auto c : st.walls)
+      if (new_index[c.i] >= 0) {
+        c.i = static_cast<std::uint32_t>(new_index[c.i]);
+        kept.walls.push_back(c);
       }
     st = std::move(kept);
   }

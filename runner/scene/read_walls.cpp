@@ -32,6 +32,10 @@ class WallsReader : public SectionReader {
       in_.error(e["name"], join(path, "name"), "a second wall named '" + *name + "'");
       return;
     }
+    if (name->find_first_of(",\n") != std::string::npos) {
+      in_.error(e["name"], join(path, "name"), "a wall's name may not hold a comma (state files list walls by name)");
+      return;
+    }
     w.name = *name;
     w.material = *material;
     if (e["segment"] && e["plane"]) {
