@@ -11,6 +11,8 @@ add_library(dssi_engine STATIC
   contact/law.cpp
   contact/registry.cpp
   forces.cpp
+  forces_periodic.cpp
+  periodic_cell.cpp
   stability.cpp
   world.cpp
 )

@@ -1,5 +1,7 @@
 #include "engine/bond_list.hpp"
 
+#include "engine/scene_error.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -81,24 +83,27 @@ std::size_t BondList::remove_broken(std::size_t n) {
 }
 
 BondList make_bonds(const Particles& p, const PairTable& table, double tolerance, CellGrid& grid,
-                    std::size_t first_new) {
+                    std::size_t first_new, const GridWrap& wrap) {
   BondList bonds;
   const std::size_t n = p.size();
   double r_max = 0;
   for (double r : p.radius) r_max = std::max(r, r_max);
   const double reach = tolerance * r_max;
-  bin_particles(p, 2 * r_max + reach, grid);
+  for (int a = 0; a < 2; ++a)
+    if (wrap.axis[a] && wrap.length[a] < 3 * (2 * r_max + reach))
+      throw SceneError("the periodic cell is shorter than 3 bond search cells (3 x (largest diameter + bond reach))", "periodic");
+  bin_particles(p, 2 * r_max + reach, grid, 0, wrap);
   for (std::uint32_t a = 0; a < n; ++a) {
-    std::vector<std::uint32_t> found;
-    for_each_near(grid, p.x[a], p.y[a], [&](std::uint32_t b) {
+    std::vector<std::pair<std::uint32_t, double>> found;  // partner, rest gap (to its nearest image)
+    for_each_near_image(grid, p.x[a], p.y[a], [&](std::uint32_t b, int sx, int sy) {
       if (b <= a || b < first_new || !table(p.material[a], p.material[b]).bonded()) return;
       if (p.fixed[a] && p.fixed[b]) return;
-      const double gap = std::hypot(p.x[b] - p.x[a], p.y[b] - p.y[a]) - p.radius[a] - p.radius[b];
-      if (gap <= tolerance * std::min(p.radius[a], p.radius[b])) found.push_back(b);
+      const double dx = p.x[b] + sx * wrap.length[0] - p.x[a], dy = p.y[b] + sy * wrap.length[1] - p.y[a];
+      const double gap = std::hypot(dx, dy) - p.radius[a] - p.radius[b];
+      if (gap <= tolerance * std::min(p.radius[a], p.radius[b])) found.emplace_back(b, gap);
     });
     std::sort(found.begin(), found.end());
-    for (std::uint32_t b : found)
-      bonds.add(a, b, std::hypot(p.x[b] - p.x[a], p.y[b] - p.y[a]) - p.radius[a] - p.radius[b]);
+    for (const auto& [b, gap] : found) bonds.add(a, b, gap);
   }
   bonds.index(n);
   return bonds;

@@ -39,8 +39,9 @@ class BondList {
 // Bonds every pair of particles whose materials form bonds and whose surface gap is at most
 // `tolerance` times the smaller radius (overlapping pairs included).
 // With first_new > 0, only pairs with a particle at or after first_new are considered (the others
-// came bonded, or not, from a saved state).
+// came bonded, or not, from a saved state). In a periodic cell (`wrap`) pairs are found across
+// its seams, to the nearest image; the particles must lie inside it.
 BondList make_bonds(const Particles& p, const PairTable& table, double tolerance, CellGrid& grid,
-                    std::size_t first_new = 0);
+                    std::size_t first_new = 0, const GridWrap& wrap = {});
 
 }  // namespace dssi

@@ -42,7 +42,7 @@ CellRange CellGrid::range(std::int64_t x, std::int64_t y) const {
   return {cell_start[k], cell_start[k + 1]};
 }
 
-void bin_particles(const Particles& p, double cell, CellGrid& grid, int threads) {
+void bin_particles(const Particles& p, double cell, CellGrid& grid, int threads, const GridWrap& wrap) {
   const std::size_t n = p.size();
   double xmin = std::numeric_limits<double>::max(), ymin = xmin;
   double xmax = std::numeric_limits<double>::lowest(), ymax = xmax;
@@ -59,14 +59,25 @@ void bin_particles(const Particles& p, double cell, CellGrid& grid, int threads)
   grid.cell = cell > 0 ? cell : 1.0;
   double fx = std::floor((xmax - xmin) / grid.cell) + 1;
   double fy = std::floor((ymax - ymin) / grid.cell) + 1;
+  grid.wrap_x = wrap.axis[0];
+  grid.wrap_y = wrap.axis[1];
+  // a wrapped axis: whole cells over the cell's length (the caller checked there are >= 3)
+  if (wrap.axis[0]) {
+    grid.x0 = wrap.lower[0];
+    fx = std::floor(wrap.length[0] / grid.cell);
+  }
+  if (wrap.axis[1]) {
+    grid.y0 = wrap.lower[1];
+    fy = std::floor(wrap.length[1] / grid.cell);
+  }
   // Keys y * nx + x must fit in 63 bits. Only a run that is blowing up (positions of 1e100 and
   // beyond, or non-finite) gets here; it stays defined with coarser cells until the blow-up
   // check stops it.
   if (!std::isfinite(fx * fy)) fx = fy = 1;
   while (fx * fy > 1e18) {
     grid.cell *= 1e3;
-    fx = std::floor((xmax - xmin) / grid.cell) + 1;
-    fy = std::floor((ymax - ymin) / grid.cell) + 1;
+    fx = wrap.axis[0] ? std::max(1.0, std::floor(wrap.length[0] / grid.cell)) : std::floor((xmax - xmin) / grid.cell) + 1;
+    fy = wrap.axis[1] ? std::max(1.0, std::floor(wrap.length[1] / grid.cell)) : std::floor((ymax - ymin) / grid.cell) + 1;
   }
   grid.nx = static_cast<std::int64_t>(fx);
   grid.ny = static_cast<std::int64_t>(fy);

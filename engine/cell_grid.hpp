@@ -18,10 +18,13 @@ struct CellRange {
 // looked up directly. Sparse beyond that (a grain fallen far away would otherwise make the grid
 // huge): only occupied cells are stored, as sorted keys, looked up by binary search. The cell
 // size never grows, so the search cost stays linear in the number of particles either way.
+// On a periodic axis the grid spans the cell exactly: floor(L / cell) >= 3 cells, the last one
+// wider by the remainder, and the neighbours of its edge cells wrap around.
 struct CellGrid {
   double x0 = 0, y0 = 0, cell = 1;
   std::int64_t nx = 1, ny = 1;
   bool sparse = false;
+  bool wrap_x = false, wrap_y = false;
   std::vector<std::uint32_t> cell_start;    // dense: nx*ny + 1 offsets; sparse: one per occupied cell + 1
   std::vector<std::int64_t> occupied;       // sparse: keys y * nx + x of occupied cells, ascending
   std::vector<std::uint32_t> members;       // particle ids, ascending within a cell
@@ -51,8 +54,50 @@ inline void for_each_near(const CellGrid& g, double x, double y, Fn&& fn) {
   });
 }
 
-// Bins all particles into square cells of side `cell`.
-void bin_particles(const Particles& p, double cell, CellGrid& grid, int threads = 0);
+// The neighbour cells of (cx, cy) on a grid whose axes may wrap: fn(x, y, sx, sy) with sx, sy
+// the image (-1, 0, +1 cell lengths) at which that cell's particles lie next to (cx, cy).
+template <class Fn>
+inline void for_each_neighbour_cell_image(const CellGrid& g, std::int64_t cx, std::int64_t cy, Fn&& fn) {
+  for (std::int64_t dy = -1; dy <= 1; ++dy) {
+    std::int64_t y = cy + dy;
+    int sy = 0;
+    if (y < 0 || y >= g.ny) {
+      if (!g.wrap_y) continue;
+      sy = y < 0 ? -1 : 1;
+      y -= sy * g.ny;
+    }
+    for (std::int64_t dx = -1; dx <= 1; ++dx) {
+      std::int64_t x = cx + dx;
+      int sx = 0;
+      if (x < 0 || x >= g.nx) {
+        if (!g.wrap_x) continue;
+        sx = x < 0 ? -1 : 1;
+        x -= sx * g.nx;
+      }
+      fn(x, y, sx, sy);
+    }
+  }
+}
+
+// Calls fn(j, sx, sy) for every particle j binned around the point (x, y), with the image of j
+// that lies next to it.
+template <class Fn>
+inline void for_each_near_image(const CellGrid& g, double x, double y, Fn&& fn) {
+  for_each_neighbour_cell_image(g, g.cx(x), g.cy(y), [&](std::int64_t cx, std::int64_t cy, int sx, int sy) {
+    const CellRange cell = g.range(cx, cy);
+    for (std::uint32_t k = cell.begin; k < cell.end; ++k) fn(g.members[k], sx, sy);
+  });
+}
+
+// The periodic axes a grid wraps: their lower edge and length.
+struct GridWrap {
+  bool axis[2] = {false, false};
+  double lower[2] = {0, 0}, length[2] = {0, 0};
+};
+
+// Bins all particles into square cells of side `cell`; along a wrapped axis the grid spans the
+// cell [lower, lower + length) instead of the particles' extent (they must lie inside it).
+void bin_particles(const Particles& p, double cell, CellGrid& grid, int threads = 0, const GridWrap& wrap = {});
 
 // Largest diameter in the scene: the paper's cell size.
 double max_diameter(const Particles& p);

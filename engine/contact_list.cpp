@@ -8,21 +8,29 @@
 namespace dssi {
 namespace {
 
-// Calls fn(j) for every j > i within r_i + r_j + skin that may interact with i.
+// Calls fn(j, sx, sy) for every j > i within r_i + r_j + skin that may interact with i, with
+// the image of j (in cell lengths) that lies within reach: on a grid of >= 3 cells per wrapped
+// axis each j appears once.
 template <class Fn>
-void for_each_neighbour(const Particles& p, const CellGrid& g, double skin, const BondList* bonds,
-                        std::uint32_t i, Fn&& fn) {
+void for_each_neighbour(const Particles& p, const CellGrid& g, const GridWrap& wrap, double skin,
+                        const BondList* bonds, std::uint32_t i, Fn&& fn) {
   const double xi = p.x[i], yi = p.y[i], ri = p.radius[i];
   const bool fixed_i = p.fixed[i] != 0;
-  for_each_near(g, xi, yi, [&](std::uint32_t j) {
+  for_each_near_image(g, xi, yi, [&](std::uint32_t j, int sx, int sy) {
     if (j <= i) return;
     if (fixed_i && p.fixed[j]) return;
-    const double dx = p.x[j] - xi, dy = p.y[j] - yi, reach = ri + p.radius[j] + skin;
+    const double dx = p.x[j] + sx * wrap.length[0] - xi, dy = p.y[j] + sy * wrap.length[1] - yi;
+    const double reach = ri + p.radius[j] + skin;
     if (dx * dx + dy * dy >= reach * reach) return;
     if (bonds && bonds->bonded(i, j)) return;
-    fn(j);
+    fn(j, sx, sy);
   });
 }
+
+struct Neighbour {
+  std::uint32_t j;
+  std::int8_t sx, sy;
+};
 
 template <class T>
 void release(std::vector<T>& v) {
@@ -48,27 +56,43 @@ void rebuild_contact_list(const Particles& p, const ContactListOptions& opt,
   release(list.tj);
   release(list.by_partner);
   release(list.by_partner_offset);
-  bin_particles(p, max_diameter(p) + opt.skin, grid, opt.threads);
+  bin_particles(p, max_diameter(p) + opt.skin, grid, opt.threads, opt.wrap);
+  const bool periodic = opt.wrap.axis[0] || opt.wrap.axis[1];
 
   // Pass 1: count each particle's pairs; pass 2: fill them, sorted by j.
   std::vector<std::uint32_t> offset(n + 1, 0);
 #pragma omp parallel for schedule(static) if (worth_parallel(n)) num_threads(thread_count(opt.threads))
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t count = 0;
-    for_each_neighbour(p, grid, opt.skin, bonds, static_cast<std::uint32_t>(i),
-                       [&](std::uint32_t) { ++count; });
+    for_each_neighbour(p, grid, opt.wrap, opt.skin, bonds, static_cast<std::uint32_t>(i),
+                       [&](std::uint32_t, int, int) { ++count; });
     offset[i + 1] = count;
   }
   for (std::size_t i = 0; i < n; ++i) offset[i + 1] += offset[i];
   const std::size_t m = offset[n];
   std::vector<std::uint32_t> partner(m);
+  std::vector<std::int8_t> image_x(periodic ? m : 0), image_y(periodic ? m : 0);
 #pragma omp parallel for schedule(static) if (worth_parallel(n)) num_threads(thread_count(opt.threads))
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t* out = partner.data() + offset[i];
     std::uint32_t k = 0;
-    for_each_neighbour(p, grid, opt.skin, bonds, static_cast<std::uint32_t>(i),
-                       [&](std::uint32_t j) { out[k++] = j; });
-    std::sort(out, out + k);
+    if (!periodic) {
+      for_each_neighbour(p, grid, opt.wrap, opt.skin, bonds, static_cast<std::uint32_t>(i),
+                         [&](std::uint32_t j, int, int) { out[k++] = j; });
+      std::sort(out, out + k);
+      continue;
+    }
+    std::vector<Neighbour> near;
+    for_each_neighbour(p, grid, opt.wrap, opt.skin, bonds, static_cast<std::uint32_t>(i), [&](std::uint32_t j, int sx, int sy) {
+      near.push_back({j, static_cast<std::int8_t>(sx), static_cast<std::int8_t>(sy)});
+    });
+    std::sort(near.begin(), near.end(), [](const Neighbour& a, const Neighbour& b) { return a.j < b.j; });
+    for (const Neighbour& e : near) {
+      out[k] = e.j;
+      image_x[offset[i] + k] = e.sx;
+      image_y[offset[i] + k] = e.sy;
+      ++k;
+    }
   }
 
   // Carry history over: old and new pairs of i are both sorted by j, so one merge walk per i.
@@ -92,6 +116,8 @@ void rebuild_contact_list(const Particles& p, const ContactListOptions& opt,
 
   list.offset = std::move(offset);
   list.partner = std::move(partner);
+  list.image_x = std::move(image_x);
+  list.image_y = std::move(image_y);
   list.tangential = std::move(tangential);
   list.rolling = std::move(rolling);
 
@@ -118,6 +144,18 @@ void rebuild_contact_list(const Particles& p, const ContactListOptions& opt,
     for (std::size_t i = 0; i < n; ++i)
       for (std::uint32_t c = split[i]; c < list.offset[i + 1]; ++c)
         by_partner[fill[list.partner[c]]++] = slot_base[i] + (c - split[i]);
+  }
+
+  list.as_partner_offset.clear();
+  list.as_partner.clear();
+  if (periodic) {
+    std::vector<std::uint32_t> a_offset(n + 1, 0), as(m);
+    for (std::size_t c = 0; c < m; ++c) ++a_offset[list.partner[c] + 1];
+    for (std::size_t i = 0; i < n; ++i) a_offset[i + 1] += a_offset[i];
+    std::vector<std::uint32_t> fill(a_offset.begin(), a_offset.end() - 1);
+    for (std::uint32_t c = 0; c < m; ++c) as[fill[list.partner[c]]++] = c;
+    list.as_partner_offset = std::move(a_offset);
+    list.as_partner = std::move(as);
   }
 
   list.block_bits = bits;

@@ -49,8 +49,22 @@ struct ContactList {
   // positions at the last build, for the skin criterion
   std::vector<double> x_built, y_built;
   std::uint64_t builds = 0;
+  // Periodic cells (engine/periodic_cell.hpp): per pair, the image of j that i touches, in cell
+  // lengths along x and y (empty when no axis is periodic); the cell's lengths and its strain
+  // rate as this step's force pass sees them; and that pass's per-block sums (kCellSums each).
+  std::vector<std::int8_t> image_x, image_y;
+  // the pairs in which each particle is the partner j, ascending (periodic cells only: a
+  // particle wrapped across a seam renumbers the images of all its pairs)
+  std::vector<std::uint32_t> as_partner_offset, as_partner;
+  double cell_length[2] = {0, 0};
+  double strain_rate[2] = {0, 0};
+  std::vector<double> cell_sums;
 
   [[nodiscard]] std::size_t size() const { return partner.size(); }
+  [[nodiscard]] bool periodic() const { return !image_x.empty(); }
+  // The branch vector from i to the image of j that pair c joins.
+  [[nodiscard]] double shift_x(std::uint32_t c) const { return image_x.empty() ? 0.0 : image_x[c] * cell_length[0]; }
+  [[nodiscard]] double shift_y(std::uint32_t c) const { return image_y.empty() ? 0.0 : image_y[c] * cell_length[1]; }
 };
 
 // Calls fn(i, j, c) for every listed pair, i < j, c its index in the list, in list order.
@@ -61,11 +75,12 @@ inline void for_each_pair(const ContactList& l, Fn&& fn) {
 }
 
 // Calls fn(i, j, c, d2) for the listed pairs whose disks overlap now (d2: the squared centre
-// distance), by the contact kernel's own test.
+// distance, to j's image in a periodic cell), by the contact kernel's own test.
 template <class Fn>
 inline void for_each_touching(const Particles& p, const ContactList& l, Fn&& fn) {
   for_each_pair(l, [&](std::uint32_t i, std::uint32_t j, std::uint32_t c) {
-    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], reach = p.radius[i] + p.radius[j];
+    const double dx = p.x[j] - p.x[i] + l.shift_x(c), dy = p.y[j] - p.y[i] + l.shift_y(c);
+    const double reach = p.radius[i] + p.radius[j];
     const double d2 = dx * dx + dy * dy;
     if (d2 < reach * reach) fn(i, j, c, d2);
   });
@@ -76,6 +91,9 @@ struct ContactListOptions {
   bool tangential_history = false;
   bool rolling_history = false;
   int threads = 0;  // 0: OpenMP's default
+  // periodic axes: pairs are found across the cell's seams, to the nearest image (the particles
+  // must lie inside the cell, and it must span at least 3 search cells on each such axis)
+  GridWrap wrap = {};
 };
 
 // Rebuilds the pair list from the particles' current positions, carrying over the history of

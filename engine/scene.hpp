@@ -1,6 +1,7 @@
 #pragma once
 // Everything the engine needs to run: plain data, built by the runner from a scene file or by a
 // test directly. The engine never reads files.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -8,6 +9,7 @@
 #include "engine/loads.hpp"
 #include "engine/materials.hpp"
 #include "engine/particles.hpp"
+#include "engine/periodic_cell.hpp"
 #include "engine/wall.hpp"
 
 namespace dssi {
@@ -47,6 +49,10 @@ struct Scene {
   std::vector<GroupLoad> loads;
   std::vector<GroupMotion> motions;
   std::vector<Wall> walls;
+  PeriodicCell periodic;  // no axis periodic by default
+  // a periodic cell where a saved run left it (lengths, rates, servo gains, particle images);
+  // empty: the cell as `periodic` gives it
+  std::optional<CellState> saved_cell;
   std::vector<SavedContact> contact_history;  // applied to the first contact list
   std::vector<SavedWallContact> wall_history;  // applied to the walls of the same names
   // Particles [0, restored_particles) come from a saved state: their bonds are saved_bonds, and

@@ -79,7 +79,28 @@ World::World(Scene scene, int threads) : scene_(std::move(scene)), threads_(thre
     throw SceneError(msg.str(), "dt");
   }
 
-  if (features_.bonds) bonds_ = make_bonds(p_, table_, scene_.bond_tolerance, grid_, scene_.restored_particles);
+  cell_ = make_cell_state(scene_.periodic, p_.size());
+  if (scene_.saved_cell) {
+    // where the saved run left the cell, exactly (not through the scene's bounds, which round)
+    const CellState& saved = *scene_.saved_cell;
+    for (int a = 0; a < 2; ++a) {
+      if (saved.periodic[a] != cell_.periodic[a]) throw SceneError("the saved periodic cell has other axes than this scene's", "periodic");
+      if (!saved.periodic[a]) continue;
+      cell_.centre[a] = saved.centre[a];
+      cell_.length[a] = cell_.length0[a] = cell_.length_built[a] = saved.length[a];
+      cell_.strain_rate[a] = saved.strain_rate[a];
+      cell_.servo_response[a] = saved.servo_response[a];
+    }
+    scene_.saved_cell.reset();
+  }
+  if (scene_.periodic.deforms())
+    for (const auto& m : scene_.motions)
+      if (m.x == MotionKind::displacement || m.y == MotionKind::displacement)
+        throw SceneError("a deforming periodic cell moves every particle with it; a prescribed displacement cannot follow (prescribe a velocity, relative to the cell)", "motion");
+  max_diameter_ = max_diameter(p_);
+  GridWrap wrap;
+  if (cell_.any()) wrap = wrap_particles(cell_, p_, max_diameter_ + scene_.skin, threads_);
+  if (features_.bonds) bonds_ = make_bonds(p_, table_, scene_.bond_tolerance, grid_, scene_.restored_particles, wrap);
   for (const auto& b : scene_.saved_bonds) {
     if (b.i >= b.j || b.j >= scene_.restored_particles) throw SceneError("saved bond between invalid particles", "particles");
     bonds_.add(b.i, b.j, b.rest_gap);
@@ -91,7 +112,7 @@ World::World(Scene scene, int threads) : scene_(std::move(scene)), threads_(thre
   list_options_.threads = threads_;
   list_options_.tangential_history = features_.tangential_history;
   list_options_.rolling_history = features_.rolling_history;
-  contact_kernel_ = select_contact_kernel(features_);
+  contact_kernel_ = select_contact_kernel(features_, cell_.any());
   groups_ = index_groups(p_, n_groups);
   group_sizes_ = group_sizes(groups_);
   for (const auto& l : scene_.loads)
@@ -146,7 +167,7 @@ std::vector<SavedWallContact> World::saved_wall_contacts() const {
 }
 
 void World::use_generic_kernel() {
-  contact_kernel_ = generic_contact_kernel();
+  contact_kernel_ = generic_contact_kernel(cell_.any());
   list_options_.tangential_history = list_options_.rolling_history = true;
   rebuild_contacts();
 }
@@ -166,8 +187,21 @@ void World::freeze_escaped() {
 void World::rebuild_contacts() {
   // a particle can only have left the domain if it moved far enough to trigger this rebuild
   if (scene_.has_domain) freeze_escaped();
+  if (cell_.any()) {
+    list_options_.wrap = wrap_particles(cell_, p_, max_diameter_ + scene_.skin, threads_);
+    for (int a = 0; a < 2; ++a) cell_.length_built[a] = cell_.length[a];
+  }
   rebuild_contact_list(p_, list_options_, bonds_.empty() ? nullptr : &bonds_, grid_, list_);
+  sync_list_cell();
   rebuild_ = false;
+}
+
+void World::sync_list_cell() {
+  // the images' lengths and the streaming field, for the kernel and for readers of the list
+  for (int a = 0; a < 2; ++a) {
+    list_.cell_length[a] = cell_.periodic[a] ? cell_.length[a] : 0.0;
+    list_.strain_rate[a] = cell_.strain_rate[a];
+  }
 }
 
 void World::step() {
@@ -176,8 +210,15 @@ void World::step() {
   double t0 = omp_get_wtime();
   if (rebuild_) rebuild_contacts();
   double t1 = omp_get_wtime();
+  const bool periodic = cell_.any();
+  CellFrame frame;
+  if (periodic)
+    for (int a = 0; a < 2; ++a) {
+      frame.period[a] = list_.cell_length[a];
+      frame.strain_rate[a] = list_.strain_rate[a];  // the last step's: lagged as the velocities are
+    }
   contact_kernel_(p_, table_, list_, dt, threads_);
-  if (!bonds_.empty()) compute_bond_forces(p_, table_, bonds_, dt, threads_);
+  if (!bonds_.empty()) compute_bond_forces(p_, table_, bonds_, dt, threads_, periodic ? &frame : nullptr);
   if (!walls_.empty()) wall_contact_forces(p_, table_, walls_, dt, threads_);
   double t2 = omp_get_wtime();
 
@@ -191,12 +232,21 @@ void World::step() {
                                            {&integrate_leapfrog<true, false>, &integrate_leapfrog<true, true>}};
   const double max_d2 = kUpdate[bonds][motion](p_, list_, bonds_, loads_, motion_, scene_.gravity, dt, threads_);
   if (!walls_.empty()) advance_walls(walls_, dt);
+  if (periodic) {
+    double bond_sums[kCellSums] = {};
+    if (!bonds_.empty()) add_bond_cell_sums(p_, table_, bonds_, frame, bond_sums);
+    measure_cell(cell_, list_, bond_sums, scene_.thickness, dt);
+    control_cell(scene_.periodic, cell_, t, dt);
+    deform_cell(cell_, p_, list_, dt, threads_);
+    wrap_crossings(cell_, p_, list_, threads_);
+    sync_list_cell();
+  }
   ++step_;
 
   // The list holds every pair within r_i + r_j + skin at build time; it stays complete while no
-  // particle has moved more than half the skin.
-  const double half_skin = 0.5 * scene_.skin;
-  if (scene_.skin <= 0 || max_d2 > half_skin * half_skin) rebuild_ = true;
+  // particle has moved more than half the skin (less the cell's strain since, in a periodic cell).
+  const double half_skin = periodic ? cell_skin_margin(cell_, scene_.skin, max_diameter_) : 0.5 * scene_.skin;
+  if (scene_.skin <= 0 || half_skin <= 0 || max_d2 > half_skin * half_skin) rebuild_ = true;
   if (bonds) {
     bool any_broken = false;
     for (auto b : bonds_.broken) any_broken |= (b != 0);

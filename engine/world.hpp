@@ -3,6 +3,7 @@
 //   [search]  rebuild the contact list when some particle moved more than skin / 2
 //   [forces]  contact pass (parallel over particles' own pairs) + bond pass
 //   [update]  gather + gravity + loads + leapfrog kick/drift + prescribed motion
+//   [cell]    a periodic cell's stress, its control, and its homogeneous strain
 //   [bonds]   drop bonds that broke in this step (rare; forces a new search)
 #include <cstdint>
 #include <stdexcept>
@@ -52,6 +53,7 @@ class World {
   [[nodiscard]] const GroupIndex& groups() const { return groups_; }
   [[nodiscard]] const BondList& bonds() const { return bonds_; }
   [[nodiscard]] const WallSet& walls() const { return walls_; }
+  [[nodiscard]] const CellState& cell() const { return cell_; }
   [[nodiscard]] const contact::Features& features() const { return features_; }
   [[nodiscard]] const CriticalStep& critical_step() const { return critical_; }
   [[nodiscard]] const PhaseTimes& phase_times() const { return times_; }
@@ -75,6 +77,7 @@ class World {
 
  private:
   void rebuild_contacts();
+  void sync_list_cell();
   void freeze_escaped();
   void restore_contact_history(const std::vector<SavedContact>& saved);
 
@@ -89,6 +92,8 @@ class World {
   ContactList list_;
   BondList bonds_;
   WallSet walls_;
+  CellState cell_;
+  double max_diameter_ = 0;
   ContactForceFn contact_kernel_ = nullptr;
   GroupIndex groups_;
   std::vector<std::uint32_t> group_sizes_;

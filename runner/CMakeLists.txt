@@ -8,6 +8,7 @@ add_library(dssi_runner STATIC
   scene/read_particles.cpp
   scene/read_loads.cpp
   scene/read_walls.cpp
+  scene/read_periodic.cpp
   scene/read_run.cpp
   quantity.cpp
   model_table.cpp

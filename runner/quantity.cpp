@@ -8,8 +8,12 @@
 
 namespace dssi::runner {
 
+namespace {
+constexpr std::string_view kCellFields[] = {"lx", "ly", "ex", "ey", "sxx", "syy", "sxy"};
+}  // namespace
+
 std::optional<Quantity> parse_quantity(const std::string& name, const NameIds& groups, std::size_t particles,
-                                     std::string& why, std::span<const Wall> walls) {
+                                     std::string& why, std::span<const Wall> walls, const PeriodicCell& cell) {
   static const std::map<std::string, Field> fields = {
       {"x", Field::x}, {"y", Field::y}, {"vx", Field::vx}, {"vy", Field::vy},
       {"omega", Field::omega}, {"theta", Field::theta}, {"ux", Field::ux}, {"uy", Field::uy},
@@ -35,6 +39,21 @@ std::optional<Quantity> parse_quantity(const std::string& name, const NameIds& g
     q.kind = Quantity::Kind::contacts_between;
     q.index = a->second;
     q.index2 = b->second;
+  } else if (name.rfind("cell.", 0) == 0) {
+    const std::string tail = name.substr(5);
+    const auto f = std::find(std::begin(kCellFields), std::end(kCellFields), tail);
+    if (f == std::end(kCellFields)) {
+      why = "the cell's fields are lx ly (its lengths), ex ey (its strains L / L0 - 1) and sxx syy sxy (its stress); not '" + tail + "'";
+      return std::nullopt;
+    }
+    q.kind = Quantity::Kind::cell;
+    q.index = static_cast<std::size_t>(f - std::begin(kCellFields));
+    const bool axis_ok = q.index >= 4 ? cell.periodic[0] && cell.periodic[1] : cell.periodic[q.index % 2];
+    if (!axis_ok) {
+      why = q.index >= 4 ? "the cell's stress needs a cell periodic on both axes (periodic: {x: ..., y: ...})"
+                         : std::string("the scene's cell is not periodic along ") + (q.index % 2 == 0 ? "x" : "y");
+      return std::nullopt;
+    }
   } else if (name.rfind("wall.", 0) == 0) {
     // wall.<name>.<fx|fy|ux|uy>
     const auto b = name.rfind('.');
@@ -102,7 +121,7 @@ std::optional<Quantity> parse_quantity(const std::string& name, const NameIds& g
 
 namespace {
 
-double field_of(const Particles& p, std::size_t i, Field f) {
+double field_of(const Particles& p, const CellState& cell, std::size_t i, Field f) {
   switch (f) {
     case Field::x: return p.x[i];
     case Field::y: return p.y[i];
@@ -110,8 +129,8 @@ double field_of(const Particles& p, std::size_t i, Field f) {
     case Field::vy: return p.vy[i];
     case Field::omega: return p.omega[i];
     case Field::theta: return p.theta[i];
-    case Field::ux: return p.x[i] - p.x0[i];
-    case Field::uy: return p.y[i] - p.y0[i];
+    case Field::ux: return unwrapped_x(cell, p, i) - p.x0[i];
+    case Field::uy: return unwrapped_y(cell, p, i) - p.y0[i];
     case Field::fx: return p.fx[i];
     case Field::fy: return p.fy[i];
     case Field::torque: return p.torque[i];
@@ -178,7 +197,19 @@ double evaluate(const Quantity& q, const World& w) {
     case Quantity::Kind::max_overlap: return deepest_overlap(p, w.contacts()).ratio;
     case Quantity::Kind::contacts_between:
       return static_cast<double>(touching_contacts_between(w, q.index, q.index2));
-    case Quantity::Kind::particle: return field_of(p, q.index, q.field);
+    case Quantity::Kind::particle: return field_of(p, w.cell(), q.index, q.field);
+    case Quantity::Kind::cell: {
+      const CellState& c = w.cell();
+      switch (q.index) {
+        case 0: return c.length[0];
+        case 1: return c.length[1];
+        case 2: return c.strain(0);
+        case 3: return c.strain(1);
+        case 4: return c.stress[0];
+        case 5: return c.stress[3];
+        default: return 0.5 * (c.stress[1] + c.stress[2]);
+      }
+    }
     case Quantity::Kind::wall: {
       const WallSet& ws = w.walls();
       switch (q.field) {
@@ -193,7 +224,7 @@ double evaluate(const Quantity& q, const World& w) {
       const auto m = w.groups().of(q.index);
       if (q.field == Field::height || q.field == Field::width) return extent(p, m, q.field);
       double s = 0;
-      for (auto i : m) s += field_of(p, i, q.field);
+      for (auto i : m) s += field_of(p, w.cell(), i, q.field);
       return is_resultant(q.field) || m.empty() ? s : s / static_cast<double>(m.size());
     }
   }

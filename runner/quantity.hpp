@@ -19,10 +19,10 @@ enum class Field { x, y, vx, vy, omega, theta, ux, uy, fx, fy, torque, height, w
 
 struct Quantity {
   enum class Kind {
-    kinetic_energy, potential_energy, contacts, bonds, group, particle, contacts_between, max_overlap, wall
+    kinetic_energy, potential_energy, contacts, bonds, group, particle, contacts_between, max_overlap, wall, cell
   };
   Kind kind = Kind::kinetic_energy;
-  std::size_t index = 0;   // group id, particle id or wall index
+  std::size_t index = 0;   // group id, particle id, wall index or cell field (kCellFields)
   std::size_t index2 = 0;  // second group of contacts_between
   Field field = Field::x;
   std::string column;     // CSV column name
@@ -31,8 +31,13 @@ struct Quantity {
 // The quantity `name` names, given the scene's groups, particle count and flat walls; nullopt
 // with `why`. A wall's fields: fx, fy (the force the particles put on it, N per unit thickness),
 // ux, uy (its displacement) and, for a segment, stress (|F . n| / length).
+// The periodic cell's: cell.lx, cell.ly (its lengths, m), cell.ex, cell.ey (L / L0 - 1) and, on
+// a cell periodic on both axes, cell.sxx, cell.syy, cell.sxy (the contacts' Love-Weber stress,
+// compression positive, Pa). A particle's x, y are where it is in the cell; ux, uy its
+// displacement with the wraps undone.
 std::optional<Quantity> parse_quantity(const std::string& name, const NameIds& groups, std::size_t particles,
-                                       std::string& why, std::span<const Wall> walls = {});
+                                       std::string& why, std::span<const Wall> walls = {},
+                                       const PeriodicCell& cell = {});
 
 // Value of one recorded quantity. Kinematic fields of a group are means over its particles;
 // force fields (fx, fy, torque) are sums, the group's resultant. Energies use the half-step

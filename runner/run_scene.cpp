@@ -128,6 +128,22 @@ void write_inputs(JsonWriter& j, const RunSpec& spec, const World& w) {
     j.end_object();
   }
   j.end_array();
+  // a periodic cell as the run left it, with what controls each axis (only where there is one)
+  const CellState& cell = w.cell();
+  if (cell.any()) {
+    j.key("periodic").begin_object();
+    for (int a = 0; a < 2; ++a) {
+      if (!cell.periodic[a]) continue;
+      const CellAxisControl& c = s.periodic.control[a];
+      j.key(a == 0 ? "x" : "y").begin_object();
+      j.field("from", cell.lower(a)).field("to", cell.lower(a) + cell.length[a]).field("strain", cell.strain(a));
+      const char* control = c.kind == CellAxisControl::Kind::fixed ? "fixed" : c.kind == CellAxisControl::Kind::strain_rate ? "strain_rate" : "stress";
+      j.field("control", std::string(control));
+      if (c.kind == CellAxisControl::Kind::stress) j.field("max_strain_rate", c.max_strain_rate).field("gain_factor", c.alpha);
+      j.end_object();
+    }
+    j.end_object();
+  }
   j.field("loads", static_cast<std::uint64_t>(s.loads.size()));
   j.field("motions", static_cast<std::uint64_t>(s.motions.size()));
   j.end_object();

@@ -7,6 +7,7 @@
 #include "runner/scene/read_loads.hpp"
 #include "runner/scene/read_materials.hpp"
 #include "runner/scene/read_particles.hpp"
+#include "runner/scene/read_periodic.hpp"
 #include "runner/scene/read_run.hpp"
 #include "runner/scene/read_walls.hpp"
 #include "runner/study/study.hpp"
@@ -19,7 +20,7 @@ using YAML::Node;
 constexpr std::string_view kTopKeys[] = {
     "name",      "description", "thickness", "gravity", "dt",       "duration", "steps",      "allow_unstable_dt",
     "search",    "bond_tolerance", "materials", "pairs", "particles", "loads",   "motion",     "record",
-    "analysis",  "vtk",         "save_state", "stop",   "domain",   "accuracy", "walls"};
+    "analysis",  "vtk",         "save_state", "stop",   "domain",   "accuracy", "walls",      "periodic"};
 
 // The scene-wide scalars: name, thickness, gravity, dt, search.
 void read_globals(SceneContext& cx, const Node& root) {
@@ -55,6 +56,9 @@ RunSpec parse(const std::string& path, const std::string* text) {
   if (root["loads"]) read_loads(cx, root["loads"]);
   if (root["motion"]) read_motion(cx, root["motion"]);
   if (root["walls"]) read_walls(cx, root["walls"]);
+  if (root["periodic"]) read_periodic(cx, root["periodic"]);
+  else if (cx.spec.scene.saved_cell)
+    in.error(root, "periodic", "the particles come from a state saved in a periodic cell: give periodic: with its axes (their bounds come from the state)");
   if (root["accuracy"]) read_accuracy(cx, root);  // needs the whole scene: its critical step
   read_duration(cx, root);                        // needs dt
   read_record(cx, root["record"]);                // needs the duration

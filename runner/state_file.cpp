@@ -30,6 +30,14 @@ void write_state(const std::filesystem::path& path, const World& w) {
     out += "walls\nwall,i,tangential,rolling\n";
     for (const auto& c : w.saved_wall_contacts()) out += fmt::format("{},{},{},{}\n", c.wall, c.i, c.tangential, c.rolling);
   }
+  const CellState& cell = w.cell();
+  if (cell.any()) {
+    out += "cell\naxis,centre,length,strain_rate,servo_response\n";
+    for (int a = 0; a < 2; ++a)
+      if (cell.periodic[a])
+        out += fmt::format("{},{},{},{},{}\n", a == 0 ? "x" : "y", cell.centre[a], cell.length[a], cell.strain_rate[a],
+                           cell.servo_response[a]);
+  }
   write_file_atomically(path, out);
 }
 
@@ -63,7 +71,7 @@ LoadedState read_state(const std::filesystem::path& path) {
       st.thickness = num(thv, where);
       continue;
     }
-    if (line == "particles" || line == "contacts" || line == "bonds" || line == "walls") {
+    if (line == "particles" || line == "contacts" || line == "bonds" || line == "walls" || line == "cell") {
       section = line;
       header_seen = false;
       continue;
@@ -100,8 +108,19 @@ LoadedState read_state(const std::filesystem::path& path) {
     } else if (section == "walls") {
       if (f.size() != 4) throw std::runtime_error(where + ": a wall contact needs 4 fields");
       st.walls.push_back({std::string(f[0]), static_cast<std::uint32_t>(num(f[1], where)), num(f[2], where), num(f[3], where)});
+    } else if (section == "cell") {
+      if (f.size() != 5 || (f[0] != "x" && f[0] != "y")) throw std::runtime_error(where + ": a cell axis needs 5 fields, the first x or y");
+      if (!st.cell) st.cell.emplace();
+      const int a = f[0] == "x" ? 0 : 1;
+      CellState& c = *st.cell;
+      c.periodic[a] = true;
+      c.centre[a] = num(f[1], where);
+      c.length[a] = c.length0[a] = c.length_built[a] = num(f[2], where);
+      c.strain_rate[a] = num(f[3], where);
+      c.servo_response[a] = num(f[4], where);
+      if (!(c.length[a] > 0)) throw std::runtime_error(where + ": the cell's length must be positive");
     } else {
-      throw std::runtime_error(where + ": data before a section name (particles, contacts, bonds, walls)");
+      throw std::runtime_error(where + ": data before a section name (particles, contacts, bonds, walls, cell)");
     }
   }
   return st;

@@ -12,8 +12,14 @@
 //   ...
 //   bonds
 //   i,j,rest_gap,tangential,rolling
-// Materials and groups are stored by name; velocities are the leapfrog half-step values.
+//   walls                                  (only where the scene has flat walls)
+//   wall,i,tangential,rolling
+//   cell                                   (only in a periodic cell: where it was left)
+//   axis,centre,length,strain_rate,servo_response
+// Materials and groups are stored by name; velocities are the leapfrog half-step values;
+// positions in a periodic cell are inside it.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +36,7 @@ struct LoadedState {
   std::vector<SavedContact> contacts;           // indices relative to the state's first particle
   std::vector<SavedBond> bonds;
   std::vector<SavedWallContact> walls;          // flat walls' history, by wall name
+  std::optional<CellState> cell;                 // a periodic cell's axes (no particle images)
   double thickness = 1;
 };
 

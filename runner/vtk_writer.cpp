@@ -60,7 +60,11 @@ void VtkWriter::write_frame(const World& w) {
   s += "</Verts>\n<PointData Scalars=\"radius\" Vectors=\"velocity\">\n";
   data_array(s, "Float64", "radius", 1, n, [&](auto i) { return fmt::format("{}", p.radius[i]); });
   data_array(s, "Float64", "velocity", 3, n, [&](auto i) { return fmt::format("{} {} 0", p.vx[i], p.vy[i]); });
-  data_array(s, "Float64", "displacement", 3, n, [&](auto i) { return fmt::format("{} {} 0", p.x[i] - p.x0[i], p.y[i] - p.y0[i]); });
+  // with a periodic cell's wraps undone: the positions are in the cell, the displacements not
+  const CellState& cell = w.cell();
+  data_array(s, "Float64", "displacement", 3, n, [&](auto i) {
+    return fmt::format("{} {} 0", unwrapped_x(cell, p, i) - p.x0[i], unwrapped_y(cell, p, i) - p.y0[i]);
+  });
   data_array(s, "Float64", "omega", 1, n, [&](auto i) { return fmt::format("{}", p.omega[i]); });
   data_array(s, "Float64", "force", 3, n, [&](auto i) { return fmt::format("{} {} 0", p.fx[i], p.fy[i]); });
   // per particle and unit thickness, as the recorded kinetic_energy (0 for fixed particles)
@@ -91,6 +95,8 @@ void VtkWriter::write_frame(const World& w) {
   std::vector<double> force;
   std::vector<int> bonded;
   for_each_touching(p, l, [&](std::uint32_t i, std::uint32_t j, std::uint32_t k, double) {
+    // a contact across a periodic cell's seam would be drawn across the whole cell: left out
+    if (l.periodic() && (l.image_x[k] != 0 || l.image_y[k] != 0)) return;
     a.push_back(i);
     c.push_back(j);
     force.push_back(contact_force[k]);

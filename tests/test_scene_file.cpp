@@ -392,3 +392,62 @@ walls:
   CHECK(json.find(R"("servo_force":5)", lid) != std::string::npos);
   fs::remove_all(dir);
 }
+
+TEST_CASE("periodic: input errors name the axis and key - summary.json lists the cell") {
+  const auto dir = test::fresh_dir("periodic_errors");
+  const std::string base = R"(dt: 2.0e-5
+steps: 10
+materials:
+  sand: {density: 2500, k_n: 1.0e6}
+particles:
+  - lattice: {material: sand, kind: hexagonal, origin: [0.0025, 0.0043301270189221932], columns: 12, rows: 12, radius: 0.005, spacing: 0.01}
+record: {every: 1.0e-4, quantities: [cell.lx, cell.sxx, group.sand.ux]}
+periodic:
+)";
+  const std::string cell_y = "  y: {from: 0, to: 0.10392304845413264}\n";
+  for (auto [bad, what] : std::initializer_list<std::pair<std::string, const char*>>{
+           {"  x: {from: 0, to: 0.12, size: 3}\n" + cell_y, "periodic.x.size: unknown key"},
+           {"  x: {from: 0.12, to: 0.12}\n" + cell_y, "periodic.x.to: the cell's upper bound must lie above"},
+           {"  x: {from: 0, to: 0.12, stress: 1.0e3}\n" + cell_y, "periodic.x.max_strain_rate: "},
+           {"  x: {from: 0, to: 0.12, strain_rate: 0.1, stress: 1.0e3, max_strain_rate: 1}\n" + cell_y,
+            "periodic.x: an axis has a strain_rate or a stress, not both"},
+           {"  x: {from: 0, to: 0.12, strain_rate: 0.1, gain_factor: 0.5}\n" + cell_y, "periodic.x.gain_factor: only a stress servo"},
+           {"  x: {from: 0, to: 0.12, stress: 1.0e3, max_strain_rate: 1}\n", "periodic.x.stress: a stress servo needs both axes"},
+           {"  x: {from: 0.01, to: 0.12}\n" + cell_y, "periodic.x: particle 0 has x = 0.0025, outside the cell [0.01, 0.12)"},
+           {"  z: {from: 0, to: 1}\n", "periodic.z: unknown key"}}) {
+    const std::string msg = error_of(test::write_file(dir, "bad.yaml", base + bad));
+    CAPTURE(msg);
+    CHECK(msg.find(what) != std::string::npos);
+  }
+  // the stress needs both axes; x alone is not enough for cell.sxx, and cell.ly needs y
+  std::string one_axis = base + "  x: {from: 0, to: 0.12}\n";
+  CHECK(error_of(test::write_file(dir, "bad.yaml", one_axis)).find("the cell's stress needs a cell periodic on both axes") != std::string::npos);
+  one_axis.replace(one_axis.find("cell.sxx"), 8, "cell.ly");
+  CHECK(error_of(test::write_file(dir, "bad.yaml", one_axis)).find("not periodic along y") != std::string::npos);
+  // too small a cell for the search: refused when the world is built, naming the axis
+  const std::string small = R"(dt: 2.0e-5
+steps: 10
+materials:
+  sand: {density: 2500, k_n: 1.0e6}
+particles:
+  - disk: {material: sand, x: 0.01, y: 0.01, radius: 0.005}
+periodic:
+  x: {from: 0, to: 0.025}
+)";
+  const std::string msg = run_error_of(test::write_file(dir, "small.yaml", small));
+  CAPTURE(msg);
+  CHECK(msg.find("periodic.x") != std::string::npos);
+  CHECK(msg.find("less than 3 search cells") != std::string::npos);
+  // a good one: summary.json lists each axis with its control and strain
+  const fs::path good = test::write_file(dir, "good.yaml", base + "  x: {from: 0, to: 0.12, strain_rate: -0.5}\n" + cell_y);
+  RunOptions opt;
+  opt.out = dir / "out";
+  opt.progress_seconds = 1e9;
+  REQUIRE(run_scene(load_scene_file(good.string()), opt).ok);
+  std::string json = test::read_file(opt.out / "summary.json");
+  json.erase(std::remove_if(json.begin(), json.end(), [](char c) { return c == ' ' || c == '\n'; }), json.end());
+  CHECK(json.find(R"("periodic":{"x":{"from":)") != std::string::npos);
+  CHECK(json.find(R"("control":"strain_rate"})") != std::string::npos);
+  CHECK(json.find(R"("y":{"from":0,"to":0.10392304845413264,"strain":0,"control":"fixed"})") != std::string::npos);
+  fs::remove_all(dir);
+}

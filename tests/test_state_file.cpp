@@ -99,6 +99,33 @@ TEST_CASE("a state file carries flat walls' history: resumed = straight - bit fo
   fs::remove_all(dir);
 }
 
+TEST_CASE("a state file carries a periodic cell: resumed = straight - bit for bit") {
+  // grains in a cell periodic on both axes, squeezed by its stress servo (friction and EPSD
+  // rolling, grains wrapping across the seams as they drift): the resumed run takes the cell's
+  // lengths, strain rates and servo gains from the state
+  auto scene = [](const std::string& steps, const std::string& particles, bool bounds) {
+    const std::string from_to_x = bounds ? "from: 0, to: 0.1, " : "", from_to_y = bounds ? "from: 0, to: 0.08, " : "";
+    return "dt: 2.0e-5\nsteps: " + steps + "\nsearch: {skin: 0.0005}\nsave_state: true\n" + kMaterials + "particles:\n" +
+           particles + "periodic:\n  x: {" + from_to_x + "stress: 2.0e4, max_strain_rate: 2}\n  y: {" + from_to_y +
+           "stress: 1.0e4, max_strain_rate: 2}\nrecord: {every: 1.0e-3, quantities: [cell.lx, cell.sxx, cell.syy]}\n";
+  };
+  const std::string grains =
+      "  - random: {material: sand, lower: [0, 0], upper: [0.1, 0.08], count: 70, diameter: [0.006, 0.009], seed: 5, "
+      "vx: 0.3, vy: -0.2}\n";
+  const fs::path dir = dssi::test::fresh_dir("roundtrip_periodic");
+  REQUIRE(run_text(dir, "first", scene("6000", grains, true)).ok);
+  REQUIRE(run_text(dir, "straight", scene("8000", grains, true)).ok);
+  REQUIRE(run_text(dir, "resumed", scene("2000", "  - state: {file: first/state.csv}\n", false)).ok);
+  const std::string a = body(dir / "straight" / "state.csv"), b = body(dir / "resumed" / "state.csv");
+  CHECK(a.find("\ncell\n") != std::string::npos);
+  CHECK(a == b);
+  const LoadedState st = read_state(dir / "first" / "state.csv");
+  REQUIRE(st.cell);
+  CHECK(st.cell->length[0] < 0.1);  // the servo squeezed it
+  CHECK(st.cell->strain_rate[0] != 0.0);
+  fs::remove_all(dir);
+}
+
 TEST_CASE("random packing: no overlaps - diameters in range - an impossible one is an input error") {
   std::string why;
   const auto g = make_random_packing(0, 0, 0.2, 0.1, 200, 0.006, 0.009, 3, why);

@@ -41,7 +41,7 @@ std::uint16_t SectionReader::group_id(const std::string& name) {
 
 void SectionReader::quantity(const std::string& name, const Node& at, const std::string& path) {
   std::string why;
-  if (auto q = parse_quantity(name, group_ids_, spec_.scene.particles.size(), why, spec_.scene.walls)) spec_.quantities.push_back(*q);
+  if (auto q = parse_quantity(name, group_ids_, spec_.scene.particles.size(), why, spec_.scene.walls, spec_.scene.periodic)) spec_.quantities.push_back(*q);
   else in_.error(at, path, why);
 }
 
@@ -70,6 +70,53 @@ std::optional<std::size_t> SectionReader::windowed(const Node& n, const std::str
   from = time_in_run(n, p, "from");
   to = time_in_run(n, p, "to");
   return c;
+}
+
+TimeFunction SectionReader::time_function(const Node& n, const std::string& path) {
+  TimeFunction f;
+  if (n.IsScalar()) {
+    if (auto v = in_.as_number(n, path)) f.terms.push_back({TimeTerm::Kind::constant, *v});
+    return f;
+  }
+  if (n.IsSequence()) {
+    for (std::size_t k = 0; k < n.size(); ++k) {
+      const TimeFunction part = time_function(n[k], path + "[" + std::to_string(k) + "]");
+      f.terms.insert(f.terms.end(), part.terms.begin(), part.terms.end());
+    }
+    return f;
+  }
+  if (!n.IsMap() || n.size() != 1) {
+    in_.error(n, path, "expected a number, {constant: v}, {ramp: {...}}, {sine: {...}} or a list of them");
+    return f;
+  }
+  const std::string kind = n.begin()->first.as<std::string>();
+  const Node a = n.begin()->second;
+  const std::string p = path + "." + kind;
+  if (kind == "constant") {
+    if (auto v = in_.as_number(a, p)) f.terms.push_back({TimeTerm::Kind::constant, *v});
+  } else if (kind == "ramp") {
+    if (!in_.check_map(a, p, {"t0", "t1", "from", "to"})) return f;
+    TimeTerm r{TimeTerm::Kind::ramp};
+    r.t0 = in_.number(a, p, "t0", true).value_or(0);
+    r.t1 = in_.number(a, p, "t1", true).value_or(1);
+    if (r.t1 <= r.t0) in_.error(a["t1"], join(p, "t1"), "must be after t0");
+    const double from = in_.number(a, p, "from").value_or(0);
+    r.value = in_.number(a, p, "to", true).value_or(0) - from;
+    if (from != 0) f.terms.push_back({TimeTerm::Kind::constant, from});
+    f.terms.push_back(r);
+  } else if (kind == "sine") {
+    if (!in_.check_map(a, p, {"amplitude", "frequency", "phase", "start", "end"})) return f;
+    TimeTerm s{TimeTerm::Kind::sine};
+    s.amplitude = in_.number(a, p, "amplitude", true).value_or(0);
+    s.frequency = in_.non_negative_number(a, p, "frequency");
+    s.phase = in_.number(a, p, "phase").value_or(0);
+    s.t0 = in_.number(a, p, "start").value_or(0);
+    s.end = in_.number(a, p, "end").value_or(-1);
+    f.terms.push_back(s);
+  } else {
+    in_.error(n.begin()->first, path, "unknown function '" + kind + "' (constant, ramp, sine)");
+  }
+  return f;
 }
 
 }  // namespace dssi::runner

@@ -44,6 +44,9 @@ class SectionReader {
   void quantity(const std::string& name, const YAML::Node& at, const std::string& path);
   // Index of the recorded quantity `key` names, recording it if the record list lacks it.
   std::optional<std::size_t> column(const YAML::Node& map, const std::string& path, const char* key);
+  // A function of time: a number, {constant: v}, {ramp: {t0, t1, from, to}},
+  // {sine: {amplitude, frequency, phase, start, end}}, or a list of them (summed).
+  TimeFunction time_function(const YAML::Node& n, const std::string& path);
   // A time within the run (after `duration` is read).
   double time_in_run(const YAML::Node& map, const std::string& path, const char* key);
   // The recorded quantity an analysis reads and its time window [from, to].

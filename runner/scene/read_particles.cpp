@@ -356,6 +356,7 @@ class ParticlesReader : public SectionReader {
     spec_.scene.contact_history = st.contacts;
     spec_.scene.saved_bonds = st.bonds;
     spec_.scene.wall_history = st.walls;
+    spec_.scene.saved_cell = st.cell;
     spec_.scene.restored_particles = st.particles.size();
     if (st.thickness != spec_.scene.thickness)
       in_.error(g["file"], join(path, "file"), fmt::format("the state was made with thickness {} m, this scene has {} m", st.thickness, spec_.scene.thickness));
@@ -367,6 +368,7 @@ class ParticlesReader : public SectionReader {
     std::vector<std::int64_t> new_index(st.particles.size(), -1);
     LoadedState kept;
     kept.thickness = st.thickness;
+    kept.cell = st.cell;
     for (std::size_t k = 0; k < st.particles.size(); ++k) {
       if (std::find(drop.begin(), drop.end(), st.groups[k]) != drop.end()) continue;
       new_index[k] = static_cast<std::int64_t>(kept.particles.size());
