@@ -58,6 +58,7 @@ struct ContactList {
   std::vector<std::uint32_t> as_partner_offset, as_partner;
   double cell_length[2] = {0, 0};
   double strain_rate[2] = {0, 0};
+  bool cell_servo = false;  // the force pass sums the servo's response too
   std::vector<double> cell_sums;
 
   [[nodiscard]] std::size_t size() const { return partner.size(); }

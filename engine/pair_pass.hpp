@@ -48,6 +48,7 @@ struct PairKernel {
   const std::int8_t* __restrict image_x = nullptr;  // kPeriodic only
   const std::int8_t* __restrict image_y = nullptr;
   double length_x = 0, length_y = 0, rate_x = 0, rate_y = 0;
+  bool servo = false;  // the cell's servo needs K and C this step
 
   // Returns false (and clears the history) when i and j do not touch. `sums`: the block's cell
   // sums (kPeriodic only).
@@ -75,7 +76,7 @@ struct PairKernel {
     s.k = contact::kinematics(dx, dy, d, dvx, dvy, w[i], w[j], r[i], r[j]);
     s.overlap = reach - d;
     s.dt = dt;
-    if constexpr (L::needs_mass || kPeriodic) s.m_eff = 1.0 / (inv_m[i] + inv_m[j]);
+    if constexpr (L::needs_mass) s.m_eff = 1.0 / (inv_m[i] + inv_m[j]);
     if constexpr (L::needs_inertia) s.inertia_eff = 1.0 / (inv_i[i] + inv_i[j]);
     const PairForce f = contact::touching_contact<L>(table(mat[i], mat[j]), s,
                                                      L::tangential_history && xi_hist ? &xi_hist[c] : nullptr,
@@ -89,26 +90,28 @@ struct PairKernel {
     return true;
   }
 
-  // Love-Weber numerators f (x) b, and the affine response of this contact's normal spring and
-  // dashpot to a strain of each axis: a strain e_x shortens the contact by e_x b_x n_x, so
-  // d sigma_xx = (1/V) k_n d^2 n_x^4 e_x (docs/physics.md, "Periodic cell").
-  static void add_cell_sums(const ContactParams& cp, const contact::ContactState& s, double dx, double dy,
-                            const PairLoads& f, double* sums) {
+  // Love-Weber numerators f (x) b, and (for a servo) the affine response of this contact's
+  // normal spring and dashpot to a strain of each axis: a strain e_x shortens the contact by
+  // e_x b_x n_x, so d sigma_xx = (1/V) k_n d^2 n_x^4 e_x (docs/physics.md, "Periodic cell").
+  void add_cell_sums(const ContactParams& cp, const contact::ContactState& s, double dx, double dy,
+                     const PairLoads& f, double* sums) const {
     sums[0] += f.fx * dx;
     sums[1] += f.fx * dy;
     sums[2] += f.fy * dx;
     sums[3] += f.fy * dy;
-    const contact::StiffnessBound b = contact::visit<contact::NormalModels>(cp.runs[contact::kNormal], [&]<class M>() {
-      return M::bound(cp.get<M>(), s.k.r_eff, s.m_eff);
-    });
-    const double c_n = 2 * b.damping_ratio * std::sqrt(b.stiffness * s.m_eff);
+    if (!servo) return;
+    contact::Tangent t;
+    if constexpr (contact::is_mixed<typename L::Normal>)
+      t = contact::visit<contact::NormalModels>(cp.runs[contact::kNormal], [&]<class M>() { return M::tangent(cp.get<M>(), s); });
+    else
+      t = L::Normal::tangent(cp.get<typename L::Normal>(), s);
     const double d2 = s.k.distance * s.k.distance;
     const double nx2 = s.k.nx * s.k.nx, ny2 = s.k.ny * s.k.ny;
     const double wx = d2 * nx2 * nx2, wy = d2 * ny2 * ny2;
-    sums[4] += b.stiffness * wx;
-    sums[5] += b.stiffness * wy;
-    sums[6] += c_n * wx;
-    sums[7] += c_n * wy;
+    sums[4] += t.stiffness * wx;
+    sums[5] += t.stiffness * wy;
+    sums[6] += t.dashpot * wx;
+    sums[7] += t.dashpot * wy;
   }
 };
 
@@ -126,6 +129,7 @@ PairKernel<L, kPeriodic> pair_kernel(const Particles& p, const PairTable& table,
     k.length_y = list.cell_length[1];
     k.rate_x = list.strain_rate[0];
     k.rate_y = list.strain_rate[1];
+    k.servo = list.cell_servo;
   }
   return k;
 }

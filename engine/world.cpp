@@ -202,6 +202,8 @@ void World::sync_list_cell() {
     list_.cell_length[a] = cell_.periodic[a] ? cell_.length[a] : 0.0;
     list_.strain_rate[a] = cell_.strain_rate[a];
   }
+  list_.cell_servo = scene_.periodic.control[0].kind == CellAxisControl::Kind::stress ||
+                     scene_.periodic.control[1].kind == CellAxisControl::Kind::stress;
 }
 
 void World::step() {

@@ -107,6 +107,12 @@ struct HertzNormal {
     return std::max(0.0, f);
   }
 
+  // dF/du = 2 E* sqrt(R* du), and the dashpot's coefficient of v_n in force()
+  static Tangent tangent(const Params& p, const ContactState& s) {
+    const double root = std::sqrt(s.k.r_eff * s.overlap);
+    return {2 * p.e_star * root, p.alpha * std::sqrt(s.m_eff * (4.0 / 3.0) * p.e_star * root)};
+  }
+
   // Tangent stiffness dF/du = 2 E* sqrt(R* du) at du = stable_overlap R*, with R* at most the
   // moving disk's radius. The dashpot's damping ratio against that stiffness is alpha / sqrt(6)
   // at any overlap (c = alpha sqrt(m k_H) du^(1/4) against k = 1.5 k_H du^(1/2)).

@@ -44,6 +44,8 @@ struct LinearNormal {
     return std::max(0.0, elastic_force<kDamping>(p, s.overlap, s.k.v_n));
   }
 
+  static Tangent tangent(const Params& p, const ContactState&) { return {p.k_n, p.c_n}; }
+
   static StiffnessBound bound(const Params& p, double /*radius*/, double m_eff) {
     return {p.k_n, p.k_n > 0 ? p.c_n / (2 * std::sqrt(p.k_n * m_eff)) : 0.0};
   }

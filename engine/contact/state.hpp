@@ -19,4 +19,10 @@ struct StiffnessBound {
   double damping_ratio = 0;
 };
 
+// A normal model's response to a small change of overlap at the present state: dF/du and the
+// dashpot's dF/dv, for a periodic cell's servo gain.
+struct Tangent {
+  double stiffness = 0, dashpot = 0;
+};
+
 }  // namespace dssi::contact
