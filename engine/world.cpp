@@ -32,6 +32,36 @@ std::vector<std::uint8_t> kinematic_particles(const Particles& p, const std::vec
   return kinematic;
 }
 
+std::vector<std::uint32_t> coordination_numbers(const World& w) {
+  const Particles& p = w.particles();
+  const std::size_t n = p.size();
+  std::vector<std::uint32_t> z(n, 0);
+  for_each_touching(p, w.contacts(), [&](std::uint32_t i, std::uint32_t j, std::uint32_t, double) {
+    ++z[i];
+    ++z[j];
+  });
+  const BondList& bonds = w.bonds();
+  for (std::size_t k = 0; k < bonds.size(); ++k) {
+    if (bonds.broken[k]) continue;
+    ++z[bonds.i[k]];
+    ++z[bonds.j[k]];
+  }
+  for (const Wall& wall : w.walls().walls)
+    for (std::size_t i = 0; i < n; ++i)
+      if (!p.fixed[i] && touches(wall, p.x[i], p.y[i], p.radius[i])) ++z[i];
+  return z;
+}
+
+double rattler_kinetic_energy(const World& w) {
+  const Particles& p = w.particles();
+  const std::vector<std::uint32_t> z = coordination_numbers(w);
+  double e = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!p.fixed[i] && z[i] == 0)
+      e += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) + 0.5 * p.inertia[i] * p.omega[i] * p.omega[i];
+  return e;
+}
+
 CriticalStep scene_critical_step(const Scene& scene) {
   const std::vector<bool> in_contact = materials_in_contact(scene.particles, scene.walls, scene.materials.size());
   const PairTable table = resolve_pairs(scene.materials, scene.pairs, in_contact);

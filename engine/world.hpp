@@ -36,6 +36,14 @@ std::vector<std::uint8_t> kinematic_particles(const Particles& p, const std::vec
 // contact list): for `accuracy:` presets. Throws SceneError for pairs that cannot meet.
 CriticalStep scene_critical_step(const Scene& scene);
 
+class World;
+// Per particle: its touching contacts (by geometry, to the image across a periodic seam), intact
+// bonds and flat-wall contacts.
+std::vector<std::uint32_t> coordination_numbers(const World& w);
+// The kinetic energy of the free particles that touch nothing (z = 0): rattlers, whose motion no
+// contact damps (a grain caged in a packing without gravity spins on for ever).
+double rattler_kinetic_energy(const World& w);
+
 class World {
  public:
   // Validates the scene (critical dt), makes the bonds and the first contact list. `threads`:

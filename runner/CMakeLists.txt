@@ -27,6 +27,7 @@ add_library(dssi_runner STATIC
   study/mean.cpp
   study/uplift.cpp
   study/elastic.cpp
+  study/elastic_cell.cpp
   study/settlement.cpp
   study/repose.cpp
   vtk_writer.cpp

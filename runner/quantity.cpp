@@ -22,6 +22,7 @@ std::optional<Quantity> parse_quantity(const std::string& name, const NameIds& g
   Quantity q;
   q.column = name;
   if (name == "kinetic_energy") q.kind = Quantity::Kind::kinetic_energy;
+  else if (name == "kinetic_energy_rattlers") q.kind = Quantity::Kind::kinetic_energy_rattlers;
   else if (name == "potential_energy") q.kind = Quantity::Kind::potential_energy;
   else if (name == "contacts") q.kind = Quantity::Kind::contacts;
   else if (name == "bonds") q.kind = Quantity::Kind::bonds;
@@ -85,7 +86,7 @@ std::optional<Quantity> parse_quantity(const std::string& name, const NameIds& g
     const std::string tail = b != std::string::npos ? name.substr(b + 1) : "";
     const auto f = fields.find(tail);
     if ((head != "group" && head != "particle") || mid.empty() || f == fields.end()) {
-      why = std::string("unknown quantity '") + name + "' (kinetic_energy, potential_energy, contacts, bonds, max_overlap, "
+      why = std::string("unknown quantity '") + name + "' (kinetic_energy, kinetic_energy_rattlers, potential_energy, contacts, bonds, max_overlap, "
                           "contacts.<group>.<group>, group.<name>.<field>, particle.<index>.<field>, wall.<name>.<field>; fields: x y vx vy omega theta ux uy fx fy torque, "
                           "and for groups height width)";
       return std::nullopt;
@@ -184,6 +185,8 @@ double evaluate(const Quantity& q, const World& w) {
   switch (q.kind) {
     case Quantity::Kind::kinetic_energy:
       return kinetic_energy(p);
+    case Quantity::Kind::kinetic_energy_rattlers:
+      return rattler_kinetic_energy(w);
     case Quantity::Kind::potential_energy: {
       const Gravity g = w.scene().gravity;
       double e = 0;

@@ -19,7 +19,7 @@ enum class Field { x, y, vx, vy, omega, theta, ux, uy, fx, fy, torque, height, w
 
 struct Quantity {
   enum class Kind {
-    kinetic_energy, potential_energy, contacts, bonds, group, particle, contacts_between, max_overlap, wall, cell
+    kinetic_energy, kinetic_energy_rattlers, potential_energy, contacts, bonds, group, particle, contacts_between, max_overlap, wall, cell
   };
   Kind kind = Kind::kinetic_energy;
   std::size_t index = 0;   // group id, particle id, wall index or cell field (kCellFields)

@@ -229,7 +229,8 @@ bool settled(const RunSpec& spec, const World& w) {
   const Particles& p = w.particles();
   const Gravity g = w.scene().gravity;
   const double g_norm = std::hypot(g.x, g.y);
-  const double ke = kinetic_energy(p);
+  // a rattler touches nothing, so nothing will stop its motion: left out where the scene says
+  const double ke = kinetic_energy(p) - (spec.stop_without_rattlers ? rattler_kinetic_energy(w) : 0.0);
   double lowest = std::numeric_limits<double>::infinity(), pe = 0;
   for (std::size_t i = 0; i < p.size(); ++i)
     if (!p.fixed[i] && g_norm > 0) lowest = std::min(lowest, -(g.x * p.x[i] + g.y * p.y[i]) / g_norm);

@@ -33,6 +33,7 @@ struct RunSpec {
   // Stop early once settled: kinetic energy below `stop_ratio` times the potential energy above
   // the lowest free particle, or below `stop_energy` (J), checked at record steps after stop_after.
   double stop_ratio = 0, stop_energy = 0, stop_after = 0;
+  bool stop_without_rattlers = false;  // the criterion leaves out the kinetic energy of particles touching nothing
   bool vtk_contacts = false;
   BlowUpLimits blow_up;  // `stop: {max_overlap: ...}`
 };

@@ -34,23 +34,9 @@ void VtkWriter::write_frame(const World& w) {
   const Particles& p = w.particles();
   const std::size_t n = p.size();
   const std::size_t frame = particle_frames_.size();
-  // touching contacts (by geometry, walls included) and intact bonds per particle: z < 2 marks a
-  // rattler, whose kinetic energy no contact damps (how a sample that will not settle is taken
-  // apart)
-  std::vector<std::int32_t> coordination(n, 0);
-  for_each_touching(p, w.contacts(), [&](std::uint32_t i, std::uint32_t j, std::uint32_t, double) {
-    ++coordination[i];
-    ++coordination[j];
-  });
-  const BondList& bonds = w.bonds();
-  for (std::size_t k = 0; k < bonds.size(); ++k) {
-    if (bonds.broken[k]) continue;
-    ++coordination[bonds.i[k]];
-    ++coordination[bonds.j[k]];
-  }
-  for (const Wall& wall : w.walls().walls)
-    for (std::size_t i = 0; i < n; ++i)
-      if (!p.fixed[i] && touches(wall, p.x[i], p.y[i], p.radius[i])) ++coordination[i];
+  // z < 2 marks a rattler, whose kinetic energy no contact damps (how a sample that will not
+  // settle is taken apart)
+  const std::vector<std::uint32_t> coordination = coordination_numbers(w);
   std::string s = header();
   s += fmt::format("<Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\">\n<Points>\n", n, n);
   data_array(s, "Float64", "position", 3, n, [&](auto i) { return fmt::format("{} {} 0", p.x[i], p.y[i]); });

@@ -201,3 +201,14 @@ TEST_CASE("uplift: lift-off and re-contact times - time airborne - contact fract
   CHECK(e.time_airborne == doctest::Approx(0.5));
   CHECK(e.min_contact_fraction == 0.0);
 }
+
+TEST_CASE("plane elastic constants from one stress and strain increment") {
+  // e_x = (s_x - nu s_y) / E, e_y = (s_y - nu s_x) / E forward, then solved back
+  const double young = 3.1e7, nu = 0.27;
+  for (auto [sx, sy] : {std::pair{0.0, -5e3}, std::pair{-2e3, -7e3}, std::pair{1e3, -4e3}}) {
+    const double ex = (sx - nu * sy) / young, ey = (sy - nu * sx) / young;
+    const auto c = dssi::analysis::plane_elastic_constants(sx, sy, ex, ey);
+    CHECK(c.young == doctest::Approx(young).epsilon(1e-12));
+    CHECK(c.poisson == doctest::Approx(nu).epsilon(1e-12));
+  }
+}

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <numbers>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -265,5 +266,42 @@ walls:
   VtkWriter(dir / "out", false).write_frame(w);
   const std::string frame = test::read_file(dir / "out" / "vtk" / "particles_000000.vtp");
   CHECK(vtk_array(frame, "coordination") == std::vector<double>{3, 3, 1, 0, 1});
+  fs::remove_all(dir);
+}
+
+TEST_CASE("kinetic_energy_rattlers counts the grains that touch nothing - a stop criterion may leave them out") {
+  // two disks: one resting on a fixed one (z = 1), one spinning alone (z = 0), no gravity
+  const auto dir = dssi::test::fresh_dir("rattlers");
+  const std::string text = R"(dt: 2.0e-5
+steps: 2000
+materials:
+  sand: {density: 2500, k_n: 1.0e6, c_n: 50}
+particles:
+  - disk: {material: sand, x: 0, y: 0, radius: 0.01, fixed: true}
+  - disk: {material: sand, x: 0, y: 0.0199, radius: 0.01, vx: 0.001}
+  - disk: {material: sand, x: 0.2, y: 0, radius: 0.01, omega: 20}
+record: {every: 1.0e-3, quantities: [kinetic_energy, kinetic_energy_rattlers]}
+stop: {kinetic_energy_below: 1.0e-3, without_rattlers: true}
+)";
+  RunOptions opt;
+  opt.out = dir / "out";
+  opt.progress_seconds = 1e9;
+  const RunOutcome o = run_scene(load_scene_file(dssi::test::write_file(dir, "s.yaml", text).string()), opt);
+  REQUIRE(o.ok);
+  const double m = 2500 * std::numbers::pi * 1e-4, spin = 0.5 * (0.5 * m * 1e-4) * 400;  // I w^2 / 2
+  const std::string series = dssi::test::read_file(opt.out / "series.csv");
+  const auto row = series.substr(series.find('\n') + 1);  // the first record, t = 0
+  double t, ke, rattlers;
+  REQUIRE(std::sscanf(row.c_str(), "%lf,%lf,%lf", &t, &ke, &rattlers) == 3);
+  CHECK(rattlers == doctest::Approx(spin).epsilon(1e-12));
+  CHECK(ke == doctest::Approx(spin + 0.5 * m * 1e-6).epsilon(1e-12));
+  // the spinning disk alone is above 1e-3 J (7.9e-3 J), but it is left out: stopped at the first
+  // checks; counted, it keeps the run going to its end
+  CHECK(spin > 1e-3);
+  CHECK(o.steps <= 100);
+  std::string counted = text;
+  counted.replace(counted.find(", without_rattlers: true"), 24, "");
+  opt.out = dir / "counted";
+  CHECK(run_scene(load_scene_file(dssi::test::write_file(dir, "c.yaml", counted).string()), opt).steps == 2000);
   fs::remove_all(dir);
 }

@@ -61,3 +61,16 @@ TEST_CASE("study 2 (fast): a hexagonal patch's E and nu converge as 1/N to the l
     CHECK(std::abs((2 * fine.at(key) - coarse.at(key)) / exact - 1) < 0.5 * std::abs(err24) + 0.01);
   }
 }
+
+TEST_CASE("study 2 (fast): a hexagonal lattice in a periodic cell has the lattice's E and nu") {
+  // No surface layer: the constants are the formulas' at any size, up to the strain's own
+  // nonlinearity, O(strain) = 7.5e-4 at the 1 kPa increment: bounded by 2 |strain|.
+  const auto r = run_study("experiments/elastic/hexagonal_periodic.yaml");
+  const double kn = 1e6, kt = 2.5e5;
+  const double nu = (kn - kt) / (3 * kn + kt), e = 2 * std::sqrt(3.0) * kn * (kn + kt) / (3 * kn + kt);
+  const double tol = 2 * std::abs(r.at("cell_strain_y"));
+  CHECK(std::abs(r.at("cell_strain_y")) == doctest::Approx(1000 / e).epsilon(0.01));
+  CHECK(r.at("poisson_ratio") == doctest::Approx(nu).epsilon(tol));
+  CHECK(r.at("young_modulus") == doctest::Approx(e).epsilon(tol));
+  CHECK(r.at("cell_stress_change_y") == doctest::Approx(1000).epsilon(1e-6));  // the servo held it
+}

@@ -46,6 +46,14 @@ DisplacementGradient fit_displacement_gradient(const std::vector<double>& x,
 
 double hexagonal_poisson(double k_n, double k_t) { return (k_n - k_t) / (3 * k_n + k_t); }
 
+PlaneConstants plane_elastic_constants(double ds_x, double ds_y, double e_x, double e_y) {
+  // [e_x  s_y] [E ]   [s_x]
+  // [e_y  s_x] [nu] = [s_y]
+  const double det = e_x * ds_x - ds_y * e_y;
+  if (det == 0) return {NAN, NAN};
+  return {(ds_x * ds_x - ds_y * ds_y) / det, (e_x * ds_y - e_y * ds_x) / det};
+}
+
 double hexagonal_young(double k_n, double k_t, double thickness) {
   return 2 * std::sqrt(3.0) * k_n * (k_n + k_t) / (3 * k_n + k_t) / thickness;
 }

@@ -18,6 +18,13 @@ struct ElasticConstants {
 ElasticConstants elastic_from_sample(double force, double area, double d_initial, double d_final,
                                      double l_initial, double l_final);
 
+// E and nu of an isotropic 2D (plane) solid from one stress and strain increment, tension
+// positive: e_x = (s_x - nu s_y) / E, e_y = (s_y - nu s_x) / E, solved for E and nu.
+struct PlaneConstants {
+  double young = 0, poisson = 0;
+};
+PlaneConstants plane_elastic_constants(double ds_x, double ds_y, double e_x, double e_y);
+
 // Affine fit of a displacement field: the displacement gradient H (u = H x + c) minimising the
 // squared misfit over the given particles; strains are e_xx = H00, e_yy = H11.
 struct DisplacementGradient {

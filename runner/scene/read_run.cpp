@@ -88,7 +88,8 @@ class RunReader : public SectionReader {
 
 
   void stop(const Node& st) {
-    if (!in_.check_map(st, "stop", {"kinetic_energy_ratio", "kinetic_energy_below", "after", "max_overlap"})) return;
+    if (!in_.check_map(st, "stop", {"kinetic_energy_ratio", "kinetic_energy_below", "after", "max_overlap", "without_rattlers"})) return;
+    spec_.stop_without_rattlers = in_.boolean(st, "stop", "without_rattlers").value_or(false);
     if (auto m = in_.number(st, "stop", "max_overlap")) spec_.blow_up.max_overlap = in_.positive(st, "stop", "max_overlap", *m);
     spec_.stop_ratio = in_.non_negative_number(st, "stop", "kinetic_energy_ratio", 0);
     spec_.stop_energy = in_.non_negative_number(st, "stop", "kinetic_energy_below", 0);

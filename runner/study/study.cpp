@@ -13,6 +13,7 @@ std::optional<Study> read_steady_response(SectionReader& r, const YAML::Node& n,
 std::optional<Study> read_mean(SectionReader& r, const YAML::Node& n, const std::string& path);
 std::optional<Study> read_uplift(SectionReader& r, const YAML::Node& n, const std::string& path);
 std::optional<Study> read_elastic(SectionReader& r, const YAML::Node& n, const std::string& path);
+std::optional<Study> read_elastic_cell(SectionReader& r, const YAML::Node& n, const std::string& path);
 std::optional<Study> read_settlement(SectionReader& r, const YAML::Node& n, const std::string& path);
 std::optional<Study> read_repose(SectionReader& r, const YAML::Node& n, const std::string& path);
 
@@ -35,6 +36,7 @@ const std::vector<StudyKind>& study_kinds() {
     {"mean", {"quantity", "from", "to", "name", "analytic"}, &read_mean},
     {"uplift", {"quantity", "reference_time"}, &read_uplift},
     {"elastic", {"sample", "initial_time", "force", "compare", "paper_young", "paper_poisson", "top", "left", "right"}, &read_elastic},
+    {"elastic_cell", {"initial_time", "sample", "compare", "paper_young", "paper_poisson"}, &read_elastic_cell},
     {"settlement", {"group", "initial_time", "center", "half_width", "force", "young_2d", "reference"}, &read_settlement},
     {"repose", {"group", "bin_width", "base", "paper", "x_range"}, &read_repose},
   };
@@ -71,7 +73,10 @@ std::vector<StudyResult> evaluate_studies(const std::vector<Study>& studies, con
   return out;
 }
 
-Snapshot take_snapshot(const World& w) { return {w.time(), w.particles().x, w.particles().y}; }
+Snapshot take_snapshot(const World& w) {
+  const CellState& c = w.cell();
+  return {w.time(), w.particles().x, w.particles().y, {c.length[0], c.length[1]}, {c.stress[0], c.stress[3]}};
+}
 
 const Snapshot& snapshot_at(const std::map<double, Snapshot>& s, double t) {
   const auto it = s.find(t);

@@ -20,10 +20,12 @@ struct StudyResult {
   std::optional<double> paper, analytic;
 };
 
-// Positions of all particles at a moment of the run.
+// Positions of all particles at a moment of the run, and a periodic cell's lengths and normal
+// stresses (xx, yy).
 struct Snapshot {
   double time = 0;
   std::vector<double> x, y;
+  double cell_length[2] = {0, 0}, cell_stress[2] = {0, 0};
 };
 
 // What an analysis sees at the end of a run; `dir` is where it may write a file of its own.
