@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "engine/contact/law.hpp"
 #include "engine/parallel.hpp"
@@ -16,6 +17,7 @@ constexpr std::size_t kReactionBlock = 1024;
 
 struct WallHit {
   double nx, ny, overlap;  // n from the wall's closest point to the centre
+  double along;            // the centre's coordinate along the wall (m from its first end)
 };
 
 // The contact of disk (x, y, r) with wall w, if they touch.
@@ -23,7 +25,7 @@ bool touch(const Wall& w, double x, double y, double r, WallHit& hit) {
   if (w.kind == Wall::Kind::half_plane) {
     const double s = (x - w.ax) * w.nx + (y - w.ay) * w.ny;  // signed distance from the face
     if (s >= r) return false;
-    hit = {w.nx, w.ny, r - s};
+    hit = {w.nx, w.ny, r - s, -(x - w.ax) * w.ny + (y - w.ay) * w.nx};
     return true;
   }
   const double ex = w.bx - w.ax, ey = w.by - w.ay;
@@ -32,13 +34,13 @@ bool touch(const Wall& w, double x, double y, double r, WallHit& hit) {
   const double d2 = dx * dx + dy * dy;
   if (d2 >= r * r) return false;
   const double d = std::sqrt(d2);
+  const double len = std::hypot(ex, ey);
   if (d == 0) {
     // the centre on the segment itself: push along the segment's left normal
-    const double len = std::hypot(ex, ey);
-    hit = {-ey / len, ex / len, r};
+    hit = {-ey / len, ex / len, r, t * len};
     return true;
   }
-  hit = {dx / d, dy / d, r - d};
+  hit = {dx / d, dy / d, r - d, t * len};
   return true;
 }
 
@@ -48,9 +50,23 @@ double wall_length(const Wall& w) {
   return w.kind == Wall::Kind::segment ? std::hypot(w.bx - w.ax, w.by - w.ay) : 0.0;
 }
 
-double segment_stress(const Wall& w, double fx, double fy) {
+void wall_normal(const Wall& w, double& nx, double& ny) {
+  if (w.kind == Wall::Kind::half_plane) {
+    nx = w.nx;
+    ny = w.ny;
+    return;
+  }
   const double len = wall_length(w);
-  return std::abs(-fx * (w.by - w.ay) + fy * (w.bx - w.ax)) / (len * len);
+  nx = -(w.by - w.ay) / len;
+  ny = (w.bx - w.ax) / len;
+}
+
+double wall_stress(const WallSet& set, std::size_t k, double thickness, bool loaded_length) {
+  const double loaded = loaded_length ? set.loaded_length[k] : wall_length(set.walls[k]);
+  if (!(loaded > 0)) return 0;
+  double nx, ny;
+  wall_normal(set.walls[k], nx, ny);
+  return std::abs(set.fx[k] * nx + set.fy[k] * ny) / (loaded * thickness);
 }
 
 bool touches(const Wall& w, double x, double y, double r) {
@@ -92,6 +108,7 @@ WallSet make_walls(std::vector<Wall> walls, std::size_t particles, std::size_t m
   set.uy.assign(m, 0.0);
   set.stiffness.assign(m, 0.0);
   set.servo_stiffness.assign(m, 0.0);
+  set.loaded_length.assign(m, 0.0);
   return set;
 }
 
@@ -99,12 +116,19 @@ void wall_contact_forces(Particles& p, const PairTable& table, WallSet& set, dou
   using Law = contact::GenericLaw;
   const std::size_t n = p.size(), m = set.walls.size();
   const std::size_t blocks = (n + kReactionBlock - 1) / kReactionBlock;
-  std::vector<double>& partial = set.partial;  // [block][wall][fx, fy, stiffness]
-  partial.assign(3 * m * blocks, 0.0);
+  // [block][wall][fx, fy, stiffness, lowest and highest extent along the wall]
+  constexpr std::size_t kSums = 5;
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  std::vector<double>& partial = set.partial;
+  partial.assign(kSums * m * blocks, 0.0);
+  for (std::size_t e = 0; e < m * blocks; ++e) {
+    partial[kSums * e + 3] = kNone;
+    partial[kSums * e + 4] = -kNone;
+  }
 #pragma omp parallel for schedule(static) if (worth_parallel(n)) num_threads(thread_count(threads))
   for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(blocks); ++bb) {
     const auto b = static_cast<std::size_t>(bb);
-    double* reaction = &partial[3 * m * b];
+    double* reaction = &partial[kSums * m * b];
     for (std::size_t i = b * kReactionBlock; i < std::min(n, (b + 1) * kReactionBlock); ++i) {
       if (p.fixed[i]) continue;
       for (std::size_t k = 0; k < m; ++k) {
@@ -132,10 +156,13 @@ void wall_contact_forces(Particles& p, const PairTable& table, WallSet& set, dou
         p.fx[i] += fx;
         p.fy[i] += fy;
         p.torque[i] += -p.radius[i] * f.f_t - f.m_roll;
-        reaction[3 * k] -= fx;
-        reaction[3 * k + 1] -= fy;
+        double* sums = reaction + kSums * k;
+        sums[0] -= fx;
+        sums[1] -= fy;
+        sums[3] = std::min(sums[3], hit.along - p.radius[i]);
+        sums[4] = std::max(sums[4], hit.along + p.radius[i]);
         if (w.servo.on)
-          reaction[3 * k + 2] += contact::visit<contact::NormalModels>(params.runs[contact::kNormal], [&]<class M>() {
+          sums[2] += contact::visit<contact::NormalModels>(params.runs[contact::kNormal], [&]<class M>() {
             // K dt + C: the stiffness and the dashpot 2 zeta sqrt(k m) the model reports
             const contact::StiffnessBound model = M::bound(params.get<M>(), p.radius[i], p.mass[i]);
             return model.stiffness * dt + 2 * model.damping_ratio * std::sqrt(model.stiffness * p.mass[i]);
@@ -144,19 +171,29 @@ void wall_contact_forces(Particles& p, const PairTable& table, WallSet& set, dou
     }
   }
   for (std::size_t k = 0; k < m; ++k) {
-    double fx = 0, fy = 0, stiffness = 0;
+    double fx = 0, fy = 0, stiffness = 0, lo = kNone, hi = -kNone;
     for (std::size_t b = 0; b < blocks; ++b) {
-      fx += partial[3 * (m * b + k)];
-      fy += partial[3 * (m * b + k) + 1];
-      stiffness += partial[3 * (m * b + k) + 2];
+      const double* sums = &partial[kSums * (m * b + k)];
+      fx += sums[0];
+      fy += sums[1];
+      stiffness += sums[2];
+      lo = std::min(lo, sums[3]);
+      hi = std::max(hi, sums[4]);
     }
     set.fx[k] = fx;
     set.fy[k] = fy;
     set.stiffness[k] = stiffness;
+    // a segment bears only over its own length
+    const Wall& w = set.walls[k];
+    if (w.kind == Wall::Kind::segment) {
+      lo = std::max(lo, 0.0);
+      hi = std::min(hi, wall_length(w));
+    }
+    set.loaded_length[k] = hi > lo ? hi - lo : 0.0;
   }
 }
 
-void advance_walls(WallSet& set, double dt) {
+void advance_walls(WallSet& set, double t, double dt, double thickness) {
   for (std::size_t k = 0; k < set.walls.size(); ++k) {
     Wall& w = set.walls[k];
     if (w.servo.on) {
@@ -164,7 +201,10 @@ void advance_walls(WallSet& set, double dt) {
       const double push = -(set.fx[k] * s.dx + set.fy[k] * s.dy);
       if (set.stiffness[k] > 0) set.servo_stiffness[k] = set.stiffness[k];
       const double response = set.servo_stiffness[k];  // K dt + C
-      const double speed = response > 0 ? std::clamp(s.alpha / response * (s.target - push), -s.max_speed, s.max_speed) : s.max_speed;
+      double target = s.target(t);
+      if (s.kind == WallServo::Target::stress) target *= wall_length(w) * thickness;
+      if (s.kind == WallServo::Target::pressure) target *= set.loaded_length[k] * thickness;
+      const double speed = response > 0 ? std::clamp(s.alpha / response * (target - push), -s.max_speed, s.max_speed) : s.max_speed;
       w.vx = speed * s.dx;
       w.vy = speed * s.dy;
     }

@@ -15,6 +15,7 @@
 
 #include "engine/materials.hpp"
 #include "engine/particles.hpp"
+#include "engine/time_function.hpp"
 
 namespace dssi {
 
@@ -33,7 +34,13 @@ namespace dssi {
 // its first contact it advances at max_speed.
 struct WallServo {
   bool on = false;
-  double target = 0;           // push, N per unit thickness
+  // What the target is: a push (N, for the slab); a stress on a segment's whole length, a rigid
+  // platen's nominal area (push = stress x length x thickness); or a pressure on the wall's
+  // loaded length, a membrane's, which bears only where it touches (push = pressure x
+  // WallSet::loaded_length x thickness).
+  enum class Target { force, stress, pressure };
+  Target kind = Target::force;
+  TimeFunction target;
   double dx = 0, dy = -1;      // direction of advance (unit)
   double max_speed = 0;        // m/s
   double alpha = 0.5;          // 0 < alpha <= 1
@@ -54,18 +61,20 @@ struct Wall {
 
 // Length of a segment (0 for a half-plane).
 double wall_length(const Wall& w);
-// The normal stress the particles put on a segment: |F . n| / length (Pa, with the force per unit
-// thickness) for its reaction F.
-double segment_stress(const Wall& w, double fx, double fy);
+// The wall's normal (a segment's left normal, a half-plane's own).
+void wall_normal(const Wall& w, double& nx, double& ny);
 
 // The walls of a world and what they carry between steps.
 struct WallSet {
   std::vector<Wall> walls;
   // history per (wall, particle), row-major: walls.size() x particles
   std::vector<double> tangential, rolling;
-  // force the particles put on each wall this step (N per unit thickness), and the wall's
+  // force the particles put on each wall this step (N, for the slab), and the wall's
   // displacement since the start
   std::vector<double> fx, fy, ux, uy;
+  // the loaded length: the extent along the wall of the disks touching it this step (0 when
+  // none), over which a stress is taken, as a membrane's pressure acts where it bears
+  std::vector<double> loaded_length;
   // servo walls: K dt + C of this step's contacts, and the last nonzero one (the servo's gain)
   std::vector<double> stiffness, servo_stiffness;
   std::vector<double> partial;    // the per-block sums, kept between steps
@@ -83,8 +92,12 @@ WallSet make_walls(std::vector<Wall> walls, std::size_t particles, std::size_t m
 // thread count.
 void wall_contact_forces(Particles& p, const PairTable& table, WallSet& walls, double dt, int threads);
 
-// Sets each servo wall's velocity from this step's reaction, then moves every wall by its
-// velocity over one step.
-void advance_walls(WallSet& walls, double dt);
+// The normal stress the particles put on wall k this step, |F . n| / (L thickness) (Pa): over a
+// segment's length L, or with `loaded` over its loaded length (0 when nothing touches it).
+double wall_stress(const WallSet& walls, std::size_t k, double thickness, bool loaded);
+
+// Sets each servo wall's velocity from this step's reaction and its target at t, then moves
+// every wall by its velocity over one step.
+void advance_walls(WallSet& walls, double t, double dt, double thickness);
 
 }  // namespace dssi

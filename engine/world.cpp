@@ -263,7 +263,7 @@ void World::step() {
   static constexpr Update kUpdate[2][2] = {{&integrate_leapfrog<false, false>, &integrate_leapfrog<false, true>},
                                            {&integrate_leapfrog<true, false>, &integrate_leapfrog<true, true>}};
   const double max_d2 = kUpdate[bonds][motion](p_, list_, bonds_, loads_, motion_, scene_.gravity, dt, threads_);
-  if (!walls_.empty()) advance_walls(walls_, dt);
+  if (!walls_.empty()) advance_walls(walls_, t, dt, scene_.thickness);
   if (periodic) {
     double bond_sums[kCellSums] = {};
     if (!bonds_.empty()) add_bond_cell_sums(p_, table_, bonds_, frame, bond_sums);

@@ -64,15 +64,16 @@ std::optional<Quantity> parse_quantity(const std::string& name, const NameIds& g
       why = "no wall named '" + wall + "'";
       return std::nullopt;
     }
-    static const std::map<std::string, Field> wall_fields = {
-        {"fx", Field::fx}, {"fy", Field::fy}, {"ux", Field::ux}, {"uy", Field::uy}, {"stress", Field::stress}};
+    static const std::map<std::string, Field> wall_fields = {{"fx", Field::fx},         {"fy", Field::fy},
+                                                             {"ux", Field::ux},         {"uy", Field::uy},
+                                                             {"stress", Field::stress}, {"pressure", Field::pressure}};
     const auto f = wall_fields.find(tail);
     if (f == wall_fields.end()) {
-      why = "a wall's fields are fx fy (the particles' force on it), ux uy (its displacement) and, for a segment, stress; not '" + tail + "'";
+      why = "a wall's fields are fx fy (the particles' force on it), ux uy (its displacement), pressure (over its loaded length) and, for a segment, stress (over its length); not '" + tail + "'";
       return std::nullopt;
     }
     if (f->second == Field::stress && it->kind != Wall::Kind::segment) {
-      why = "wall '" + wall + "' is a plane: it has no length, so no stress (record fx, fy)";
+      why = "wall '" + wall + "' is a plane: it has no length, so no stress (record its pressure, or fx, fy)";
       return std::nullopt;
     }
     q.kind = Quantity::Kind::wall;
@@ -137,7 +138,8 @@ double field_of(const Particles& p, const CellState& cell, std::size_t i, Field 
     case Field::torque: return p.torque[i];
     case Field::height:
     case Field::width: return 0;  // group extents, computed over the group below
-    case Field::stress: return 0;  // walls only
+    case Field::stress:
+    case Field::pressure: return 0;  // walls only
   }
   return 0;
 }
@@ -219,7 +221,8 @@ double evaluate(const Quantity& q, const World& w) {
         case Field::fx: return ws.fx[q.index];
         case Field::fy: return ws.fy[q.index];
         case Field::ux: return ws.ux[q.index];
-        case Field::stress: return segment_stress(ws.walls[q.index], ws.fx[q.index], ws.fy[q.index]);
+        case Field::stress: return wall_stress(ws, q.index, w.scene().thickness, false);
+        case Field::pressure: return wall_stress(ws, q.index, w.scene().thickness, true);
         default: return ws.uy[q.index];
       }
     }

@@ -15,7 +15,7 @@ namespace dssi::runner {
 
 using NameIds = std::map<std::string, std::uint16_t>;
 
-enum class Field { x, y, vx, vy, omega, theta, ux, uy, fx, fy, torque, height, width, stress };
+enum class Field { x, y, vx, vy, omega, theta, ux, uy, fx, fy, torque, height, width, stress, pressure };
 
 struct Quantity {
   enum class Kind {
@@ -30,7 +30,8 @@ struct Quantity {
 
 // The quantity `name` names, given the scene's groups, particle count and flat walls; nullopt
 // with `why`. A wall's fields: fx, fy (the force the particles put on it, N per unit thickness),
-// ux, uy (its displacement) and, for a segment, stress (|F . n| / length).
+// ux, uy (its displacement), pressure (|F . n| over its loaded length and the thickness) and,
+// for a segment, stress (over its length).
 // The periodic cell's: cell.lx, cell.ly (its lengths, m), cell.ex, cell.ey (L / L0 - 1) and, on
 // a cell periodic on both axes, cell.sxx, cell.syy, cell.sxy (the contacts' Love-Weber stress,
 // compression positive, Pa). A particle's x, y are where it is in the cell; ux, uy its

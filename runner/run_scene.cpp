@@ -123,7 +123,12 @@ void write_inputs(JsonWriter& j, const RunSpec& spec, const World& w) {
       j.key("point").begin_array().value(wall.ax).value(wall.ay).end_array();
       j.key("normal").begin_array().value(wall.nx).value(wall.ny).end_array();
     }
-    if (wall.servo.on) j.field("servo_force", wall.servo.target);
+    // a servo's target at the end of the run
+    if (wall.servo.on) {
+      const auto kind = wall.servo.kind;
+      j.field(kind == WallServo::Target::force ? "servo_force" : kind == WallServo::Target::stress ? "servo_stress" : "servo_pressure",
+              wall.servo.target(w.time()));
+    }
     else j.key("velocity").begin_array().value(wall.vx).value(wall.vy).end_array();
     j.end_object();
   }

@@ -280,6 +280,7 @@ record:
   // settling made small.
   struct Balance {
     double weight = 0, dp = 0, impulse = 0, floor = 0, lid = 0, window = 0;
+    double lid_loaded = 0, lid_stress = 0;  // at the end
   };
   auto settle = [&](const std::string& text) {
     const RunSpec spec = load_scene_file(test::write_file(dir, "box.yaml", text).string());
@@ -303,6 +304,10 @@ record:
     }
     b.window = 1000 * w.dt();
     b.dp = momentum() - p0;
+    if (walls.walls.size() > 3) {
+      b.lid_loaded = walls.loaded_length[3];
+      b.lid_stress = wall_stress(walls, 3, 1.0, true);
+    }
     // a frictionless wall takes no vertical force (to the rounding of its closest point)
     CHECK(std::abs(walls.fy[1]) < 1e-12 * b.weight);
     return b;
@@ -330,6 +335,22 @@ record:
     CHECK(std::abs(b.floor / b.window + b.weight + b.lid / b.window) <= std::abs(b.dp) / b.window + 1e-9 * b.weight);
     CHECK(b.lid / b.window == doctest::Approx(100).epsilon(1e-3));  // at rest the servo holds its target
   }
+  SUBCASE("a membrane at 1 kPa pushes 1 kPa over the disks it bears on: the floor carries that too") {
+    std::string text = box;
+    text.insert(text.find("record:"),
+                "  - {name: lid, material: steel, segment: {from: [0, 0.12], to: [0.1, 0.12]}, "
+                "servo: {pressure: 1000, direction: [0, -1], max_speed: 0.2}}\n");
+    text.replace(text.find("wall.right.uy"), 13, "wall.lid.stress");
+    const Balance b = settle(text);
+    CHECK(b.dp == doctest::Approx(b.impulse).epsilon(1e-9).scale(b.weight * b.window));
+    CHECK(std::abs(b.floor / b.window + b.weight + b.lid / b.window) <= std::abs(b.dp) / b.window + 1e-9 * b.weight);
+    // at rest the servo holds its target: 1 kPa over the lid's loaded length, the extent of the
+    // disks under it (their diameters at least, the 0.1 m box at most)
+    CHECK(b.lid_loaded <= 0.1);
+    CHECK(b.lid_loaded >= 0.008);
+    CHECK(b.lid / b.window == doctest::Approx(1000 * b.lid_loaded).epsilon(1e-3));
+    CHECK(b.lid_stress == doctest::Approx(1000).epsilon(1e-3));
+  }
   for (auto [bad, what] : std::initializer_list<std::pair<const char*, const char*>>{
            {"  - {name: lid, material: steel, plane: {point: [0, 0], normal: [0, 0]}}\n", "walls[3].plane.normal: the normal is zero"},
            {"  - {name: lid, material: tin, segment: {from: [0, 0], to: [1, 0]}}\n", "walls[3].material: no material named 'tin'"},
@@ -351,6 +372,9 @@ record:
   std::string text = box;
   text.replace(text.find("wall.right.uy"), 13, "wall.roof.uy");
   CHECK(error_of(test::write_file(dir, "bad.yaml", text)).find("no wall named 'roof'") != std::string::npos);
+  text = box;
+  text.replace(text.find("wall.right.uy"), 13, "wall.floor.sigma");
+  CHECK(error_of(test::write_file(dir, "bad.yaml", text)).find("for a segment, stress (over its length); not 'sigma'") != std::string::npos);
   text = box;
   text.replace(text.find("wall.right.uy"), 13, "wall.floor.stress");
   CHECK(error_of(test::write_file(dir, "bad.yaml", text)).find("wall 'floor' is a plane") != std::string::npos);

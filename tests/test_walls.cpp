@@ -225,7 +225,8 @@ TEST_CASE("a servo wall closes at max_speed - then its force error follows the s
     s.motions = {held};
     Wall lid = floor_segment(0.2);
     lid.ay = lid.by = kR + 1e-4;  // 0.1 mm above the disks: 1,000 steps at max_speed
-    lid.servo = {.on = true, .target = target, .dx = 0, .dy = -1, .max_speed = max_speed, .alpha = alpha};
+    lid.servo = {.on = true, .kind = WallServo::Target::force, .target = TimeFunction::constant(target), .dx = 0, .dy = -1,
+                 .max_speed = max_speed, .alpha = alpha};
     s.walls.push_back(lid);
     World w(std::move(s));
     w.run(500);

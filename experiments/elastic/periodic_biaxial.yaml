@@ -1,8 +1,12 @@
 # Study 2's biaxial test on the sample of periodic_sample.yaml, in its periodic cell: the servo
-# holds both axes at 50 kPa, then raises sigma_yy by 5 kPa (ramped over 0.1 s from 0.05 s, then
-# held while the dashpots settle it) with sigma_xx held: the paper's increment on top with a
+# holds both axes at 50 kPa, then raises sigma_yy by 0.5 kPa (ramped over 0.1 s from 0.05 s,
+# then held while the dashpots settle it) with sigma_xx held: the paper's increment on top with a
 # constant confinement, without walls or a platen. E and nu come from the cell's strains and
 # stresses between 0.05 s and the end (analysis elastic_cell).
+# Why 0.5 kPa and not the walled test's 5 kPa: on this isotropic sample 5 kPa is not elastic. On
+# one 3,000-grain sample (seed 3) 5 kPa gave E = 5.02e6 Pa, nu = 0.517; 0.5 kPa gave 8.859e6,
+# 0.3834; 0.05 kPa 8.847e6, 0.3854: the response is linear below 0.5 kPa, and at 5 kPa (a
+# tenth of the confinement, against contacts with mu_t = 0.1) the grains slide.
 #   dssi run experiments/elastic/periodic_sample.yaml -o out/elastic/periodic_sample
 #   dssi run experiments/elastic/periodic_biaxial.yaml -o out/elastic/periodic_biaxial
 name: elastic-periodic-biaxial
@@ -16,7 +20,7 @@ particles:
   - state: {file: ../../out/elastic/periodic_sample/state.csv}
 periodic:
   x: {stress: 50000, max_strain_rate: 1}
-  y: {stress: [50000, {ramp: {t0: 0.05, t1: 0.15, to: 5000}}], max_strain_rate: 1}
+  y: {stress: [50000, {ramp: {t0: 0.05, t1: 0.15, to: 500}}], max_strain_rate: 1}
 record:
   every: 0.002
   quantities: [kinetic_energy, kinetic_energy_rattlers, contacts, cell.ex, cell.ey, cell.sxx, cell.syy]

@@ -1,8 +1,9 @@
 # Study 2's random Table 2 sample made in a cell periodic on both axes (no walls, no gravity):
 # 1,500 grains of 6-9 mm placed at random in a 0.37 m square (area fraction 0.48), squeezed by
 # the cell's servo to 50 kPa on both axes (the biaxial test's confinement; the target ramped over
-# 0.2 s), then held until the grains are at rest: kinetic energy below 1e-6 J, 1e-5 of the work
-# the 5 kPa test increment does (about 0.1 J), leaving out the rattlers: grains that touch
+# 0.2 s), then held until the grains are at rest: kinetic energy below 1e-6 J, under 1e-4 of the
+# work the 0.5 kPa test increment does (about 0.014 J, nearly all of it the confinement's on the
+# volume change), leaving out the rattlers: grains that touch
 # nothing, caged in the packing, where nothing damps them (without gravity a caged grain spun
 # up by the compression spins for ever: one such grain held 99.3 % of the kinetic energy of the
 # first sample made, 1.07e-3 J at 29 rad/s). Settling dashpots and EPSD rolling as in

@@ -1,10 +1,10 @@
 # Fig. 6 on the representative sample: study 2's random Table 2 soil in a cell periodic on both
 # axes (elastic/periodic_sample.yaml, then elastic/periodic_biaxial.yaml: 50 kPa on both axes,
-# then 5 kPa more on y with sigma_xx held), 300 to 20,000 grains in the same cell, three seeds
+# then 0.5 kPa more on y with sigma_xx held), 300 to 20,000 grains in the same cell, three seeds
 # each. No walls, no platen, no gravity: nothing for a grain to escape through, and no surface
 # layer. The grains shrink with the count (6-9 mm at 1,500, scaled by sqrt(1500 / count)), and dt,
 # the skin and the dashpots scale as in random.yaml. The settling target stays 1e-6 J (rattlers
-# left out), 1e-5 of the increment's work, which does not shrink with the grains.
+# left out), under 1e-4 of the increment's work, which does not shrink with the grains.
 #   dssi matrix run experiments/poisson_convergence/random_periodic.yaml -o out/poisson_random_periodic
 name: poisson-convergence-random-periodic
 scene: ../elastic/periodic_biaxial.yaml

@@ -80,24 +80,24 @@ class WallsReader : public SectionReader {
     spec_.scene.walls.push_back(w);
   }
 
-  // servo: {force: N | stress: Pa, direction: [x, y], max_speed: m/s, gain_factor: 0.5}
+  // servo: {force: f(t) N | stress: f(t) Pa | pressure: f(t) Pa, direction: [x, y],
+  //         max_speed: m/s, gain_factor: 0.5}
   bool servo(const Node& s, const std::string& p, Wall& w) {
-    if (!in_.check_map(s, p, {"force", "stress", "direction", "max_speed", "gain_factor"})) return false;
-    if (s["force"].IsDefined() == s["stress"].IsDefined()) {
-      in_.error(s, p, "a servo needs its target as force: N or stress: Pa (one of them)");
+    if (!in_.check_map(s, p, {"force", "stress", "pressure", "direction", "max_speed", "gain_factor"})) return false;
+    const int given = int(s["force"].IsDefined()) + int(s["stress"].IsDefined()) + int(s["pressure"].IsDefined());
+    if (given != 1) {
+      in_.error(s, p, "a servo needs its target as force: N, stress: Pa (on the segment's length) or pressure: Pa (where it bears), one of them");
       return false;
     }
     WallServo& v = w.servo;
     v.on = true;
-    if (s["stress"]) {
-      if (w.kind != Wall::Kind::segment) {
-        in_.error(s["stress"], join(p, "stress"), "a stress target needs a segment (its length); give a plane a force");
-        return false;
-      }
-      v.target = in_.non_negative_number(s, p, "stress") * wall_length(w);
-    } else {
-      v.target = in_.non_negative_number(s, p, "force");
+    v.kind = s["force"] ? WallServo::Target::force : s["stress"] ? WallServo::Target::stress : WallServo::Target::pressure;
+    const char* key = s["force"] ? "force" : s["stress"] ? "stress" : "pressure";
+    if (v.kind == WallServo::Target::stress && w.kind != Wall::Kind::segment) {
+      in_.error(s["stress"], join(p, "stress"), "a stress target needs a segment (its length); give a plane a force or a pressure");
+      return false;
     }
+    v.target = time_function(s[key], join(p, key));
     const auto d = in_.vec2(s, p, "direction", true);
     if (!d) return false;
     if ((*d)[0] == 0 && (*d)[1] == 0) {

@@ -17,8 +17,14 @@ struct ElasticSpec {
   double force = 0;           // N, the compressive load on the top at the end
   bool hexagonal = false;     // compare with the lattice formulas of the sample's material
   // Biaxial tests: the height change from the platen's mean y and the width change from the
-  // walls' mean x, instead of from the sample's outer particles.
-  std::optional<std::uint16_t> top, left, right;
+  // walls' mean x, instead of from the sample's outer particles. Each is a particle group, or a
+  // flat wall (its displacement).
+  struct Boundary {
+    std::optional<std::uint16_t> group;
+    std::optional<std::size_t> wall;
+    [[nodiscard]] bool given() const { return group || wall; }
+  };
+  Boundary top, left, right;
   std::optional<double> paper_young, paper_poisson;
 };
 
@@ -38,10 +44,13 @@ std::vector<StudyResult> results_of(const ElasticSpec& s, const StudyInputs& in)
     for (auto i : members) sum += v[i];
     return sum / static_cast<double>(members.size());
   };
-  const double dh = s.top ? mean(p.y, *s.top) - mean(before.y, *s.top) : e1.height() - e0.height();
-  const double dw = s.left && s.right ? (mean(p.x, *s.right) - mean(p.x, *s.left)) -
-                                            (mean(before.x, *s.right) - mean(before.x, *s.left))
-                                      : e1.width() - e0.width();
+  // a boundary's displacement along x (axis 0) or y since initial_time
+  auto moved = [&](const ElasticSpec::Boundary& b, int axis) {
+    if (b.wall) return axis == 0 ? w.walls().ux[*b.wall] - before.wall_ux[*b.wall] : w.walls().uy[*b.wall] - before.wall_uy[*b.wall];
+    return axis == 0 ? mean(p.x, *b.group) - mean(before.x, *b.group) : mean(p.y, *b.group) - mean(before.y, *b.group);
+  };
+  const double dh = s.top.given() ? moved(s.top, 1) : e1.height() - e0.height();
+  const double dw = s.left.given() && s.right.given() ? moved(s.right, 0) - moved(s.left, 0) : e1.width() - e0.width();
   const auto c = analysis::elastic_from_sample(s.force, e0.width() * thickness, e0.height(),
                                                e0.height() + dh, e0.width(), e0.width() + dw);
   std::optional<double> e_hex, nu_hex;
@@ -91,10 +100,21 @@ std::optional<Study> read_elastic(SectionReader& r, const Node& n, const std::st
     if (*cmp == "hexagonal") e.hexagonal = true;
     else in_.error(n["compare"], join(p, "compare"), "expected hexagonal (the lattice formulas)");
   }
-  if (n["top"]) e.top = r.named_group(n, p, "top");
+  // a boundary: a flat wall of that name, else a particle group
+  auto boundary = [&](const char* key) {
+    ElasticSpec::Boundary b;
+    const auto name = in_.text(n, p, key, true);
+    if (!name) return b;
+    const auto& walls = r.spec().scene.walls;
+    const auto it = std::find_if(walls.begin(), walls.end(), [&](const Wall& wall) { return wall.name == *name; });
+    if (it != walls.end()) b.wall = static_cast<std::size_t>(it - walls.begin());
+    else b.group = r.named_group(n, p, key);
+    return b;
+  };
+  if (n["top"]) e.top = boundary("top");
   if (n["left"] || n["right"]) {
-    e.left = r.named_group(n, p, "left");
-    e.right = r.named_group(n, p, "right");
+    e.left = boundary("left");
+    e.right = boundary("right");
   }
   e.paper_young = in_.number(n, p, "paper_young");
   e.paper_poisson = in_.number(n, p, "paper_poisson");

@@ -75,7 +75,8 @@ std::vector<StudyResult> evaluate_studies(const std::vector<Study>& studies, con
 
 Snapshot take_snapshot(const World& w) {
   const CellState& c = w.cell();
-  return {w.time(), w.particles().x, w.particles().y, {c.length[0], c.length[1]}, {c.stress[0], c.stress[3]}};
+  return {w.time(), w.particles().x, w.particles().y, {c.length[0], c.length[1]}, {c.stress[0], c.stress[3]},
+          w.walls().ux, w.walls().uy};
 }
 
 const Snapshot& snapshot_at(const std::map<double, Snapshot>& s, double t) {

@@ -20,12 +20,13 @@ struct StudyResult {
   std::optional<double> paper, analytic;
 };
 
-// Positions of all particles at a moment of the run, and a periodic cell's lengths and normal
-// stresses (xx, yy).
+// Positions of all particles at a moment of the run, a periodic cell's lengths and normal
+// stresses (xx, yy), and the flat walls' displacements.
 struct Snapshot {
   double time = 0;
   std::vector<double> x, y;
   double cell_length[2] = {0, 0}, cell_stress[2] = {0, 0};
+  std::vector<double> wall_ux, wall_uy;  // the flat walls' displacements
 };
 
 // What an analysis sees at the end of a run; `dir` is where it may write a file of its own.
