@@ -4,9 +4,10 @@
 # constant confinement, without walls or a platen. E and nu come from the cell's strains and
 # stresses between 0.05 s and the end (analysis elastic_cell).
 # Why 0.5 kPa and not the walled test's 5 kPa: on this isotropic sample 5 kPa is not elastic. On
-# one 3,000-grain sample (seed 3) 5 kPa gave E = 5.02e6 Pa, nu = 0.517; 0.5 kPa gave 8.859e6,
-# 0.3834; 0.05 kPa 8.847e6, 0.3854: the response is linear below 0.5 kPa, and at 5 kPa (a
-# tenth of the confinement, against contacts with mu_t = 0.1) the grains slide.
+# one 3,000-grain sample (seed 3; poisson_convergence/periodic_increment.yaml) 5 kPa gave
+# E = 5.016e6 Pa, nu = 0.5167; 0.5 kPa gave 8.847e6, 0.3854; 0.05 kPa 8.859e6, 0.3834: the
+# response is linear up to 0.5 kPa (E within 0.14 %, nu within 0.5 %), and at 5 kPa (a tenth
+# of the confinement, against contacts with mu_t = 0.1) the grains slide.
 #   dssi run experiments/elastic/periodic_sample.yaml -o out/elastic/periodic_sample
 #   dssi run experiments/elastic/periodic_biaxial.yaml -o out/elastic/periodic_biaxial
 name: elastic-periodic-biaxial
