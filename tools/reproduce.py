@@ -121,6 +121,17 @@ def random_metrics(counts):
     return out
 
 
+def cell_metrics(counts):
+    """nu and E from the periodic cell at each of these grain counts."""
+    out = []
+    for c in counts:
+        out.append(Metric(f"nu_cell_{c}", f"nu in a periodic cell, {c:,} grains", "-",
+                          column("poisson_ratio", count=c), paper=0.305))
+        out.append(Metric(f"E_cell_{c}", f"E_2D in a periodic cell, {c:,} grains", "Pa",
+                          column("young_modulus", count=c)))
+    return out
+
+
 # Deterministic numbers (lattices) change with the order of sums by rounding only: 1e-6.
 LATTICE = 1e-6
 
@@ -146,6 +157,14 @@ CHAINS = [
     Chain("poisson_random", "2, fig. 6: random Table 2 sample", "poisson_convergence/random.yaml",
           "poisson_convergence/random_fast.yaml", random_metrics([1000, 3000, 20000]),
           fast_metrics=random_metrics([60, 120])),
+    Chain("poisson_hexagonal_periodic", "2, fig. 6: hexagonal lattice, periodic cell",
+          "poisson_convergence/hexagonal_periodic.yaml", "poisson_convergence/hexagonal_periodic_fast.yaml", [
+        Metric("nu_largest", "nu, largest cell", "-", at_largest("poisson_ratio"), rel_floor=LATTICE),
+        Metric("E_largest", "E, largest cell", "Pa", at_largest("young_modulus"), rel_floor=LATTICE),
+    ]),
+    Chain("poisson_random_periodic", "2, fig. 6: random Table 2 sample, periodic cell",
+          "poisson_convergence/random_periodic.yaml", "poisson_convergence/random_periodic_fast.yaml",
+          cell_metrics([1000, 3000, 20000]), fast_metrics=cell_metrics([150, 300])),
     Chain("footing", "3: flexible strip, one-shot load", "flexible_footing/seeds.yaml",
           "flexible_footing/seeds_fast.yaml", [
         Metric("relative_error_825", "profile rel. RMS error, 825 N", "-",
