@@ -7,6 +7,8 @@
 # side walls' displacements after 0.4 s, as biaxial.yaml measures them.
 #   dssi run experiments/elastic/biaxial_flat_sample.yaml -o out/elastic/flat_sample
 #   dssi run experiments/elastic/biaxial_flat.yaml -o out/elastic/flat_biaxial
+# Not yet a study (poisson_convergence/README.md, "The flat-walled box"): these membrane side
+# walls creep outward after 0.4 s, and 5 kPa is beyond this sample's elastic range.
 name: elastic-biaxial-flat
 gravity: [0, 0]
 dt: 5.0e-5
