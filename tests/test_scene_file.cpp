@@ -324,26 +324,24 @@ record:
     CHECK(std::abs(b.floor / b.window + b.weight) <= std::abs(b.dp) / b.window + 1e-9 * b.weight);
     CHECK(std::abs(b.dp) / b.window < 1e-3 * b.weight);  // and it is at rest
   }
-  SUBCASE("under a servo lid at 1 kPa the floor carries the weight plus the lid's 100 N") {
+  // a servo lid with the target `target`: the floor carries the weight plus the lid's push
+  auto under_lid = [&](const std::string& target) {
     std::string text = box;
     text.insert(text.find("record:"),
                 "  - {name: lid, material: steel, segment: {from: [0, 0.12], to: [0.1, 0.12]}, "
-                "servo: {stress: 1000, direction: [0, -1], max_speed: 0.2}}\n");
+                "servo: {" + target + ", direction: [0, -1], max_speed: 0.2}}\n");
     text.replace(text.find("wall.right.uy"), 13, "wall.lid.stress");
     const Balance b = settle(text);
     CHECK(b.dp == doctest::Approx(b.impulse).epsilon(1e-9).scale(b.weight * b.window));
     CHECK(std::abs(b.floor / b.window + b.weight + b.lid / b.window) <= std::abs(b.dp) / b.window + 1e-9 * b.weight);
+    return b;
+  };
+  SUBCASE("under a servo lid at 1 kPa the floor carries the weight plus the lid's 100 N") {
+    const Balance b = under_lid("stress: 1000");
     CHECK(b.lid / b.window == doctest::Approx(100).epsilon(1e-3));  // at rest the servo holds its target
   }
   SUBCASE("a membrane at 1 kPa pushes 1 kPa over the disks it bears on: the floor carries that too") {
-    std::string text = box;
-    text.insert(text.find("record:"),
-                "  - {name: lid, material: steel, segment: {from: [0, 0.12], to: [0.1, 0.12]}, "
-                "servo: {pressure: 1000, direction: [0, -1], max_speed: 0.2}}\n");
-    text.replace(text.find("wall.right.uy"), 13, "wall.lid.stress");
-    const Balance b = settle(text);
-    CHECK(b.dp == doctest::Approx(b.impulse).epsilon(1e-9).scale(b.weight * b.window));
-    CHECK(std::abs(b.floor / b.window + b.weight + b.lid / b.window) <= std::abs(b.dp) / b.window + 1e-9 * b.weight);
+    const Balance b = under_lid("pressure: 1000");
     // at rest the servo holds its target: 1 kPa over the lid's loaded length, the extent of the
     // disks under it (their diameters at least, the 0.1 m box at most)
     CHECK(b.lid_loaded <= 0.1);

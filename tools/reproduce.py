@@ -110,26 +110,23 @@ class Chain:
         self.metrics, self.fast_metrics = metrics, fast_metrics if fast_metrics is not None else metrics
 
 
-def random_metrics(counts):
-    """nu and E from the walls at each of these grain counts."""
+def count_metrics(counts, key="walls", where="from the walls"):
+    """nu and E at each of these grain counts (from the walls, or `where` the matrix measures)."""
     out = []
     for c in counts:
-        out.append(Metric(f"nu_walls_{c}", f"nu from the walls, {c:,} grains", "-",
+        out.append(Metric(f"nu_{key}_{c}", f"nu {where}, {c:,} grains", "-",
                           column("poisson_ratio", count=c), paper=0.305))
-        out.append(Metric(f"E_walls_{c}", f"E_2D from the walls, {c:,} grains", "Pa",
+        out.append(Metric(f"E_{key}_{c}", f"E_2D {where}, {c:,} grains", "Pa",
                           column("young_modulus", count=c)))
     return out
+
+
+def random_metrics(counts):
+    return count_metrics(counts)
 
 
 def cell_metrics(counts):
-    """nu and E from the periodic cell at each of these grain counts."""
-    out = []
-    for c in counts:
-        out.append(Metric(f"nu_cell_{c}", f"nu in a periodic cell, {c:,} grains", "-",
-                          column("poisson_ratio", count=c), paper=0.305))
-        out.append(Metric(f"E_cell_{c}", f"E_2D in a periodic cell, {c:,} grains", "Pa",
-                          column("young_modulus", count=c)))
-    return out
+    return count_metrics(counts, "cell", "in a periodic cell")
 
 
 # Deterministic numbers (lattices) change with the order of sums by rounding only: 1e-6.
