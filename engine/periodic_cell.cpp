@@ -120,7 +120,9 @@ void control_cell(const PeriodicCell& spec, CellState& c, double t, double dt) {
         // compression positive: too little compression (sigma < target) shrinks the cell
         const double sigma = a == 0 ? c.stress[0] : c.stress[3];
         const double response = c.servo_response[a];
-        const double rate = response > 0 ? k.alpha * (sigma - k.target(t)) / response : -k.max_strain_rate;
+        const double error = sigma - k.target(t);
+        // touching nothing yet (no gain): close or open at the cap towards the target
+        const double rate = response > 0 ? k.alpha * error / response : (error > 0 ? 1.0 : error < 0 ? -1.0 : 0.0) * k.max_strain_rate;
         c.strain_rate[a] = std::clamp(rate, -k.max_strain_rate, k.max_strain_rate);
         break;
       }

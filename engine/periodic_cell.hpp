@@ -122,7 +122,9 @@ void measure_cell(CellState& cell, const ContactList& list, const double* bond_s
 //   rate = clamp(alpha (sigma - target) / (K dt + C), -max_strain_rate, max_strain_rate)
 // with sigma compression positive and K, C the affine response of measure_cell. For an affine
 // strain the stress moves by -K dt rate - C rate, so without dashpots the error falls by
-// (1 - alpha) per step, with them as the flat wall's servo (engine/wall.hpp).
+// (1 - alpha) per step, with them as the flat wall's servo (engine/wall.hpp). Before its first
+// contact (no gain yet) the axis moves at max_strain_rate towards its target, and not at all at
+// a zero target.
 void control_cell(const PeriodicCell& spec, CellState& cell, double t, double dt);
 
 // Strains the cell by its rate over one step: every particle (fixed ones too) and the list's

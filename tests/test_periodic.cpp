@@ -303,3 +303,24 @@ TEST_CASE("a periodic cell wraps particles without moving a branch vector - same
   CHECK(listed == brute);
   CHECK(listed > 2000);
 }
+
+TEST_CASE("a stress servo touching nothing moves at its cap towards its target - not at all at zero") {
+  // four separated disks in a 0.1 m cell: no contact, no gain
+  auto run = [](double target) {
+    Scene s = test::empty_scene(1e-5, {test::material({})});
+    for (int k = 0; k < 4; ++k) s.particles.add(test::disk(s, 0.0125 + 0.025 * k, 0.05, kR));
+    s.periodic.periodic[0] = s.periodic.periodic[1] = true;
+    s.periodic.upper[0] = s.periodic.upper[1] = 0.1;
+    for (int a = 0; a < 2; ++a) {
+      s.periodic.control[a].kind = CellAxisControl::Kind::stress;
+      s.periodic.control[a].target = TimeFunction::constant(target);
+      s.periodic.control[a].max_strain_rate = 0.5;
+    }
+    World w(std::move(s));
+    w.run(100);
+    return w.cell().strain(0);
+  };
+  CHECK(run(0.0) == 0.0);
+  CHECK(run(1e3) == doctest::Approx(std::pow(1 - 0.5 * 1e-5, 100) - 1).epsilon(1e-9));   // closes
+  CHECK(run(-1e3) == doctest::Approx(std::pow(1 + 0.5 * 1e-5, 100) - 1).epsilon(1e-9));  // opens
+}
