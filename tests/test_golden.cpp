@@ -66,7 +66,50 @@ struct Variant {
   const char* soil;
   const char* soil2;
   bool block = false;
+  const char* scene = nullptr;  // a scene of its own instead of the template
 };
+
+// A periodic cell squeezed by its servo (the periodic kernels, images, wraps, the cell's sums
+// and control), and grains settling in a box of flat walls under a servo lid (the wall pass).
+const char* const kPeriodic = R"(name: golden-periodic
+dt: 2.0e-5
+steps: 4000
+search: {skin: 0.0005}
+save_state: true
+materials:
+  soil: {density: 2650, k_n: 1.0e6, k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1, rolling: epsd}
+particles:
+  - random: {material: soil, group: soil, lower: [0, 0], upper: [0.12, 0.12], count: 250,
+             diameter: [0.005, 0.007], seed: 3, vx: 0.2}
+periodic:
+  x: {from: 0, to: 0.12, stress: 2.0e3, max_strain_rate: 2}
+  y: {from: 0, to: 0.12, stress: 1.0e3, max_strain_rate: 2}
+record:
+  every: 1.0e-3
+  quantities: [kinetic_energy, contacts, cell.lx, cell.sxx, cell.syy, group.soil.ux]
+)";
+const char* const kFlatWalls = R"(name: golden-walls
+dt: 2.0e-5
+steps: 4000
+gravity: [0, -9.81]
+search: {skin: 0.0005}
+save_state: true
+materials:
+  wall: {density: 2650, k_n: 1.0e6, k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4}
+  soil: {density: 2650, k_n: 1.0e6, k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1, rolling: epsd}
+particles:
+  - lattice: {material: soil, group: soil, kind: hexagonal, origin: [0.008, 0.008],
+              columns: 12, rows: 8, radius: 0.0035, spacing: 0.0072, radius_jitter: 0.2, seed: 3, vx: 0.3}
+walls:
+  - {name: floor, material: wall, plane: {point: [0, 0], normal: [0, 1]}}
+  - {name: left, material: wall, segment: {from: [0, 0], to: [0, 0.2]}}
+  - {name: right, material: wall, segment: {from: [0.1, 0], to: [0.1, 0.2]}}
+  - {name: lid, material: wall, segment: {from: [0, 0.07], to: [0.1, 0.07]},
+     servo: {force: {ramp: {t0: 0, t1: 0.04, to: 20}}, direction: [0, -1], max_speed: 0.2}}
+record:
+  every: 1.0e-3
+  quantities: [kinetic_energy, contacts, wall.floor.fy, wall.lid.uy, wall.left.pressure]
+)";
 
 // The kernels of the linear normal law: tangential slot {off, on} x damping {off, on} x
 // rolling {none, constant, epsd, mixed}; Hertz with linear and Mindlin
@@ -96,9 +139,12 @@ const Variant kVariants[] = {
      "normal: hertz, young: 2.0e8, poisson: 0.25, restitution: 0.7, tangential: mindlin, mu_t: 0.4, mu_r: 0.1, rolling: epsd, k_roll: 2.0e5"},
     {"bonds", "T D mixed", "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1",
      "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1, rolling: epsd", true},
+    {"periodic", "T D epsd", "", "", false, kPeriodic},
+    {"flat_walls", "T D epsd", "", "", false, kFlatWalls},
 };
 
 std::string scene_text(const Variant& v) {
+  if (v.scene) return v.scene;
   std::string s = kTemplate;
   auto put = [&](const std::string& key, const std::string& text) { s.replace(s.find(key), key.size(), text); };
   put("@wall", v.soil);
