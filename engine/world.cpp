@@ -251,6 +251,9 @@ void World::step() {
     }
   contact_kernel_(p_, table_, list_, dt, threads_);
   if (!bonds_.empty()) compute_bond_forces(p_, table_, bonds_, dt, threads_, periodic ? &frame : nullptr);
+  // the bonds' share of the cell's stress, on the branches their forces were computed on
+  double bond_sums[kCellSums] = {};
+  if (periodic && !bonds_.empty()) add_bond_cell_sums(p_, table_, bonds_, frame, bond_sums);
   if (!walls_.empty()) wall_contact_forces(p_, table_, walls_, dt, threads_);
   double t2 = omp_get_wtime();
 
@@ -265,8 +268,6 @@ void World::step() {
   const double max_d2 = kUpdate[bonds][motion](p_, list_, bonds_, loads_, motion_, scene_.gravity, dt, threads_);
   if (!walls_.empty()) advance_walls(walls_, t, dt, scene_.thickness);
   if (periodic) {
-    double bond_sums[kCellSums] = {};
-    if (!bonds_.empty()) add_bond_cell_sums(p_, table_, bonds_, frame, bond_sums);
     measure_cell(cell_, list_, bond_sums, scene_.thickness, dt);
     control_cell(scene_.periodic, cell_, t, dt);
     deform_cell(cell_, p_, list_, dt, threads_);
