@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <numbers>
@@ -73,4 +74,24 @@ TEST_CASE("study 2 (fast): a hexagonal lattice in a periodic cell has the lattic
   CHECK(r.at("poisson_ratio") == doctest::Approx(nu).epsilon(tol));
   CHECK(r.at("young_modulus") == doctest::Approx(e).epsilon(tol));
   CHECK(r.at("cell_stress_change_y") == doctest::Approx(1000).epsilon(1e-6));  // the servo held it
+}
+
+TEST_CASE("the periodic-cell example squeezes its grains to 20 kPa and stops once they rest") {
+  const RunSpec spec = load_scene_file(std::string(DSSI_SOURCE_DIR) + "/experiments/examples/periodic_cell.yaml");
+  RunOptions opt;
+  opt.out = dssi::test::fresh_dir("example_periodic");
+  opt.progress_seconds = 1e9;
+  const RunOutcome o = run_scene(spec, opt);
+  REQUIRE(o.ok);
+  CHECK(o.steps < spec.steps);  // stopped by the rest criterion
+  // the last recorded row: the servo holds both axes at its target, to well under its steps
+  const std::string series = dssi::test::read_file(opt.out / "series.csv");
+  const std::string last = series.substr(series.rfind('\n', series.size() - 2) + 1);
+  double t, ke, rattlers, contacts, lx, ly, sxx, syy;
+  REQUIRE(std::sscanf(last.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &t, &ke, &rattlers, &contacts, &lx, &ly, &sxx, &syy) == 8);
+  CHECK(sxx == doctest::Approx(2e4).epsilon(1e-3));
+  CHECK(syy == doctest::Approx(2e4).epsilon(1e-3));
+  CHECK(ke - rattlers < 1e-6);
+  CHECK(lx < 0.2);  // squeezed
+  fs::remove_all(opt.out);
 }
