@@ -28,6 +28,13 @@ namespace dssi {
 
 class BondList;
 
+// A periodic cell as the force pass sees it this step: its period per axis (0 where open) and
+// the streaming field's strain rate (engine/periodic_cell.hpp).
+struct CellFrame {
+  double period[2] = {0, 0};
+  double strain_rate[2] = {0, 0};
+};
+
 // log2 of the particles per block of the force pass for n particles: at least 64 blocks, so
 // that a static split over a few threads is even to within a few per cent, of 256 to 4096
 // particles (larger blocks keep more pairs inside one). A function of n alone: the blocks fix
@@ -50,22 +57,21 @@ struct ContactList {
   std::vector<double> x_built, y_built;
   std::uint64_t builds = 0;
   // Periodic cells (engine/periodic_cell.hpp): per pair, the image of j that i touches, in cell
-  // lengths along x and y (empty when no axis is periodic); the cell's lengths and its strain
-  // rate as this step's force pass sees them; and that pass's per-block sums (kCellSums each).
+  // lengths along x and y (empty when no axis is periodic); the cell as this step's force pass
+  // sees it; and that pass's per-block sums (kCellSums each).
   std::vector<std::int8_t> image_x, image_y;
   // the pairs in which each particle is the partner j, ascending (periodic cells only: a
   // particle wrapped across a seam renumbers the images of all its pairs)
   std::vector<std::uint32_t> as_partner_offset, as_partner;
-  double cell_length[2] = {0, 0};
-  double strain_rate[2] = {0, 0};
+  CellFrame cell;
   bool cell_servo = false;  // the force pass sums the servo's response too
   std::vector<double> cell_sums;
 
   [[nodiscard]] std::size_t size() const { return partner.size(); }
   [[nodiscard]] bool periodic() const { return !image_x.empty(); }
   // The branch vector from i to the image of j that pair c joins.
-  [[nodiscard]] double shift_x(std::uint32_t c) const { return image_x.empty() ? 0.0 : image_x[c] * cell_length[0]; }
-  [[nodiscard]] double shift_y(std::uint32_t c) const { return image_y.empty() ? 0.0 : image_y[c] * cell_length[1]; }
+  [[nodiscard]] double shift_x(std::uint32_t c) const { return image_x.empty() ? 0.0 : image_x[c] * cell.period[0]; }
+  [[nodiscard]] double shift_y(std::uint32_t c) const { return image_y.empty() ? 0.0 : image_y[c] * cell.period[1]; }
 };
 
 // Calls fn(i, j, c) for every listed pair, i < j, c its index in the list, in list order.

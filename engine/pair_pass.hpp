@@ -125,10 +125,10 @@ PairKernel<L, kPeriodic> pair_kernel(const Particles& p, const PairTable& table,
   if constexpr (kPeriodic) {
     k.image_x = list.image_x.data();
     k.image_y = list.image_y.data();
-    k.length_x = list.cell_length[0];
-    k.length_y = list.cell_length[1];
-    k.rate_x = list.strain_rate[0];
-    k.rate_y = list.strain_rate[1];
+    k.length_x = list.cell.period[0];
+    k.length_y = list.cell.period[1];
+    k.rate_x = list.cell.strain_rate[0];
+    k.rate_y = list.cell.strain_rate[1];
     k.servo = list.cell_servo;
   }
   return k;

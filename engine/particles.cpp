@@ -70,8 +70,7 @@ GroupIndex index_groups(const Particles& p, std::size_t n_groups) {
 double kinetic_energy(const Particles& p) {
   double e = 0;
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (!p.fixed[i])
-      e += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) + 0.5 * p.inertia[i] * p.omega[i] * p.omega[i];
+    if (!p.fixed[i]) e += kinetic_energy_of(p, i);
   return e;
 }
 

@@ -73,6 +73,11 @@ struct GroupIndex {
 };
 GroupIndex index_groups(const Particles& p, std::size_t n_groups);
 
+// Particle i's translational plus rotational kinetic energy.
+inline double kinetic_energy_of(const Particles& p, std::size_t i) {
+  return 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) + 0.5 * p.inertia[i] * p.omega[i] * p.omega[i];
+}
+
 // Translational plus rotational kinetic energy of the free particles (fixed ones do not move),
 // summed in index order: the recorders, the stop criterion and the blow-up watch share it.
 double kinetic_energy(const Particles& p);

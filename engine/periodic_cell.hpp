@@ -75,13 +75,6 @@ struct CellState {
   [[nodiscard]] double strain(int axis) const { return length[axis] / length0[axis] - 1; }
 };
 
-// What the bond pass needs of a periodic cell: its period per axis (0 where open) and the
-// streaming field's strain rate.
-struct CellFrame {
-  double period[2] = {0, 0};
-  double strain_rate[2] = {0, 0};
-};
-
 // The per-pair sums of the periodic force pass: stress numerators and the servo's response.
 inline constexpr std::size_t kCellSums = 8;  // f_x b_x, f_x b_y, f_y b_x, f_y b_y, Kx, Ky, Cx, Cy
 

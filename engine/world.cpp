@@ -57,8 +57,7 @@ double rattler_kinetic_energy(const World& w) {
   const std::vector<std::uint32_t> z = coordination_numbers(w);
   double e = 0;
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (!p.fixed[i] && z[i] == 0)
-      e += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) + 0.5 * p.inertia[i] * p.omega[i] * p.omega[i];
+    if (!p.fixed[i] && z[i] == 0) e += kinetic_energy_of(p, i);
   return e;
 }
 
@@ -143,6 +142,8 @@ World::World(Scene scene, int threads) : scene_(std::move(scene)), threads_(thre
   list_options_.tangential_history = features_.tangential_history;
   list_options_.rolling_history = features_.rolling_history;
   contact_kernel_ = select_contact_kernel(features_, cell_.any());
+  list_.cell_servo = scene_.periodic.control[0].kind == CellAxisControl::Kind::stress ||
+                     scene_.periodic.control[1].kind == CellAxisControl::Kind::stress;
   groups_ = index_groups(p_, n_groups);
   group_sizes_ = group_sizes(groups_);
   for (const auto& l : scene_.loads)
@@ -227,13 +228,12 @@ void World::rebuild_contacts() {
 }
 
 void World::sync_list_cell() {
-  // the images' lengths and the streaming field, for the kernel and for readers of the list
+  // the images' lengths and the streaming field (the last step's: lagged as the velocities are),
+  // for the kernel, the bonds and readers of the list
   for (int a = 0; a < 2; ++a) {
-    list_.cell_length[a] = cell_.periodic[a] ? cell_.length[a] : 0.0;
-    list_.strain_rate[a] = cell_.strain_rate[a];
+    list_.cell.period[a] = cell_.periodic[a] ? cell_.length[a] : 0.0;
+    list_.cell.strain_rate[a] = cell_.strain_rate[a];
   }
-  list_.cell_servo = scene_.periodic.control[0].kind == CellAxisControl::Kind::stress ||
-                     scene_.periodic.control[1].kind == CellAxisControl::Kind::stress;
 }
 
 void World::step() {
@@ -243,17 +243,11 @@ void World::step() {
   if (rebuild_) rebuild_contacts();
   double t1 = omp_get_wtime();
   const bool periodic = cell_.any();
-  CellFrame frame;
-  if (periodic)
-    for (int a = 0; a < 2; ++a) {
-      frame.period[a] = list_.cell_length[a];
-      frame.strain_rate[a] = list_.strain_rate[a];  // the last step's: lagged as the velocities are
-    }
   contact_kernel_(p_, table_, list_, dt, threads_);
-  if (!bonds_.empty()) compute_bond_forces(p_, table_, bonds_, dt, threads_, periodic ? &frame : nullptr);
+  if (!bonds_.empty()) compute_bond_forces(p_, table_, bonds_, dt, threads_, periodic ? &list_.cell : nullptr);
   // the bonds' share of the cell's stress, on the branches their forces were computed on
   double bond_sums[kCellSums] = {};
-  if (periodic && !bonds_.empty()) add_bond_cell_sums(p_, table_, bonds_, frame, bond_sums);
+  if (periodic && !bonds_.empty()) add_bond_cell_sums(p_, table_, bonds_, list_.cell, bond_sums);
   if (!walls_.empty()) wall_contact_forces(p_, table_, walls_, dt, threads_);
   double t2 = omp_get_wtime();
 
