@@ -124,7 +124,9 @@ TEST_CASE("a stress servo closes its error as its gain derivation predicts") {
   // The servo's K = (1/V) sum k_n d^2 n_x^4 is 9 k_n / (4 sqrt 3) for the lattice; an isotropic
   // strain (no tangential motion) stiffens sigma_xx by C11 + C12 = sqrt(3) k_n = (4/3) K, so the
   // isotropic error obeys e_{n+1} = (1 - 4 alpha / 3) e_n + (4/3) beta e_{n-1}, beta =
-  // alpha C / (K dt + C) with C the dashpots' share (zero undamped), up to O(strain) terms.
+  // alpha C / (K dt + C) with C the dashpots' share (zero undamped), up to O(strain) terms: the
+  // cell's largest strain is target / (C11 + C12), and the bound is 5 times it, as for the
+  // lattice's constants.
   for (bool damped : {false, true}) {
     CAPTURE(damped);
     Scene s = hex_cell(8, 8, bonded_lattice(0.25, damped));
@@ -139,23 +141,24 @@ TEST_CASE("a stress servo closes its error as its gain derivation predicts") {
     const double dt = s.dt, k_n = 1e6, c_n = damped ? 300.0 : 0.0;
     const double k_servo = 9 * k_n / (4 * std::sqrt(3.0)), c_servo = 9 * c_n / (4 * std::sqrt(3.0));
     const double beta = alpha * c_servo / (k_servo * dt + c_servo);
+    const double tol = 5 * target / (std::sqrt(3.0) * k_n);
     World w(std::move(s));
     std::vector<double> e;
     for (int n = 0; n < 12; ++n) {
       w.step();
       e.push_back(w.cell().stress[0] - target);
-      CHECK(w.cell().stress[3] - target == doctest::Approx(e.back()).epsilon(1e-9));  // isotropic
-      CHECK(w.cell().response[0] == doctest::Approx(k_servo * dt + c_servo).epsilon(1e-2));
+      CHECK(w.cell().stress[3] - target == doctest::Approx(e.back()).epsilon(tol));  // isotropic
+      CHECK(w.cell().response[0] == doctest::Approx(k_servo * dt + c_servo).epsilon(tol));
     }
     // the first step starts from rest: no strain rate before it, so no e_{-1} term
     for (std::size_t n = 0; n + 1 < e.size(); ++n) {
       const double before = n == 0 ? 0.0 : e[n - 1];
       const double predicted = (1 - 4 * alpha / 3) * e[n] + 4.0 / 3 * beta * before;
       CAPTURE(n);
-      CHECK(std::abs(e[n + 1] - predicted) <= 1e-2 * (std::abs(e[n]) + std::abs(before)) + 1e-9 * target);
+      CHECK(std::abs(e[n + 1] - predicted) <= tol * (std::abs(e[n]) + std::abs(before)) + 1e-9 * target);
     }
     // within its time constant: the undamped servo's error falls by 3 per step
-    if (!damped) CHECK(std::abs(e.back()) < std::abs(e[0]) * std::pow(1.0 / 3 + 1e-2, 11.0));
+    if (!damped) CHECK(std::abs(e.back()) < std::abs(e[0]) * std::pow(1.0 / 3 + tol, 11.0));
   }
 }
 

@@ -278,7 +278,7 @@ materials:
   sand: {density: 2500, k_n: 1.0e6, c_n: 50}
 particles:
   - disk: {material: sand, x: 0, y: 0, radius: 0.01, fixed: true}
-  - disk: {material: sand, x: 0, y: 0.0199, radius: 0.01, vx: 0.001}
+  - disk: {material: sand, x: 0, y: 0.01999999, radius: 0.01, vx: 0.001}
   - disk: {material: sand, x: 0.2, y: 0, radius: 0.01, omega: 20}
 record: {every: 1.0e-3, quantities: [kinetic_energy, kinetic_energy_rattlers]}
 stop: {kinetic_energy_below: 1.0e-3, without_rattlers: true}
@@ -296,9 +296,10 @@ stop: {kinetic_energy_below: 1.0e-3, without_rattlers: true}
   CHECK(rattlers == doctest::Approx(spin).epsilon(1e-12));
   CHECK(ke == doctest::Approx(spin + 0.5 * m * 1e-6).epsilon(1e-12));
   // the spinning disk alone is above 1e-3 J (7.9e-3 J), but it is left out: stopped at the first
-  // checks; counted, it keeps the run going to its end
+  // check, the first record step (1e-3 s / 2e-5 s = 50; the resting disk's 1e-8 m overlap stores
+  // 5e-11 J); counted, it keeps the run going to its end
   CHECK(spin > 1e-3);
-  CHECK(o.steps <= 100);
+  CHECK(o.steps == 50);
   std::string counted = text;
   counted.replace(counted.find(", without_rattlers: true"), 24, "");
   opt.out = dir / "counted";

@@ -172,6 +172,17 @@ particles:
 
 namespace {
 
+// Runs the scene into `out` and returns its summary.json without spaces or newlines.
+std::string compact_summary_of(const RunSpec& spec, const fs::path& out) {
+  RunOptions opt;
+  opt.out = out;
+  opt.progress_seconds = 1e9;
+  REQUIRE(run_scene(spec, opt).ok);
+  std::string json = test::read_file(out / "summary.json");
+  json.erase(std::remove_if(json.begin(), json.end(), [](char c) { return c == ' ' || c == '\n'; }), json.end());
+  return json;
+}
+
 // The message run_scene raises for a scene the engine refuses (empty when it runs).
 std::string run_error_of(const fs::path& file) {
   try {
@@ -392,12 +403,7 @@ walls:
   - {name: floor, material: sand, plane: {point: [0, 0], normal: [0, 1]}, velocity: [0.5, 0]}
   - {name: lid, material: sand, segment: {from: [0, 0.1], to: [0.1, 0.1]}, servo: {force: 5, direction: [0, -1], max_speed: 0.1}}
 )").string());
-  RunOptions opt;
-  opt.out = dir / "out";
-  opt.progress_seconds = 1e9;
-  REQUIRE(run_scene(spec, opt).ok);
-  std::string json = test::read_file(opt.out / "summary.json");
-  json.erase(std::remove_if(json.begin(), json.end(), [](char c) { return c == ' ' || c == '\n'; }), json.end());
+  const std::string json = compact_summary_of(spec, dir / "out");
   CAPTURE(json.substr(json.find("\"walls\"")));
   // the value after `prefix`, which must be in the summary
   auto number_after = [&](const std::string& prefix) {
@@ -462,12 +468,7 @@ periodic:
   CHECK(msg.find("less than 3 search cells") != std::string::npos);
   // a good one: summary.json lists each axis with its control and strain
   const fs::path good = test::write_file(dir, "good.yaml", base + "  x: {from: 0, to: 0.12, strain_rate: -0.5}\n" + cell_y);
-  RunOptions opt;
-  opt.out = dir / "out";
-  opt.progress_seconds = 1e9;
-  REQUIRE(run_scene(load_scene_file(good.string()), opt).ok);
-  std::string json = test::read_file(opt.out / "summary.json");
-  json.erase(std::remove_if(json.begin(), json.end(), [](char c) { return c == ' ' || c == '\n'; }), json.end());
+  const std::string json = compact_summary_of(load_scene_file(good.string()), dir / "out");
   CHECK(json.find(R"("periodic":{"x":{"from":)") != std::string::npos);
   CHECK(json.find(R"("control":"strain_rate"})") != std::string::npos);
   CHECK(json.find(R"("y":{"from":0,"to":0.10392304845413264,"strain":0,"control":"fixed"})") != std::string::npos);
