@@ -9,7 +9,8 @@
 #   dssi run experiments/elastic/biaxial_flat_sample.yaml -o out/elastic/flat_sample
 #   dssi run experiments/elastic/biaxial_flat.yaml -o out/elastic/flat_biaxial
 # Not yet a study (poisson_convergence/README.md, "The flat-walled box"): this sample is far
-# softer than in the box of disks, for a cause not yet found.
+# softer than in the box of disks, for a cause not yet found. (Side walls held by a pressure
+# instead of a force let the whole sample slide sideways: their pushes differ.)
 name: elastic-biaxial-flat
 gravity: [0, 0]
 dt: 5.0e-5
