@@ -44,13 +44,19 @@ std::vector<StudyResult> results_of(const ElasticSpec& s, const StudyInputs& in)
     for (auto i : members) sum += v[i];
     return sum / static_cast<double>(members.size());
   };
-  // a boundary's displacement along x (axis 0) or y since initial_time
-  auto moved = [&](const ElasticSpec::Boundary& b, int axis) {
-    if (b.wall) return axis == 0 ? w.walls().ux[*b.wall] - before.wall_ux[*b.wall] : w.walls().uy[*b.wall] - before.wall_uy[*b.wall];
-    return axis == 0 ? mean(p.x, *b.group) - mean(before.x, *b.group) : mean(p.y, *b.group) - mean(before.y, *b.group);
+  // a boundary's position along x (axis 0) or y, now or at initial_time: a group's mean, or a
+  // wall's displacement (a wall's offset cancels in the differences below)
+  auto at = [&](const ElasticSpec::Boundary& b, int axis, bool now) {
+    if (b.wall) {
+      const auto& u = axis == 0 ? (now ? w.walls().ux : before.wall_ux) : (now ? w.walls().uy : before.wall_uy);
+      return u[*b.wall];
+    }
+    return mean(axis == 0 ? (now ? p.x : before.x) : (now ? p.y : before.y), *b.group);
   };
-  const double dh = s.top.given() ? moved(s.top, 1) : e1.height() - e0.height();
-  const double dw = s.left.given() && s.right.given() ? moved(s.right, 0) - moved(s.left, 0) : e1.width() - e0.width();
+  const double dh = s.top.given() ? at(s.top, 1, true) - at(s.top, 1, false) : e1.height() - e0.height();
+  const double dw = s.left.given() && s.right.given()
+                        ? (at(s.right, 0, true) - at(s.left, 0, true)) - (at(s.right, 0, false) - at(s.left, 0, false))
+                        : e1.width() - e0.width();
   const auto c = analysis::elastic_from_sample(s.force, e0.width() * thickness, e0.height(),
                                                e0.height() + dh, e0.width(), e0.width() + dw);
   std::optional<double> e_hex, nu_hex;
