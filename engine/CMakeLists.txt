@@ -14,6 +14,7 @@ add_library(dssi_engine STATIC
   forces_periodic.cpp
   periodic_cell.cpp
   stability.cpp
+  energy_ledger.cpp
   world.cpp
 )
 # The engine sees only itself: its include path is a directory holding just a link to engine/,

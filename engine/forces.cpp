@@ -73,6 +73,35 @@ void nearest_branch(const Particles& p, std::uint32_t i, std::uint32_t j, const 
 }
 }  // namespace
 
+BondEvaluation evaluate_bond(const Particles& p, const PairTable& table, const BondList& bonds, std::size_t b, double dt,
+                             const CellFrame* cell, double& xi, double& rotation) {
+  using contact::LinearNormal, contact::LinearTangential;
+  const std::uint32_t i = bonds.i[b], j = bonds.j[b];
+  double dx, dy;
+  nearest_branch(p, i, j, cell, dx, dy);
+  const double d = std::sqrt(dx * dx + dy * dy);
+  const double ri = p.radius[i], rj = p.radius[j];
+  BondEvaluation e;
+  contact::ContactState& s = e.s;
+  double dvx = p.vx[j] - p.vx[i], dvy = p.vy[j] - p.vy[i];
+  if (cell) {  // the streaming field's share (engine/periodic_cell.hpp)
+    dvx += cell->strain_rate[0] * dx;
+    dvy += cell->strain_rate[1] * dy;
+  }
+  s.k = contact::kinematics(dx, dy, d, dvx, dvy, p.omega[i], p.omega[j], ri, rj);
+  s.dt = dt;
+  const ContactParams& cp = table(p.material[i], p.material[j]);
+  // du: how much the surface gap has closed since the bond was made (negative in tension)
+  e.du = bonds.rest_gap[b] - (d - ri - rj);
+  e.f.f_n = LinearNormal::elastic_force<true>(cp.get<LinearNormal>(), e.du, s.k.v_n);
+  e.f.f_t = LinearTangential::bonded_force<true>(cp.get<LinearTangential>(), s.k.v_t, dt, xi);
+  e.f.m_roll = contact::visit<contact::RollingModels>(cp.runs[contact::kRolling], [&]<class M>() {
+    if constexpr (M::needs_inertia) s.inertia_eff = 1.0 / (p.inv_inertia[i] + p.inv_inertia[j]);
+    return M::moment(cp.get<M>(), s, e.f.f_n, &rotation);
+  });
+  return e;
+}
+
 void add_bond_cell_sums(const Particles& p, const PairTable& table, const BondList& bonds, const CellFrame& cell,
                         double* sums) {
   for (std::size_t b = 0; b < bonds.size(); ++b) {
@@ -95,39 +124,20 @@ void add_bond_cell_sums(const Particles& p, const PairTable& table, const BondLi
 
 void compute_bond_forces(const Particles& p, const PairTable& table, BondList& bonds, double dt, int threads,
                          const CellFrame* cell) {
-  using contact::LinearNormal, contact::LinearTangential, contact::LinearBond;
+  using contact::LinearBond;
   const auto nb = static_cast<std::int64_t>(bonds.size());
 #pragma omp parallel for schedule(static) if (worth_parallel(bonds.size())) num_threads(thread_count(threads))
   for (std::int64_t bb = 0; bb < nb; ++bb) {
     const auto b = static_cast<std::size_t>(bb);
     const std::uint32_t i = bonds.i[b], j = bonds.j[b];
-    double dx, dy;
-    nearest_branch(p, i, j, cell, dx, dy);
-    const double d = std::sqrt(dx * dx + dy * dy);
-    const double ri = p.radius[i], rj = p.radius[j];
-    contact::ContactState s;
-    double dvx = p.vx[j] - p.vx[i], dvy = p.vy[j] - p.vy[i];
-    if (cell) {  // the streaming field's share (engine/periodic_cell.hpp)
-      dvx += cell->strain_rate[0] * dx;
-      dvy += cell->strain_rate[1] * dy;
-    }
-    s.k = contact::kinematics(dx, dy, d, dvx, dvy, p.omega[i], p.omega[j], ri, rj);
-    s.dt = dt;
-    const ContactParams& cp = table(p.material[i], p.material[j]);
-    // du: how much the surface gap has closed since the bond was made (negative in tension)
-    const double du = bonds.rest_gap[b] - (d - ri - rj);
-    const double f_n = LinearNormal::elastic_force<true>(cp.get<LinearNormal>(), du, s.k.v_n);
-    const double f_t = LinearTangential::bonded_force<true>(cp.get<LinearTangential>(), s.k.v_t, dt, bonds.tangential[b]);
-    const double m_roll = contact::visit<contact::RollingModels>(cp.runs[contact::kRolling], [&]<class M>() {
-      if constexpr (M::needs_inertia) s.inertia_eff = 1.0 / (p.inv_inertia[i] + p.inv_inertia[j]);
-      return M::moment(cp.get<M>(), s, f_n, &bonds.rolling[b]);
-    });
-    bonds.fj_x[b] = f_n * s.k.nx - f_t * s.k.ny;
-    bonds.fj_y[b] = f_n * s.k.ny + f_t * s.k.nx;
-    bonds.ti[b] = -ri * f_t + m_roll;
-    bonds.tj[b] = -rj * f_t - m_roll;
-    const auto& strength = cp.get<LinearBond>();
-    if (-f_n > strength.tensile_strength || std::abs(f_t) > strength.shear_strength) bonds.broken[b] = 1;
+    const BondEvaluation e = evaluate_bond(p, table, bonds, b, dt, cell, bonds.tangential[b], bonds.rolling[b]);
+    const contact::PairForce& f = e.f;
+    bonds.fj_x[b] = f.f_n * e.s.k.nx - f.f_t * e.s.k.ny;
+    bonds.fj_y[b] = f.f_n * e.s.k.ny + f.f_t * e.s.k.nx;
+    bonds.ti[b] = -p.radius[i] * f.f_t + f.m_roll;
+    bonds.tj[b] = -p.radius[j] * f.f_t - f.m_roll;
+    const auto& strength = table(p.material[i], p.material[j]).get<LinearBond>();
+    if (-f.f_n > strength.tensile_strength || std::abs(f.f_t) > strength.shear_strength) bonds.broken[b] = 1;
   }
 }
 

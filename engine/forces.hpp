@@ -31,6 +31,17 @@ ContactForceFn generic_contact_kernel(bool periodic = false);
 std::vector<double> contact_force_magnitudes(const Particles& p, const PairTable& table,
                                              const ContactList& list, double dt);
 
+// Bond b's state now and what it transmits, advancing the history it is given (the bond's own,
+// or copies that leave it as it is). du: how much the surface gap has closed since the bond was
+// made (negative in tension).
+struct BondEvaluation {
+  contact::ContactState s;
+  contact::PairForce f;
+  double du = 0;
+};
+BondEvaluation evaluate_bond(const Particles& p, const PairTable& table, const BondList& bonds, std::size_t b, double dt,
+                             const CellFrame* cell, double& xi, double& rotation);
+
 // Forces of tension-compression bonds; flags bonds whose strength is exceeded in `broken`.
 // `cell`: a periodic cell's, for the nearest image and the streaming velocity.
 void compute_bond_forces(const Particles& p, const PairTable& table, BondList& bonds, double dt,

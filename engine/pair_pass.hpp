@@ -50,24 +50,20 @@ struct PairKernel {
   double length_x = 0, length_y = 0, rate_x = 0, rate_y = 0;
   bool servo = false;  // the cell's servo needs K and C this step
 
-  // Returns false (and clears the history) when i and j do not touch. `sums`: the block's cell
-  // sums (kPeriodic only).
-  bool operator()(std::size_t i, std::uint32_t j, std::uint32_t c, PairLoads& out, double* sums = nullptr) const {
-    double dx = x[j] - x[i], dy = y[j] - y[i];
+  // The state of pair c (i, j) now: false when the disks do not touch. dx, dy: the branch from i
+  // to (the image of) j.
+  [[gnu::always_inline]] bool touching_state(std::size_t i, std::uint32_t j, std::uint32_t c, contact::ContactState& s,
+                                             double& dx, double& dy) const {
+    dx = x[j] - x[i];
+    dy = y[j] - y[i];
     if constexpr (kPeriodic) {
       dx += image_x[c] * length_x;
       dy += image_y[c] * length_y;
     }
     const double reach = r[i] + r[j];
     const double d2 = dx * dx + dy * dy;
-    if (d2 >= reach * reach) {
-      // (a Mixed slot may run where no pair keeps history: its pointer is then null)
-      if constexpr (L::tangential_history) if (!contact::is_mixed<typename L::Tangential> || xi_hist) xi_hist[c] = 0;
-      if constexpr (L::rolling_history) if (!contact::is_mixed<typename L::Rolling> || rot_hist) rot_hist[c] = 0;
-      return false;
-    }
+    if (d2 >= reach * reach) return false;
     const double d = std::sqrt(d2);
-    contact::ContactState s;
     double dvx = vx[j] - vx[i], dvy = vy[j] - vy[i];
     if constexpr (kPeriodic) {
       dvx += rate_x * dx;
@@ -78,6 +74,20 @@ struct PairKernel {
     s.dt = dt;
     if constexpr (L::needs_mass) s.m_eff = 1.0 / (inv_m[i] + inv_m[j]);
     if constexpr (L::needs_inertia) s.inertia_eff = 1.0 / (inv_i[i] + inv_i[j]);
+    return true;
+  }
+
+  // Returns false (and clears the history) when i and j do not touch. `sums`: the block's cell
+  // sums (kPeriodic only).
+  bool operator()(std::size_t i, std::uint32_t j, std::uint32_t c, PairLoads& out, double* sums = nullptr) const {
+    contact::ContactState s;
+    double dx, dy;
+    if (!touching_state(i, j, c, s, dx, dy)) {
+      // (a Mixed slot may run where no pair keeps history: its pointer is then null)
+      if constexpr (L::tangential_history) if (!contact::is_mixed<typename L::Tangential> || xi_hist) xi_hist[c] = 0;
+      if constexpr (L::rolling_history) if (!contact::is_mixed<typename L::Rolling> || rot_hist) rot_hist[c] = 0;
+      return false;
+    }
     const PairForce f = contact::touching_contact<L>(table(mat[i], mat[j]), s,
                                                      L::tangential_history && xi_hist ? &xi_hist[c] : nullptr,
                                                      L::rolling_history && rot_hist ? &rot_hist[c] : nullptr);

@@ -37,6 +37,9 @@ struct Scene {
   double skin = 0;            // neighbour-list skin (m); 0 = search every step
   double bond_tolerance = 0.01;  // bonds form where the gap <= tolerance * smaller radius
   bool allow_unstable_dt = false;
+  // Keep the energy ledger (engine/energy_ledger.hpp): costs a second evaluation of every
+  // contact per step, and changes no result.
+  bool energy = false;
   // Optional simulation domain: a particle that leaves it is frozen where it is (made a fixed
   // particle) and counted, so that a grain falling away forever costs nothing (and does not force
   // a contact search every step).

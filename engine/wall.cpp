@@ -15,13 +15,9 @@ namespace {
 // fixed tree, so the wall's force does not depend on how the particles were split over threads.
 constexpr std::size_t kReactionBlock = 1024;
 
-struct WallHit {
-  double nx, ny, overlap;  // n from the wall's closest point to the centre
-  double along;            // the centre's coordinate along the wall (m from its first end)
-};
+}  // namespace
 
-// The contact of disk (x, y, r) with wall w, if they touch.
-bool touch(const Wall& w, double x, double y, double r, WallHit& hit) {
+bool wall_touch(const Wall& w, double x, double y, double r, WallHit& hit) {
   if (w.kind == Wall::Kind::half_plane) {
     const double s = (x - w.ax) * w.nx + (y - w.ay) * w.ny;  // signed distance from the face
     if (s >= r) return false;
@@ -44,7 +40,18 @@ bool touch(const Wall& w, double x, double y, double r, WallHit& hit) {
   return true;
 }
 
-}  // namespace
+contact::ContactState wall_contact_state(const Wall& w, const Particles& p, std::size_t i, const WallHit& hit, double dt) {
+  contact::ContactState s;
+  // the wall as disk i of radius 0 at the closest point (n is already a unit vector)
+  s.k = contact::kinematics(hit.nx, hit.ny, 1.0, p.vx[i] - w.vx, p.vy[i] - w.vy, 0.0, p.omega[i], 0.0, p.radius[i]);
+  s.k.distance = p.radius[i] - hit.overlap;
+  s.k.r_eff = p.radius[i];
+  s.overlap = hit.overlap;
+  s.dt = dt;
+  s.m_eff = p.mass[i];
+  s.inertia_eff = p.inertia[i];
+  return s;
+}
 
 double wall_length(const Wall& w) {
   return w.kind == Wall::Kind::segment ? std::hypot(w.bx - w.ax, w.by - w.ay) : 0.0;
@@ -71,7 +78,7 @@ double wall_stress(const WallSet& set, std::size_t k, double thickness, bool loa
 
 bool touches(const Wall& w, double x, double y, double r) {
   WallHit hit;
-  return touch(w, x, y, r, hit);
+  return wall_touch(w, x, y, r, hit);
 }
 
 WallSet make_walls(std::vector<Wall> walls, std::size_t particles, std::size_t materials) {
@@ -136,19 +143,11 @@ void wall_contact_forces(Particles& p, const PairTable& table, WallSet& set, dou
         double* xi = &set.tangential[k * n + i];
         double* rot = &set.rolling[k * n + i];
         WallHit hit;
-        if (!touch(w, p.x[i], p.y[i], p.radius[i], hit)) {
+        if (!wall_touch(w, p.x[i], p.y[i], p.radius[i], hit)) {
           *xi = *rot = 0;
           continue;
         }
-        contact::ContactState s;
-        // the wall as disk i of radius 0 at the closest point (n is already a unit vector)
-        s.k = contact::kinematics(hit.nx, hit.ny, 1.0, p.vx[i] - w.vx, p.vy[i] - w.vy, 0.0, p.omega[i], 0.0, p.radius[i]);
-        s.k.distance = p.radius[i] - hit.overlap;
-        s.k.r_eff = p.radius[i];
-        s.overlap = hit.overlap;
-        s.dt = dt;
-        s.m_eff = p.mass[i];
-        s.inertia_eff = p.inertia[i];
+        const contact::ContactState s = wall_contact_state(w, p, i, hit, dt);
         const ContactParams& params = table(w.material, p.material[i]);
         const contact::PairForce f = contact::touching_contact<Law>(params, s, xi, rot);
         const double fx = f.f_n * s.k.nx - f.f_t * s.k.ny;

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/contact/state.hpp"
 #include "engine/materials.hpp"
 #include "engine/particles.hpp"
 #include "engine/time_function.hpp"
@@ -83,6 +84,15 @@ struct WallSet {
 
 // Whether the disk (x, y, r) touches wall w.
 bool touches(const Wall& w, double x, double y, double r);
+
+// The contact of disk (x, y, r) with wall w, if they touch.
+struct WallHit {
+  double nx, ny, overlap;  // n from the wall's closest point to the centre
+  double along;            // the centre's coordinate along the wall (m from its first end)
+};
+bool wall_touch(const Wall& w, double x, double y, double r, WallHit& hit);
+// That contact's state for the pair law, particle i as disk j and the wall as disk i.
+contact::ContactState wall_contact_state(const Wall& w, const Particles& p, std::size_t i, const WallHit& hit, double dt);
 
 // Checks the walls' geometry and makes their state; throws SceneError naming the wall.
 WallSet make_walls(std::vector<Wall> walls, std::size_t particles, std::size_t materials);

@@ -122,6 +122,8 @@ World::World(Scene scene, int threads) : scene_(std::move(scene)), threads_(thre
     }
     scene_.saved_cell.reset();
   }
+  if (scene_.energy && scene_.periodic.deforms())
+    throw SceneError("the energy bookkeeping covers open scenes and fixed periodic cells; it does not count the work of a deforming cell", "periodic");
   if (scene_.periodic.deforms())
     for (const auto& m : scene_.motions)
       if (m.x == MotionKind::displacement || m.y == MotionKind::displacement)
@@ -210,6 +212,7 @@ void World::freeze_escaped() {
     if (p_.fixed[i]) continue;
     const bool inside = p_.x[i] >= lo[0] && p_.x[i] <= hi[0] && p_.y[i] >= lo[1] && p_.y[i] <= hi[1];
     if (inside) continue;
+    if (scene_.energy) ledger_particle_frozen(ledger_, p_, i);
     p_.fix(i);
     ++escaped_;
   }
@@ -243,6 +246,7 @@ void World::step() {
   if (rebuild_) rebuild_contacts();
   double t1 = omp_get_wtime();
   const bool periodic = cell_.any();
+  if (scene_.energy) ledger_before_forces(ledger_, p_, table_, list_, bonds_, walls_, periodic ? &list_.cell : nullptr, dt, threads_);
   contact_kernel_(p_, table_, list_, dt, threads_);
   if (!bonds_.empty()) compute_bond_forces(p_, table_, bonds_, dt, threads_, periodic ? &list_.cell : nullptr);
   // the bonds' share of the cell's stress, on the branches their forces were computed on
@@ -261,6 +265,7 @@ void World::step() {
                                            {&integrate_leapfrog<true, false>, &integrate_leapfrog<true, true>}};
   const double max_d2 = kUpdate[bonds][motion](p_, list_, bonds_, loads_, motion_, scene_.gravity, dt, threads_);
   if (!walls_.empty()) advance_walls(walls_, t, dt, scene_.thickness);
+  if (scene_.energy) ledger_after_update(ledger_, p_, walls_, loads_, motion_, motion, scene_.gravity, dt, threads_);
   if (periodic) {
     measure_cell(cell_, list_, bond_sums, scene_.thickness, dt);
     control_cell(scene_.periodic, cell_, t, dt);
@@ -278,6 +283,7 @@ void World::step() {
     bool any_broken = false;
     for (auto b : bonds_.broken) any_broken |= (b != 0);
     if (any_broken) {
+      if (scene_.energy) ledger_bonds_broken(ledger_, bonds_);
       bonds_.remove_broken(p_.size());
       rebuild_ = true;
     }

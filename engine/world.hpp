@@ -13,6 +13,7 @@
 #include "engine/cell_grid.hpp"
 #include "engine/contact/law.hpp"
 #include "engine/contact_list.hpp"
+#include "engine/energy_ledger.hpp"
 #include "engine/forces.hpp"
 #include "engine/parallel.hpp"
 #include "engine/scene.hpp"
@@ -64,6 +65,10 @@ class World {
   [[nodiscard]] const CellState& cell() const { return cell_; }
   [[nodiscard]] const contact::Features& features() const { return features_; }
   [[nodiscard]] const CriticalStep& critical_step() const { return critical_; }
+  // The energy ledger (Scene::energy) at the last step's force evaluation, time() - dt; all
+  // zero before the first step or without the ledger.
+  [[nodiscard]] const EnergyBalance& energy() const { return ledger_.now; }
+  [[nodiscard]] bool energy_started() const { return ledger_.started; }
   [[nodiscard]] const PhaseTimes& phase_times() const { return times_; }
   [[nodiscard]] std::uint64_t step_count() const { return step_; }
   [[nodiscard]] double time() const { return static_cast<double>(step_) * scene_.dt; }
@@ -101,6 +106,7 @@ class World {
   BondList bonds_;
   WallSet walls_;
   CellState cell_;
+  EnergyLedger ledger_;
   double max_diameter_ = 0;
   ContactForceFn contact_kernel_ = nullptr;
   GroupIndex groups_;

@@ -10,6 +10,17 @@ namespace dssi::runner {
 
 namespace {
 constexpr std::string_view kCellFields[] = {"lx", "ly", "ex", "ey", "sxx", "syy", "sxy"};
+constexpr std::string_view kEnergyFields[] = {"kinetic", "elastic",   "bonds", "normal_damping", "tangential_damping",
+                                              "friction", "rolling",  "bond_breakage", "dissipated", "gravity",
+                                              "loads",   "motion",    "walls", "work",           "total"};
+
+double energy_field(const EnergyBalance& e, std::size_t field) {
+  const double values[] = {e.kinetic,  e.elastic_contacts, e.elastic_bonds, e.normal_damping, e.tangential_damping,
+                           e.friction, e.rolling,          e.bond_breakage, e.dissipated(),   e.gravity,
+                           e.loads,    e.motion,           e.walls,         e.work(),         e.total()};
+  static_assert(std::size(values) == std::size(kEnergyFields));
+  return values[field];
+}
 }  // namespace
 
 std::optional<Quantity> parse_quantity(const std::string& name, const NameIds& groups, std::size_t particles,
@@ -40,6 +51,20 @@ std::optional<Quantity> parse_quantity(const std::string& name, const NameIds& g
     q.kind = Quantity::Kind::contacts_between;
     q.index = a->second;
     q.index2 = b->second;
+  } else if (name.rfind("energy.", 0) == 0) {
+    const std::string tail = name.substr(7);
+    const auto f = std::find(std::begin(kEnergyFields), std::end(kEnergyFields), tail);
+    if (f == std::end(kEnergyFields)) {
+      why = "the energy ledger's fields are kinetic elastic bonds (stored), normal_damping tangential_damping friction rolling "
+            "bond_breakage dissipated (dissipated), gravity loads motion walls work (work done) and total; not '" + tail + "'";
+      return std::nullopt;
+    }
+    if (cell.deforms()) {
+      why = "the energy ledger does not count the work of a deforming periodic cell: record energy.* in open scenes or fixed cells";
+      return std::nullopt;
+    }
+    q.kind = Quantity::Kind::energy;
+    q.index = static_cast<std::size_t>(f - std::begin(kEnergyFields));
   } else if (name.rfind("cell.", 0) == 0) {
     const std::string tail = name.substr(5);
     const auto f = std::find(std::begin(kCellFields), std::end(kCellFields), tail);
@@ -87,7 +112,7 @@ std::optional<Quantity> parse_quantity(const std::string& name, const NameIds& g
     const std::string tail = b != std::string::npos ? name.substr(b + 1) : "";
     const auto f = fields.find(tail);
     if ((head != "group" && head != "particle") || mid.empty() || f == fields.end()) {
-      why = std::string("unknown quantity '") + name + "' (kinetic_energy, kinetic_energy_rattlers, potential_energy, contacts, bonds, max_overlap, "
+      why = std::string("unknown quantity '") + name + "' (kinetic_energy, kinetic_energy_rattlers, potential_energy, contacts, bonds, max_overlap, energy.<field>, "
                           "contacts.<group>.<group>, group.<name>.<field>, particle.<index>.<field>, wall.<name>.<field>; fields: x y vx vy omega theta ux uy fx fy torque, "
                           "and for groups height width)";
       return std::nullopt;
@@ -203,6 +228,9 @@ double evaluate(const Quantity& q, const World& w) {
     case Quantity::Kind::contacts_between:
       return static_cast<double>(touching_contacts_between(w, q.index, q.index2));
     case Quantity::Kind::particle: return field_of(p, w.cell(), q.index, q.field);
+    // before the first step the books are not open: nan, which pandas reads as missing
+    case Quantity::Kind::energy:
+      return w.energy_started() ? energy_field(w.energy(), q.index) : std::numeric_limits<double>::quiet_NaN();
     case Quantity::Kind::cell: {
       const CellState& c = w.cell();
       switch (q.index) {

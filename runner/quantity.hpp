@@ -19,10 +19,11 @@ enum class Field { x, y, vx, vy, omega, theta, ux, uy, fx, fy, torque, height, w
 
 struct Quantity {
   enum class Kind {
-    kinetic_energy, kinetic_energy_rattlers, potential_energy, contacts, bonds, group, particle, contacts_between, max_overlap, wall, cell
+    kinetic_energy, kinetic_energy_rattlers, potential_energy, contacts, bonds, group, particle, contacts_between, max_overlap, wall, cell,
+    energy
   };
   Kind kind = Kind::kinetic_energy;
-  std::size_t index = 0;   // group id, particle id, wall index or cell field (kCellFields)
+  std::size_t index = 0;   // group id, particle id, wall index, cell field (kCellFields) or energy field
   std::size_t index2 = 0;  // second group of contacts_between
   Field field = Field::x;
   std::string column;     // CSV column name
@@ -36,6 +37,13 @@ struct Quantity {
 // a cell periodic on both axes, cell.sxx, cell.syy, cell.sxy (the contacts' Love-Weber stress,
 // compression positive, Pa). A particle's x, y are where it is in the cell; ux, uy its
 // displacement with the wraps undone.
+// The energy ledger's (engine/energy_ledger.hpp), which the scene keeps only when one is
+// recorded: energy.kinetic, .elastic (contacts and wall contacts), .bonds, the dissipated
+// .normal_damping, .tangential_damping, .friction, .rolling, .bond_breakage and their sum
+// .dissipated, the work done on the particles by .gravity, .loads, .motion, .walls and its sum
+// .work, and .total (stored + dissipated - work, constant where the books close). They refer to
+// the last step's force evaluation, one step before the row's time, and are nan in a row
+// recorded before the first step.
 std::optional<Quantity> parse_quantity(const std::string& name, const NameIds& groups, std::size_t particles,
                                        std::string& why, std::span<const Wall> walls = {},
                                        const PeriodicCell& cell = {});

@@ -23,6 +23,7 @@ add_executable(dssi_tests
   test_golden.cpp
   test_hertz.cpp
   test_walls.cpp
+  test_energy.cpp
   test_periodic.cpp
 )
 target_link_libraries(dssi_tests PRIVATE dssi_engine dssi_runner dssi_flags doctest::doctest)

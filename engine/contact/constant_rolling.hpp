@@ -30,6 +30,8 @@ struct ConstantRolling {
     return -std::copysign(p.mu_r * s.k.r_eff * std::abs(f_n), s.k.omega_rel);
   }
   static double spring(const Params&) { return 0.0; }
+  // no spring: the whole moment is dissipative
+  static double angular_stiffness(const Params&, const ContactState&) { return 0.0; }
 };
 
 }  // namespace dssi::contact

@@ -44,6 +44,8 @@ struct EpsdRolling {
   }
   // the linear stiffness of the rolling spring, for the critical step
   static double spring(const Params& p) { return p.k_roll; }
+  // the angular spring k_roll R*^2, for the energy it stores (k_r theta^2 / 2)
+  static double angular_stiffness(const Params& p, const ContactState& s) { return p.k_roll * s.k.r_eff * s.k.r_eff; }
 };
 
 }  // namespace dssi::contact

@@ -113,6 +113,12 @@ struct HertzNormal {
     return {2 * p.e_star * root, p.alpha * std::sqrt(s.m_eff * (4.0 / 3.0) * p.e_star * root)};
   }
 
+  // the spring (4/3) E* sqrt(R*) du^(3/2) and its energy, the integral (8/15) E* sqrt(R*) du^(5/2)
+  static Elastic elastic(const Params& p, const ContactState& s) {
+    const double spring = (4.0 / 3.0) * p.e_star * std::sqrt(s.k.r_eff * s.overlap) * s.overlap;
+    return {spring, 0.4 * spring * s.overlap};
+  }
+
   // Tangent stiffness dF/du = 2 E* sqrt(R* du) at du = stable_overlap R*, with R* at most the
   // moving disk's radius. The dashpot's damping ratio against that stiffness is alpha / sqrt(6)
   // at any overlap (c = alpha sqrt(m k_H) du^(1/4) against k = 1.5 k_H du^(1/2)).

@@ -45,6 +45,8 @@ struct LinearNormal {
   }
 
   static Tangent tangent(const Params& p, const ContactState&) { return {p.k_n, p.c_n}; }
+  static Elastic elastic(const Params& p, double du) { return {p.k_n * du, 0.5 * p.k_n * du * du}; }
+  static Elastic elastic(const Params& p, const ContactState& s) { return elastic(p, s.overlap); }
 
   static StiffnessBound bound(const Params& p, double /*radius*/, double m_eff) {
     return {p.k_n, p.k_n > 0 ? p.c_n / (2 * std::sqrt(p.k_n * m_eff)) : 0.0};

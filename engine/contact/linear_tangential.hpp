@@ -64,6 +64,8 @@ struct LinearTangential {
     if constexpr (kDamping) f -= p.c_t * v_t;
     return f;
   }
+  // the spring's stiffness, for the energy it stores (k_t xi^2 / 2)
+  static double stiffness(const Params& p, const ContactState&) { return p.k_t; }
   static StiffnessBound bound(const Params& p, double /*radius*/, double m_eff) {
     return {p.k_t, p.k_t > 0 ? p.c_t / (2 * std::sqrt(p.k_t * m_eff)) : 0.0};
   }

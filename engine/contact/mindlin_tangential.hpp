@@ -45,6 +45,7 @@ struct MindlinTangential {
     const double c_t = kDamping ? p.alpha * std::sqrt(s.m_eff * k_t) : 0.0;
     return coulomb_spring<kDamping>(k_t, c_t, p.mu_t, f_n, s.k.v_t, s.dt, *xi);
   }
+  static double stiffness(const Params& p, const ContactState& s) { return 8 * p.g_star * std::sqrt(s.k.r_eff * s.overlap); }
   // k_t at du = stable_overlap R*, R* at most the moving disk's radius; damping ratio alpha / 2.
   static StiffnessBound bound(const Params& p, double radius, double /*m_eff*/) {
     return {8 * p.g_star * radius * std::sqrt(p.stable_overlap), 0.5 * p.alpha};

@@ -18,6 +18,7 @@ struct NoRolling {
   static bool active(const Params&) { return true; }
   static double moment(const Params&, const ContactState&, double, double*) { return 0.0; }
   static double spring(const Params&) { return 0.0; }
+  static double angular_stiffness(const Params&, const ContactState&) { return 0.0; }
 };
 
 }  // namespace dssi::contact

@@ -19,6 +19,7 @@ struct NoTangential {
   static bool damped(const Params&) { return false; }
   template <bool kDamping>
   static double force(const Params&, const ContactState&, double, double*) { return 0.0; }
+  static double stiffness(const Params&, const ContactState&) { return 0.0; }
   static StiffnessBound bound(const Params&, double, double) { return {}; }
 };
 

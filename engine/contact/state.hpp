@@ -25,4 +25,10 @@ struct Tangent {
   double stiffness = 0, dashpot = 0;
 };
 
+// A normal model's conservative part at the present overlap: the spring's force and the energy
+// it stores (the energy ledger's split of a contact's force, engine/energy_ledger.hpp).
+struct Elastic {
+  double force = 0, energy = 0;
+};
+
 }  // namespace dssi::contact

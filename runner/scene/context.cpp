@@ -41,8 +41,12 @@ std::uint16_t SectionReader::group_id(const std::string& name) {
 
 void SectionReader::quantity(const std::string& name, const Node& at, const std::string& path) {
   std::string why;
-  if (auto q = parse_quantity(name, group_ids_, spec_.scene.particles.size(), why, spec_.scene.walls, spec_.scene.periodic)) spec_.quantities.push_back(*q);
-  else in_.error(at, path, why);
+  if (auto q = parse_quantity(name, group_ids_, spec_.scene.particles.size(), why, spec_.scene.walls, spec_.scene.periodic)) {
+    spec_.quantities.push_back(*q);
+    if (q->kind == Quantity::Kind::energy) spec_.scene.energy = true;  // the ledger is kept only when read
+  } else {
+    in_.error(at, path, why);
+  }
 }
 
 std::optional<std::size_t> SectionReader::column(const Node& map, const std::string& path, const char* key) {
