@@ -62,4 +62,6 @@ add_test(NAME test_names_have_no_commas
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME reproduce_tool COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/test_reproduce.py)
+  # study 4's closed form (experiments/rigid_foundation/parameters/) against its limits
+  add_test(NAME foundation_frequency_model COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/test_foundation_frequency.py)
 endif()

@@ -115,6 +115,45 @@ TEST_CASE("stiffness ratio (fast): frequency and settlement of the 3-disk chain"
   CHECK(num(rows.back(), "settlement") > num(rows.front(), "settlement"));
 }
 
+TEST_CASE("foundation column (fast): the rod with a tip mass rings at its lowest eigenfrequency for every mass") {
+  const auto d = fresh_dir("mx_column");
+  const std::string matrix = source_path("experiments/rigid_foundation/parameters/column_fast.yaml");
+  REQUIRE(run_dssi("matrix run " + matrix + " -o " + (d / "out").string(), d / "log") == 0);
+  const auto rows = read_csv(d / "out" / "results.csv");
+  REQUIRE(rows.size() == 5);
+  const int n = 12;
+  const double k = 1e4, m = 1;
+  double last = 1e300;
+  for (const auto& r : rows) {
+    const double tip = num(r, "foundation_mass");
+    CAPTURE(tip);
+    CHECK(r.at("status") == "ok");
+    // the chain base -k- m -k- ... -k- m -k- tip: 13 springs, 12 soil masses and the tip's
+    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n + 1, n + 1);
+    for (int i = 0; i <= n; ++i) {
+      K(i, i) += k;  // the spring below disk i
+      if (i < n) {
+        K(i, i) += k;
+        K(i, i + 1) -= k;
+        K(i + 1, i) -= k;
+      }
+    }
+    K(n, n) = k;
+    Eigen::VectorXd inv_mass = Eigen::VectorXd::Constant(n + 1, 1 / m);
+    inv_mass(n) = 1 / tip;
+    const Eigen::MatrixXd A = inv_mass.asDiagonal() * K;
+    const Eigen::VectorXcd lambda = Eigen::EigenSolver<Eigen::MatrixXd>(A).eigenvalues();
+    double w2 = 1e300;
+    for (int i = 0; i <= n; ++i) w2 = std::min(w2, lambda[i].real());
+    const double f1 = std::sqrt(w2) / (2 * std::numbers::pi);
+    // undamped: within half a bin of 20,001 samples at 5e-4 s zero-padded to 8 x 32768
+    CHECK(std::abs(num(r, "natural_frequency_fft") - f1) <= 0.5 / (8 * 32768 * 5e-4));
+    // a heavier foundation rings lower, as the closed form of mass.yaml has it
+    CHECK(num(r, "natural_frequency_fft") < last);
+    last = num(r, "natural_frequency_fft");
+  }
+}
+
 namespace {
 
 // Runs a two-job matrix on `scene` (`rest`: its set and axes) whose second job fails; returns
