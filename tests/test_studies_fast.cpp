@@ -5,12 +5,15 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <numbers>
 #include <string>
 
 #include "runner/run_scene.hpp"
 #include "runner/scene_file.hpp"
+#include "runner/yaml_reader.hpp"
 #include "temp_files.hpp"
 
 using namespace dssi::runner;
@@ -61,6 +64,45 @@ TEST_CASE("study 2 (fast): a hexagonal patch's E and nu converge as 1/N to the l
     // what is left after extrapolation is the O(1/N^2) term: below half the O(1/N) error at 24
     CHECK(std::abs((2 * fine.at(key) - coarse.at(key)) / exact - 1) < 0.5 * std::abs(err24) + 0.01);
   }
+}
+
+TEST_CASE("study 2 (fast): a negative increment (unloading) reads a bonded lattice's E and nu as loading does") {
+  // A linear spring network answers a pull as it answers a push: the two differ only by the
+  // strain's own nonlinearity, O(strain) each way with opposite signs, so by at most 4 |strain|
+  // (as the periodic lattice's 2 |strain|, twice). The sign convention: force < 0 takes load off.
+  // The affine fit is linear in the displacements; the extents are not (the widest row of a
+  // squeezed patch is not the widest of a pulled one), so they are not compared.
+  const auto push = run_study("experiments/elastic/hexagonal_fast.yaml");
+  std::ifstream in(std::string(DSSI_SOURCE_DIR) + "/experiments/elastic/hexagonal_fast.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("to: -200}"), 9, "to: 200}");
+  text.replace(text.find("force: 200,"), 11, "force: -200,");
+  const auto dir = dssi::test::fresh_dir("unloading");
+  std::ofstream(dir / "pull.yaml") << text;
+  const RunSpec spec = load_scene_file((dir / "pull.yaml").string());
+  RunOptions opt;
+  opt.out = dir / "out";
+  opt.progress_seconds = 1e9;
+  const RunOutcome o = run_scene(spec, opt);
+  REQUIRE(o.ok);
+  std::map<std::string, double> pull;
+  for (const auto& r : o.results) pull[r.name] = r.value;
+  const double strain = 200 / (0.24 * push.at("young_modulus_affine"));
+  for (const char* key : {"young_modulus_affine", "poisson_ratio_affine"}) {
+    CAPTURE(key);
+    CHECK(pull.at(key) == doctest::Approx(push.at(key)).epsilon(4 * strain));
+  }
+  // no increment at all measures nothing
+  text.replace(text.find("force: -200,"), 12, "force: 0,");
+  std::ofstream(dir / "none.yaml") << text;
+  std::string msg;
+  try {
+    load_scene_file((dir / "none.yaml").string());
+  } catch (const InputError& e) {
+    msg = e.what();
+  }
+  CHECK(msg.find("analysis.elastic.force: must not be zero") != std::string::npos);
+  fs::remove_all(dir);
 }
 
 TEST_CASE("study 2 (fast): a hexagonal lattice in a periodic cell has the lattice's E and nu") {

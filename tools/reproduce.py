@@ -162,6 +162,9 @@ CHAINS = [
     Chain("poisson_random_periodic", "2, fig. 6: random Table 2 sample, periodic cell",
           "poisson_convergence/random_periodic.yaml", "poisson_convergence/random_periodic_fast.yaml",
           cell_metrics([1000, 3000, 20000]), fast_metrics=cell_metrics([150, 300])),
+    Chain("poisson_random_flat", "2, fig. 6: random Table 2 sample, closed box of flat walls",
+          "poisson_convergence/random_flat.yaml", "poisson_convergence/random_flat_fast.yaml",
+          random_metrics([1000, 3000, 20000]), fast_metrics=random_metrics([150, 300])),
     Chain("footing", "3: flexible strip, one-shot load", "flexible_footing/seeds.yaml",
           "flexible_footing/seeds_fast.yaml", [
         Metric("relative_error_825", "profile rel. RMS error, 825 N", "-",

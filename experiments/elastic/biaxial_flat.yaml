@@ -2,15 +2,18 @@
 # biaxial_flat_sample.yaml between a fixed floor, two side walls pushed by their servos with
 # 14,850 N (50 kPa x 0.297 m, biaxial.yaml's loads) and a platen that spans the whole box (its
 # ends past the side walls: no gap for a grain to escape through, the cause of the fine
-# samples' unrest in biaxial.yaml), pushed with 14,000 N (50 kPa x 0.28 m), then 140 N more
+# samples' unrest in biaxial.yaml), pushed with 14,000 N (50 kPa x 0.28 m), then 140 N less
 # (0.5 kPa: the periodic cell showed 5 kPa beyond the elastic range) from 1.5 to 1.6 s, after a
 # hold in which the platen comes to rest. No gravity; smooth walls. E and nu from the platen's
 # and the side walls' displacements after 1.5 s, as biaxial.yaml measures them.
+# The increment takes load off: the servos bring the sample to 50 kPa along its virgin
+# compression, without overshoot, so 140 N more continues that plastic path (friction
+# dissipated 48 % of its work: E 1.96e6, nu 0.63), and 140 N less is answered elastically (1 %:
+# E 7.95e6, nu 0.36). (poisson_convergence/README.md, "The flat-walled box".)
 #   dssi run experiments/elastic/biaxial_flat_sample.yaml -o out/elastic/flat_sample
 #   dssi run experiments/elastic/biaxial_flat.yaml -o out/elastic/flat_biaxial
-# Not yet a study (poisson_convergence/README.md, "The flat-walled box"): this sample is far
-# softer than in the box of disks, for a cause not yet found. (Side walls held by a pressure
-# instead of a force let the whole sample slide sideways: their pushes differ.)
+# (Side walls held by a pressure instead of a force let the whole sample slide sideways: their
+# pushes differ.)
 name: elastic-biaxial-flat
 gravity: [0, 0]
 dt: 5.0e-5
@@ -31,12 +34,12 @@ walls:
   - {name: right, material: boundary, segment: {from: [0.28, 0], to: [0.28, 0.6]},
      servo: {force: {ramp: {t0: 0, t1: 0.05, to: 14850}}, direction: [-1, 0], max_speed: 0.05}}
   - {name: platen, material: boundary, segment: {from: [-0.02, 0.305], to: [0.30, 0.305]},
-     servo: {force: [{ramp: {t0: 0, t1: 0.05, to: 14000}}, {ramp: {t0: 1.5, t1: 1.6, to: 140}}],
+     servo: {force: [{ramp: {t0: 0, t1: 0.05, to: 14000}}, {ramp: {t0: 1.5, t1: 1.6, to: -140}}],
              direction: [0, -1], max_speed: 0.05}}
 record:
   every: 0.002
   quantities: [kinetic_energy, kinetic_energy_rattlers, contacts, wall.platen.uy, wall.platen.fy, wall.left.ux,
                wall.right.ux, wall.left.pressure]
 analysis:
-  elastic: {sample: soil, initial_time: 1.5, force: 140, top: platen, left: left, right: right,
+  elastic: {sample: soil, initial_time: 1.5, force: -140, top: platen, left: left, right: right,
             paper_young: 1.04e8, paper_poisson: 0.305}

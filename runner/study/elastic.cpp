@@ -14,7 +14,9 @@ using YAML::Node;
 struct ElasticSpec {
   std::uint16_t sample = 0;   // group whose height and width are measured
   double initial_time = 0;    // before the load
-  double force = 0;           // N, the compressive load on the top at the end
+  // N, the load increment on the top: positive adds compression; negative takes it off, the
+  // unloading branch, which a sample loaded to its state along a plastic path answers elastically
+  double force = 0;
   bool hexagonal = false;     // compare with the lattice formulas of the sample's material
   // Biaxial tests: the height change from the platen's mean y and the width change from the
   // walls' mean x, instead of from the sample's outer particles. Each is a particle group, or a
@@ -101,7 +103,9 @@ std::optional<Study> read_elastic(SectionReader& r, const Node& n, const std::st
   ElasticSpec e;
   const auto g = r.named_group(n, p, "sample");
   e.initial_time = r.time_in_run(n, p, "initial_time");
-  e.force = in_.positive_number(n, p, "force");
+  e.force = in_.number(n, p, "force", true).value_or(0);
+  if (n["force"] && e.force == 0)
+    in_.error(n["force"], join(p, "force"), "must not be zero (a load increment, or a negative one: an unloading)");
   if (auto cmp = in_.text(n, p, "compare")) {
     if (*cmp == "hexagonal") e.hexagonal = true;
     else in_.error(n["compare"], join(p, "compare"), "expected hexagonal (the lattice formulas)");
