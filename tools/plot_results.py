@@ -74,6 +74,8 @@ def main():
          "--logx", "--hline", 0.305, "paper", "-o", FIG / "fig6_random_periodic.png")
     tool("plot_matrix.py", Path(out) / "poisson_hexagonal_periodic", "convergence", "poisson_ratio",
          "--logx", "--hline", 0.2308, "lattice formula", "-o", FIG / "fig6_hexagonal_periodic.png")
+    tool("plot_matrix.py", Path(out) / "poisson_random_flat", "convergence", "poisson_ratio", "poisson_ratio_affine",
+         "--logx", "--hline", 0.305, "paper", "-o", FIG / "fig6_random_flat.png")
     tool("plot_matrix.py", Path(out) / "stiffness_ratio", "stiffness", "natural_frequency_fft",
          "natural_frequency_zero_crossings", "--logx", "-o", FIG / "matrix_stiffness_ratio.png")
     tool("plot_matrix.py", Path(out) / "frequency_sweep", "response", "steady_amplitude", "--scale", 1e6,
