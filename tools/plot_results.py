@@ -65,6 +65,9 @@ def main():
     inc = job_dir(out, "footing_increment", seed=1, preload=1650)
     tool("plot_profile.py", inc / "profile.csv", "--half-width", 0.05, "--title",
          "Study 3: 82.5 N increment after 1650 N, bed seed 1", "-o", FIG / "fig8_increment_1650.png")
+    unl = job_dir(out, "footing_unloading", seed=1, preload=1650)
+    tool("plot_profile.py", unl / "profile.csv", "--half-width", 0.05, "--title",
+         "Study 3: 82.5 N taken off after 1650 N, bed seed 1", "-o", FIG / "study3_unloading_1650.png")
 
     tool("plot_matrix.py", Path(out) / "poisson_random", "convergence", "poisson_ratio", "poisson_ratio_affine",
          "--logx", "--hline", 0.305, "paper", "-o", FIG / "fig6_random.png")

@@ -179,6 +179,13 @@ CHAINS = [
         Metric("increment_error_1650", "increment rel. RMS error, after 1650 N", "-",
                column("settlement_relative_error", preload=1650)),
     ]),
+    Chain("footing_unloading", "3: 82.5 N taken off a preloaded strip", "flexible_footing/unloading.yaml",
+          "flexible_footing/unloading_fast.yaml", [
+        Metric("unloading_error_825", "rebound rel. RMS error, from 825 N", "-",
+               column("settlement_relative_error", preload=825)),
+        Metric("unloading_error_1650", "rebound rel. RMS error, from 1650 N", "-",
+               column("settlement_relative_error", preload=1650)),
+    ]),
     Chain("rigid_foundation", "4: natural frequency", "rigid_foundation/seeds.yaml",
           "rigid_foundation/seeds_fast.yaml", [
         Metric("fn_fft", "natural frequency (FFT)", "Hz", column("natural_frequency_fft"), paper=9.6),
