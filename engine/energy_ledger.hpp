@@ -10,8 +10,11 @@
 //             vbar_m = (v_{m-1/2} + v_{m+1/2}) / 2, integrated by the trapezoid rule over t_0..t_n.
 // Then K_n - K_0 equals the trapezoid integral of the total power exactly (to rounding): the
 // identity K_{n+1/2} - K_{n-1/2} = dt f_n . vbar_n of the leapfrog, averaged over two steps. The
-// flows split that power by what does it: the dashpots' parts of the forces, friction slip,
-// rolling resistance, gravity, loads, prescribed motion and moving walls. What remains of the
+// flows split that power by what does it: the normal dashpots, gravity, loads, prescribed
+// motion and moving walls this way; the tangential and rolling books (dashpot, friction slip,
+// rolling resistance) on the interval t_{n-1}..t_n their springs see, as the work of the mean
+// of the last and this step's forces less the springs' energy change, which regroups into the
+// same trapezoid (so a sticking linear spring dissipates exactly nothing). What remains of the
 // balance is the springs' discretisation alone: for a linear spring it telescopes to
 // (dt^2 / 4) k (u_0 a_0 - u_n a_n), bounded, with no drift.
 //
