@@ -310,3 +310,60 @@ periodic:
   CHECK(msg.find("the energy ledger's fields are") != std::string::npos);
   fs::remove_all(dir);
 }
+
+namespace {
+
+// Two disks meeting obliquely in a fixed periodic cell 0.1 m square, at (x, y) and beside it:
+// friction, rolling (EPSD) and both dashpots at work. Returns the ledger after the collision.
+EnergyBalance periodic_collision(double x, double y, double& worst) {
+  test::MaterialSpec spec;
+  spec.k_n = 1e6;
+  spec.c_n = 20;
+  spec.k_t = 4e5;
+  spec.c_t = 10;
+  spec.mu_t = 0.4;
+  spec.mu_r = 0.05;
+  spec.rolling = test::RollingModel::epsd;
+  Scene s = test::empty_scene(2e-5, {test::material(spec)});
+  s.energy = true;
+  s.periodic.periodic[0] = s.periodic.periodic[1] = true;
+  s.periodic.upper[0] = s.periodic.upper[1] = 0.1;
+  const double angle = 0.6, gap = 2.2 * kR;
+  auto a = test::disk(s, x, y, kR);
+  auto b = test::disk(s, std::fmod(x + gap * std::cos(angle), 0.1), std::fmod(y + gap * std::sin(angle), 0.1), kR);
+  a.vx = 0.2, a.vy = 0.05, a.omega = 30;
+  b.vx = -0.1, b.vy = -0.15, b.omega = -10;
+  s.particles.add(a);
+  s.particles.add(b);
+  World w(std::move(s));
+  double e0 = 0;
+  worst = 0;
+  for (int n = 0; n < 1500; ++n) {
+    w.step();
+    if (n == 0) e0 = w.energy().total();
+    worst = std::max(worst, std::abs(w.energy().total() - e0));
+  }
+  return w.energy();
+}
+
+}  // namespace
+
+TEST_CASE("in a fixed periodic cell a collision across the seam keeps the same books as inside - and they close") {
+  double worst_inside = 0, worst_seam = 0;
+  const EnergyBalance inside = periodic_collision(0.04, 0.045, worst_inside);
+  const EnergyBalance seam = periodic_collision(0.095, 0.045, worst_seam);
+  REQUIRE(inside.friction > 0);  // they met, and slid
+  // the same pair shifted by the seam: only the rounding of the shifted coordinates differs
+  // (as "two disks across a periodic seam interact as inside the cell", 1e-9 of each value)
+  for (auto [a, b] : {std::pair{inside.kinetic, seam.kinetic}, std::pair{inside.friction, seam.friction},
+                      std::pair{inside.rolling, seam.rolling}, std::pair{inside.normal_damping, seam.normal_damping},
+                      std::pair{inside.tangential_damping, seam.tangential_damping}}) {
+    CHECK(b == doctest::Approx(a).epsilon(1e-9));
+  }
+  // one impact: its spring met at an overlap below v dt, an error of order (omega dt)^2 of the
+  // pair's kinetic energy (omega = sqrt(2 k / m), the pair's relative mode)
+  const double m = test::disk_mass(kR, 2500), omega_dt = std::sqrt(2 * 1e6 / m) * 2e-5;
+  const double k0 = 0.5 * m * (0.2 * 0.2 + 0.05 * 0.05 + 0.1 * 0.1 + 0.15 * 0.15) + 0.25 * m * kR * kR * (900 + 100);
+  CHECK(worst_inside <= omega_dt * omega_dt * k0);
+  CHECK(worst_seam <= omega_dt * omega_dt * k0);
+}
