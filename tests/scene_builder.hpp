@@ -100,6 +100,20 @@ inline Scene bonded_hex_patch(int n_side, double kt_ratio, std::uint64_t seed, b
   return s;
 }
 
+// A soil with every contact mechanism on (both dashpots, Coulomb friction, EPSD rolling), for
+// tests of two disks meeting obliquely.
+inline MaterialSpec oblique_contact_soil() {
+  MaterialSpec spec;
+  spec.k_n = 1e6;
+  spec.c_n = 20;
+  spec.k_t = 4e5;
+  spec.c_t = 10;
+  spec.mu_t = 0.4;
+  spec.mu_r = 0.05;
+  spec.rolling = RollingModel::epsd;
+  return spec;
+}
+
 // Critical damping coefficient for a pair of effective mass m_eff and stiffness k.
 inline double damping_for(double zeta, double k, double m_eff) {
   return 2 * zeta * std::sqrt(k * m_eff);

@@ -316,15 +316,7 @@ namespace {
 // Two disks meeting obliquely in a fixed periodic cell 0.1 m square, at (x, y) and beside it:
 // friction, rolling (EPSD) and both dashpots at work. Returns the ledger after the collision.
 EnergyBalance periodic_collision(double x, double y, double& worst) {
-  test::MaterialSpec spec;
-  spec.k_n = 1e6;
-  spec.c_n = 20;
-  spec.k_t = 4e5;
-  spec.c_t = 10;
-  spec.mu_t = 0.4;
-  spec.mu_r = 0.05;
-  spec.rolling = test::RollingModel::epsd;
-  Scene s = test::empty_scene(2e-5, {test::material(spec)});
+  Scene s = test::empty_scene(2e-5, {test::material(test::oblique_contact_soil())});
   s.energy = true;
   s.periodic.periodic[0] = s.periodic.periodic[1] = true;
   s.periodic.upper[0] = s.periodic.upper[1] = 0.1;

@@ -168,15 +168,7 @@ namespace {
 // and (x + 0.9 d cos a, y + 0.9 d sin a) in a 0.1 m cell; returns both disks' velocities and
 // spins after the contact, and the positions of the second relative to the first.
 std::vector<double> oblique_pair(double x, double y, bool deforming) {
-  test::MaterialSpec spec;
-  spec.k_n = 1e6;
-  spec.c_n = 20;
-  spec.k_t = 4e5;
-  spec.c_t = 10;
-  spec.mu_t = 0.4;
-  spec.mu_r = 0.05;
-  spec.rolling = test::RollingModel::epsd;
-  Scene s = test::empty_scene(2e-5, {test::material(spec)});
+  Scene s = test::empty_scene(2e-5, {test::material(test::oblique_contact_soil())});
   s.periodic.periodic[0] = s.periodic.periodic[1] = true;
   s.periodic.upper[0] = s.periodic.upper[1] = 0.1;
   if (deforming) {
