@@ -275,15 +275,15 @@ void ledger_before_forces(EnergyLedger& ledger, const Particles& p, const PairTa
     ledger.bond_contacts[b] = split.c;
     ledger.bond_energy[b] = split.energy;
   }
-  ledger.elastic_contacts = 0;
+  ledger.now.elastic_contacts = 0;
   std::array<double, kContactFlowCount> flow{};
   for (std::size_t b = 0; b < blocks; ++b) {
-    ledger.elastic_contacts += sums[kSums * b];
+    ledger.now.elastic_contacts += sums[kSums * b];
     for (std::size_t f = 0; f < kContactFlowCount; ++f) flow[f] += sums[kSums * b + 1 + f];
   }
-  ledger.elastic_bonds = 0;
+  ledger.now.elastic_bonds = 0;
   for (std::size_t b = 0; b < bonds.size(); ++b) {
-    ledger.elastic_bonds += ledger.bond_energy[b];
+    ledger.now.elastic_bonds += ledger.bond_energy[b];
     for (std::size_t f = 0; f < kContactFlowCount; ++f) flow[f] += bond_flow[kContactFlowCount * b + f];
   }
   // the first step's books are for t_{-1}..t_0, before they open
@@ -342,8 +342,6 @@ void ledger_after_update(EnergyLedger& ledger, const Particles& p, const WallSet
   }
   EnergyBalance& now = ledger.now;
   now.kinetic = kinetic;
-  now.elastic_contacts = ledger.elastic_contacts;
-  now.elastic_bonds = ledger.elastic_bonds;
   now.normal_damping = flow[kFlowNormalDamping];
   now.tangential_damping = ledger.contact_sum[kContactTangentialDamping];
   now.friction = ledger.contact_sum[kContactFriction];

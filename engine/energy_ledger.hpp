@@ -90,7 +90,6 @@ struct EnergyLedger {
   std::vector<double> bond_energy;                 // per bond, its springs' energy at t_n
   std::vector<double> vx_old, vy_old, omega_old;  // v_{n-1/2}
   std::vector<double> wall_vx_old, wall_vy_old;
-  double elastic_contacts = 0, elastic_bonds = 0;
 };
 
 // Before the force pass of step n: every touching contact's split and the stored energies at
