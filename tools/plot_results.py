@@ -68,6 +68,11 @@ def main():
     unl = job_dir(out, "footing_unloading", seed=1, preload=1650)
     tool("plot_profile.py", unl / "profile.csv", "--half-width", 0.05, "--title",
          "Study 3: 82.5 N taken off after 1650 N, bed seed 1", "-o", FIG / "study3_unloading_1650.png")
+    for load in (825, 1650):
+        th = job_dir(out, "footing_thickness", seed=1, thickness=10, load=load)
+        tool("plot_profile.py", th / "profile.csv", "--half-width", 0.05, "--title",
+             f"Study 3: {load} N on a slab 10 m thick, first loading, bed seed 1",
+             "-o", FIG / f"study3_thickness10_{load}.png")
 
     tool("plot_matrix.py", Path(out) / "poisson_random", "convergence", "poisson_ratio", "poisson_ratio_affine",
          "--logx", "--hline", 0.305, "paper", "-o", FIG / "fig6_random.png")

@@ -186,6 +186,13 @@ CHAINS = [
         Metric("unloading_error_1650", "rebound rel. RMS error, from 1650 N", "-",
                column("settlement_relative_error", preload=1650)),
     ]),
+    Chain("footing_thickness", "3: flexible strip, one-shot load on a slab 10 m thick",
+          "flexible_footing/thickness.yaml", "flexible_footing/thickness_fast.yaml", [
+        Metric("thick_error_825", "profile rel. RMS error, 825 N, t = 10 m", "-",
+               column("settlement_relative_error", thickness=10, load=825)),
+        Metric("thick_error_1650", "profile rel. RMS error, 1650 N, t = 10 m", "-",
+               column("settlement_relative_error", thickness=10, load=1650)),
+    ]),
     Chain("rigid_foundation", "4: natural frequency", "rigid_foundation/seeds.yaml",
           "rigid_foundation/seeds_fast.yaml", [
         Metric("fn_fft", "natural frequency (FFT)", "Hz", column("natural_frequency_fft"), paper=9.6),

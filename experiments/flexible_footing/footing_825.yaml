@@ -30,9 +30,9 @@ record:
   every: 0.002
   quantities: [kinetic_energy, group.footing.uy, contacts.footing.soil]
 analysis:
-  # the surface is read at 0.2 s, when the footing has come to rest on it; the load on the strip
-  # is 825 N plus the footing's own weight (10 disks of 0.951 kg: 93.3 N). E_2D = 1.6e7 Pa:
+  # the surface is read at 0.2 s, when the footing has come to rest on it (its own weight, 93.3 N,
+  # has dented the surface by then): the settlement from there is 825 N's alone. E_2D = 1.6e7 Pa:
   # study 2 measured 1.50e7 (boundaries) and 1.69e7 (affine). D = 0.16 m: about 0.6 of the
   # 0.27 m depth (verification note 6, a layer with H / a >= 4).
-  settlement: {group: soil, initial_time: 0.2, center: 0.3, half_width: 0.05, force: 918.3,
+  settlement: {group: soil, initial_time: 0.2, center: 0.3, half_width: 0.05, force: 825,
                young_2d: 1.6e7, reference: 0.16}

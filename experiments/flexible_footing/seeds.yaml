@@ -15,7 +15,7 @@ axes:
 derive:
   particles[0].state.file: bed.state
   loads[0].fy.ramp.to: "-load"
-  # the footing's own weight, 10 disks of 0.951 kg, adds 93.3 N to the load on the strip
-  analysis.settlement.force: "load + 93.3"
+  # the surface is read once the footing rests on it: its own weight is in the reference
+  analysis.settlement.force: load
 tables:
   - {name: profile, x: load, y: [settlement_elastic_peak, settlement_rms_error, settlement_relative_error]}

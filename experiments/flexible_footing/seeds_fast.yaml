@@ -22,6 +22,6 @@ axes:
 derive:
   particles[0].state.file: bed.state
   loads[0].fy.ramp.to: "-load"
-  analysis.settlement.force: "load + 93.3"
+  analysis.settlement.force: load
 tables:
   - {name: profile, x: load, y: [settlement_elastic_peak, settlement_rms_error, settlement_relative_error]}

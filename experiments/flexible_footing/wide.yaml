@@ -22,7 +22,7 @@ axes:
 derive:
   particles[0].state.file: bed.state
   loads[0].fy.ramp.to: "-load"
-  # the footing's own weight, 30 disks of 0.951 kg, adds 279.9 N to the load on the strip
-  analysis.settlement.force: "load + 279.9"
+  # the surface is read once the footing rests on it: its own weight (279.9 N) is in the reference
+  analysis.settlement.force: load
 tables:
   - {name: profile, x: load, y: [settlement_elastic_peak, settlement_rms_error, settlement_relative_error]}
