@@ -1,5 +1,6 @@
 // Golden outputs: small scenes, one per contact-kernel variant (and bonds), whose series.csv and
-// state.csv (every number printed in shortest round-trip form, so every bit shows) are hashed
+// state.csv (every number printed in shortest round-trip form, so every bit shows; the state in
+// its version 1 layout) are hashed
 // and compared with tests/golden/hashes.txt. A restructuring must leave every hash as it is; a
 // change that alters arithmetic on purpose rewrites them, and its commit says so:
 //
@@ -173,6 +174,29 @@ std::string kernel_of(const contact::Features& f) {
 
 std::string particles_of(const std::string& state) { return state.substr(0, state.find("\ncontacts")); }
 
+// The state file's numbers in the layout of version 1, which the hashes were taken of: without
+// version 2's header lines and closing line, and with the walls and cell sections only where the
+// scene has walls or a periodic cell (version 1 wrote them only then). Every number and its
+// place is unchanged, so the hashes still prove every bit.
+std::string in_version_1_layout(std::string state, const std::string& scene) {
+  auto cut = [&](const std::string& text) {
+    const auto at = state.find(text);
+    REQUIRE(at != std::string::npos);
+    state.erase(at, text.size());
+  };
+  state.replace(0, std::string("# dssi state 2").size(), "# dssi state 1");
+  const auto counts = state.find("# counts ");
+  REQUIRE(counts != std::string::npos);
+  state.erase(counts, state.find('\n', counts) - counts + 1);
+  const auto materials = state.find("# materials ");
+  REQUIRE(materials != std::string::npos);
+  state.erase(materials, state.find('\n', materials) - materials + 1);
+  cut("end\n");
+  if (scene.find("\nwalls:") == std::string::npos) cut("walls\nwall,i,tangential,rolling\n");
+  if (scene.find("\nperiodic:") == std::string::npos) cut("cell\naxis,centre,length,strain_rate,servo_response\n");
+  return state;
+}
+
 std::uint64_t fnv1a(const std::string& text, std::uint64_t h = 1469598103934665603ull) {
   for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
   return h;
@@ -219,7 +243,7 @@ TEST_CASE("golden outputs of every kernel variant are unchanged bit for bit") {
     opt.progress_seconds = 1e9;
     const RunOutcome o = run_scene(spec, opt);
     REQUIRE(o.ok);
-    const std::string hash = hex(fnv1a(test::read_file(opt.out / "state.csv"),
+    const std::string hash = hex(fnv1a(in_version_1_layout(test::read_file(opt.out / "state.csv"), scene_text(v)),
                                        fnv1a(test::read_file(opt.out / "series.csv"))));
     written << v.name << " " << hash << "\n";
     // the generic kernel (every slot compiled in, run-time switches) only adds code, never

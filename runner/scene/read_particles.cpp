@@ -341,6 +341,7 @@ class ParticlesReader : public SectionReader {
       return;
     }
     state_loaded_ = true;
+    for (const auto& w : st.warnings) spec_.warnings.push_back(join(path, "file") + ": " + w);
     if (!drop.empty()) drop_state_groups(st, drop);
     for (std::size_t k = 0; k < st.particles.size(); ++k) {
       auto it = material_ids_.find(st.materials[k]);
