@@ -13,6 +13,8 @@ add_library(dssi_runner STATIC
   quantity.cpp
   model_table.cpp
   atomic_file.cpp
+  output_lock.cpp
+  interrupt_signals.cpp
   series_recorder.cpp
   run_scene.cpp
   blow_up_watch.cpp

@@ -10,6 +10,7 @@
 
 #include "runner/matrix/collect.hpp"
 #include "runner/model_table.hpp"
+#include "runner/output_lock.hpp"
 #include "runner/matrix/matrix_file.hpp"
 #include "runner/matrix/matrix_plan.hpp"
 #include "runner/matrix/run_matrix.hpp"
@@ -108,6 +109,7 @@ int main(int argc, char** argv) {
     if (*run) {
       auto spec = dssi::runner::load_scene_file(scene);
       const auto outcome = dssi::runner::run_scene(std::move(spec), opt);
+      if (outcome.interrupted_by) return 128 + outcome.interrupted_by;
       return outcome.ok ? 0 : 1;
     }
     if (*models) {
@@ -157,6 +159,9 @@ int main(int argc, char** argv) {
       return rep.failed > 0 ? 1 : 0;
     }
   } catch (const dssi::runner::InputError& e) {
+    std::cerr << "dssi: " << e.what() << "\n";
+    return 2;
+  } catch (const dssi::runner::DirectoryInUse& e) {
     std::cerr << "dssi: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

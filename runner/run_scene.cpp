@@ -18,7 +18,9 @@
 #include "engine/world.hpp"
 #include "runner/atomic_file.hpp"
 #include "runner/blow_up_watch.hpp"
+#include "runner/interrupt_signals.hpp"
 #include "runner/json_writer.hpp"
+#include "runner/output_lock.hpp"
 #include "runner/series_recorder.hpp"
 #include "runner/state_file.hpp"
 #include "runner/study/study.hpp"
@@ -171,8 +173,9 @@ std::string summary_json(const RunSpec& spec, const World* w, const RunOutcome& 
   j.begin_object();
   j.field("dssi_version", DSSI_VERSION);
   j.field("name", spec.name);
-  j.field("status", out.ok ? "ok" : "failed");
-  if (!out.ok) j.field("error", out.error);
+  j.field("status", out.interrupted_by ? "interrupted" : out.ok ? "ok" : "failed");
+  if (out.interrupted_by) j.field("signal", signal_name(out.interrupted_by));
+  else if (!out.ok) j.field("error", out.error);
   if (!spec.warnings.empty()) {
     j.key("warnings").begin_array();
     for (const auto& warning : spec.warnings) j.value(warning);
@@ -248,41 +251,58 @@ bool settled(const RunSpec& spec, const World& w) {
   return false;
 }
 
+// The log goes to the terminal and to DIR/run.log, a line at a time (`tail -f` follows a run).
 std::shared_ptr<spdlog::logger> make_logger(const fs::path& dir) {
   auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
   auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>((dir / "run.log").string(), true);
   auto log = std::make_shared<spdlog::logger>("dssi", spdlog::sinks_init_list{console, file});
   log->set_pattern("[%H:%M:%S] %v");
+  log->flush_on(spdlog::level::trace);
   return log;
+}
+
+// What an earlier run in this directory left: none of it may survive beside this run's files.
+// Called with the directory's lock held, so every .partial here is stale too (a run killed with
+// -9 mid-rename). The matrix's own files of a job directory (scene.yaml, job.json, output.log)
+// stay.
+void remove_earlier_results(const fs::path& dir) {
+  for (const char* stale : {"summary.json", "series.csv", "profile.csv", "particles.pvd", "contacts.pvd", "state.csv"})
+    fs::remove(dir / stale);
+  fs::remove_all(dir / "vtk");
+  std::vector<fs::path> partial;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".partial") partial.push_back(e.path());
+  for (const auto& f : partial) fs::remove(f);
 }
 
 }  // namespace
 
 RunOutcome run_scene(RunSpec spec, const RunOptions& opt) {
-  fs::create_directories(opt.out);
-  // Results of an earlier run in this directory must not survive a failed rerun.
-  for (const char* stale : {"summary.json", "series.csv", "series.csv.partial", "profile.csv", "particles.pvd", "contacts.pvd", "state.csv"})
-    fs::remove(opt.out / stale);
-  fs::remove_all(opt.out / "vtk");
   const int threads = thread_count(opt.threads);
-  auto log = make_logger(opt.out);
-  RunOutcome out;
+  // The world is built, and so the scene checked to its end, before the output directory is
+  // touched: a refused scene leaves an earlier run's results as they were.
   std::unique_ptr<World> world;
+  try {
+    // the particles move into the world rather than being copied: one copy of a million-disk
+    // bed is 130 MB
+    Scene scene;
+    std::swap(scene.particles, spec.scene.particles);
+    Scene rest = spec.scene;
+    rest.particles = std::move(scene.particles);
+    world = std::make_unique<World>(std::move(rest), threads);
+  } catch (const SceneError& e) {
+    throw InputError(scene_error_message(spec, e));
+  }
+  const OutputLock lock(opt.out, OutputLock::Mode::exclusive, "dssi run " + spec.source);
+  remove_earlier_results(opt.out);
+  auto log = make_logger(opt.out);
+  const InterruptSignals signals;
+  RunOutcome out;
   std::vector<StudyResult> results;
+  std::optional<VtkWriter> vtk;
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   try {
-    try {
-      // the particles move into the world rather than being copied: one copy of a million-disk
-      // bed is 130 MB
-      Scene scene;
-      std::swap(scene.particles, spec.scene.particles);
-      Scene rest = spec.scene;
-      rest.particles = std::move(scene.particles);
-      world = std::make_unique<World>(std::move(rest), threads);
-    } catch (const SceneError& e) {
-      throw InputError(scene_error_message(spec, e));
-    }
     if (opt.generic_kernel) world->use_generic_kernel();
     const World& w = *world;
     for (const auto& warning : spec.warnings) log->warn("{}: {}", spec.source, warning);
@@ -291,7 +311,6 @@ RunOutcome run_scene(RunSpec spec, const RunOptions& opt) {
               w.dt() / w.critical_step().dt, spec.steps, threads);
     SeriesRecorder series(spec, w, opt.out / "series.csv");
     series.record(w);
-    std::optional<VtkWriter> vtk;
     if (spec.vtk_every > 0) {
       vtk.emplace(opt.out, spec.vtk_contacts);
       vtk->write_frame(w);
@@ -308,6 +327,10 @@ RunOutcome run_scene(RunSpec spec, const RunOptions& opt) {
     double next_progress = opt.progress_seconds;
     for (std::uint64_t s = 1; s <= spec.steps; ++s) {
       world->step();
+      if (signals.received()) {
+        out.interrupted_by = signals.received();
+        break;
+      }
       if (!pending.empty()) take_due_snapshots();
       if (s % spec.record_every == 0 || s == spec.steps) {
         if (auto why = watch.check(w)) throw std::runtime_error(*why);
@@ -328,18 +351,29 @@ RunOutcome run_scene(RunSpec spec, const RunOptions& opt) {
       }
     }
     out.wall_seconds = elapsed();
-    if (spec.save_state) write_state(opt.out / "state.csv", w);
-    const std::string dir = opt.out.string();
-    results = evaluate_studies(spec.analysis, StudyInputs{w, series, snapshots, dir});
-    series.commit();
-    out.ok = true;
-  } catch (const InputError&) {
-    throw;
+    if (out.interrupted_by) {
+      // what was recorded stays, whole rows only, as series.csv.partial; nothing else is written
+      series.flush();
+      log->warn("{}: interrupted by {} at step {}, t = {:.6g} s; the series so far is in series.csv.partial",
+                spec.name, signal_name(out.interrupted_by), w.step_count(), w.time());
+    } else {
+      if (vtk) vtk->write_indexes();
+      if (spec.save_state) write_state(opt.out / "state.csv", w);
+      const std::string dir = opt.out.string();
+      results = evaluate_studies(spec.analysis, StudyInputs{w, series, snapshots, dir});
+      series.commit();
+      out.ok = true;
+    }
   } catch (const std::exception& e) {
     out.ok = false;
     out.error = e.what();
     out.wall_seconds = elapsed();
     log->error("{}: failed: {}", spec.name, e.what());
+    try {
+      if (vtk) vtk->write_indexes();  // the frames up to the failure, for looking at it
+    } catch (const std::exception& index_error) {
+      log->error("{}: {}", spec.name, index_error.what());
+    }
   }
   out.steps = world ? world->step_count() : 0;
   out.results = results;

@@ -21,10 +21,13 @@ struct RunOutcome {
   std::string error;
   double wall_seconds = 0;
   std::uint64_t steps = 0;
+  int interrupted_by = 0;  // the signal that stopped the run (SIGINT, SIGTERM), else 0
 };
 
 // Runs the scene; never throws for a failure inside the run (it is recorded in summary.json
-// with status "failed"). Input errors (bad scene) are thrown before anything is written.
+// with status "failed"). Input errors (bad scene) are thrown before anything is written, and so
+// is DirectoryInUse. SIGINT or SIGTERM stops the run at the end of a step with status
+// "interrupted" and its series so far in series.csv.partial.
 // The spec is taken by value: its particles move into the engine.
 RunOutcome run_scene(RunSpec spec, const RunOptions& opt);
 

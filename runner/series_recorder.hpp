@@ -16,6 +16,7 @@ class SeriesRecorder {
   SeriesRecorder(const RunSpec& spec, const World& w, const std::filesystem::path& file);
   void record(const World& w);
   void commit() { file_.commit(); }
+  void flush() { file_.flush(); }  // whole rows so far, in series.csv.partial
 
   // The recorded values, kept for the end-of-run analyses: times and one column per quantity.
   [[nodiscard]] const std::vector<double>& times() const { return times_; }

@@ -68,7 +68,6 @@ void VtkWriter::write_frame(const World& w) {
   const std::string name = fmt::format("vtk/particles_{:06d}.vtp", frame);
   write_file_atomically(dir_ / name, s);
   particle_frames_.emplace_back(w.time(), name);
-  write_index("particles", particle_frames_);
 
   if (!contacts_) return;
   // touching contacts (by geometry, as the recorder counts them) and bonds, as lines between the
@@ -109,7 +108,11 @@ void VtkWriter::write_frame(const World& w) {
   const std::string cname = fmt::format("vtk/contacts_{:06d}.vtp", frame);
   write_file_atomically(dir_ / cname, t);
   contact_frames_.emplace_back(w.time(), cname);
-  write_index("contacts", contact_frames_);
+}
+
+void VtkWriter::write_indexes() const {
+  write_index("particles", particle_frames_);
+  if (contacts_) write_index("contacts", contact_frames_);
 }
 
 void VtkWriter::write_index(const std::string& stem, const std::vector<std::pair<double, std::string>>& frames) const {

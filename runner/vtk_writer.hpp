@@ -1,7 +1,9 @@
 #pragma once
 // ParaView output: one VTK PolyData file per frame (vtk/particles_NNNNNN.vtp, and with contacts
-// vtk/contacts_NNNNNN.vtp) and a time index (particles.pvd, contacts.pvd) rewritten after every
-// frame, so an interrupted run still opens. Every file is written atomically.
+// vtk/contacts_NNNNNN.vtp) and a time index (particles.pvd, contacts.pvd) written when the run
+// ends, ok or failed: a .pvd under its name lists a whole run. An interrupted run leaves its
+// frames without an index (ParaView opens the numbered .vtp files as one series). Every file is
+// written atomically.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -14,6 +16,7 @@ class VtkWriter {
  public:
   VtkWriter(std::filesystem::path dir, bool contacts);
   void write_frame(const World& w);
+  void write_indexes() const;
 
  private:
   void write_index(const std::string& stem, const std::vector<std::pair<double, std::string>>& frames) const;

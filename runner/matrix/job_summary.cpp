@@ -9,7 +9,10 @@
 
 namespace dssi::runner::matrix {
 
-std::optional<JobSummary> read_job_summary(const std::filesystem::path& dir) {
+namespace {
+
+// summary.json's root and its status, when there is one that parses with a status
+std::optional<std::pair<YAML::Node, std::string>> read_root(const std::filesystem::path& dir) {
   const auto file = dir / "summary.json";
   if (!std::filesystem::exists(file)) return std::nullopt;
   YAML::Node root;
@@ -18,9 +21,23 @@ std::optional<JobSummary> read_job_summary(const std::filesystem::path& dir) {
   } catch (const YAML::Exception&) {
     return std::nullopt;
   }
-  if (!root.IsMap() || !root["status"]) return std::nullopt;
+  if (!root.IsMap() || !root["status"] || !root["status"].IsScalar()) return std::nullopt;
+  return std::pair{root, root["status"].as<std::string>()};
+}
+
+}  // namespace
+
+bool job_interrupted(const std::filesystem::path& dir) {
+  const auto r = read_root(dir);
+  return r && r->second == "interrupted";
+}
+
+std::optional<JobSummary> read_job_summary(const std::filesystem::path& dir) {
+  const auto r = read_root(dir);
+  if (!r || r->second == "interrupted") return std::nullopt;
+  const YAML::Node& root = r->first;
   JobSummary s;
-  s.status = root["status"].as<std::string>();
+  s.status = r->second;
   if (root["error"] && root["error"].IsScalar()) s.error = root["error"].as<std::string>();
   auto number = [](const YAML::Node& n) {
     return n.IsScalar() ? parse_number(n.Scalar()).value_or(NAN) : NAN;

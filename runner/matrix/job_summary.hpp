@@ -14,7 +14,11 @@ struct JobSummary {
   std::map<std::string, double> numbers;  // top-level numbers: steps, wall_time_s, ...
 };
 
-// std::nullopt when the job has not finished (no summary.json, or one that does not parse).
+// std::nullopt when the job has not finished: no summary.json, one that does not parse, or one
+// of a run stopped by a signal (status "interrupted": it is run again, not counted as failed).
 std::optional<JobSummary> read_job_summary(const std::filesystem::path& dir);
+
+// The job's run was stopped by a signal (its summary says "interrupted").
+bool job_interrupted(const std::filesystem::path& dir);
 
 }  // namespace dssi::runner::matrix

@@ -23,6 +23,7 @@
 #include "runner/atomic_file.hpp"
 #include "runner/json_writer.hpp"
 #include "runner/matrix/job_summary.hpp"
+#include "runner/output_lock.hpp"
 
 namespace dssi::runner::matrix {
 namespace fs = std::filesystem;
@@ -92,17 +93,21 @@ class Pool {
     else if (opt.jobs > 0) jobs_ = opt.jobs, threads_ = std::max(1, cores_ / opt.jobs);
     else if (opt.threads > 0) threads_ = opt.threads, jobs_ = std::max(1, cores_ / opt.threads);
     else jobs_ = cores_, threads_ = 0;  // threads chosen per job from the free cores
-    fs::create_directories(opt.out);
-    auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>((opt.out / "matrix.log").string(), false);
-    auto err = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
-    log_ = std::make_shared<spdlog::logger>("matrix", spdlog::sinks_init_list{err, file});
-    log_->set_pattern("[%Y-%m-%d %H:%M:%S] %v");
     tty_ = isatty(STDERR_FILENO) != 0;
-    // on a terminal the progress bar owns stderr: job lines go to matrix.log only
-    if (tty_) err->set_level(spdlog::level::warn);
   }
 
   MatrixRunReport run() {
+    // taken before the first file: an unsharded run holds the directory alone, shards share it
+    // and each holds its own share (stage and shard) alone
+    const bool whole = opt_.shard.count == 1 && opt_.stage == Stage::all;
+    const std::string holder = fmt::format("dssi matrix run {}{}", plan_.spec->source.string(),
+                                           whole ? "" : fmt::format(" --shard {}/{}", opt_.shard.index, opt_.shard.count));
+    const OutputLock dir_lock(opt_.out, whole ? OutputLock::Mode::exclusive : OutputLock::Mode::shared, holder);
+    std::optional<OutputLock> share_lock;
+    if (!whole)
+      share_lock.emplace(opt_.out, OutputLock::Mode::exclusive, holder,
+                         fmt::format(".dssi-{}-shard-{}-of-{}.lock", stage_name(opt_.stage), opt_.shard.index, opt_.shard.count));
+    open_log();
     write_file_atomically(opt_.out / "plan.json", plan_json(plan_));
     std::vector<std::size_t> mine;
     std::size_t k = 0;
@@ -200,6 +205,19 @@ class Pool {
   }
 
  private:
+  // matrix.log is opened once the directory is locked: a refused run writes nothing
+  void open_log() {
+    auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>((opt_.out / "matrix.log").string(), false);
+    auto err = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
+    log_ = std::make_shared<spdlog::logger>("matrix", spdlog::sinks_init_list{err, file});
+    log_->set_pattern("[%Y-%m-%d %H:%M:%S] %v");
+    log_->flush_on(spdlog::level::trace);
+    // on a terminal the progress bar owns stderr: job lines go to matrix.log only
+    if (tty_) err->set_level(spdlog::level::warn);
+  }
+
+  static const char* stage_name(Stage s) { return s == Stage::needs ? "needs" : s == Stage::jobs ? "jobs" : "all"; }
+
   enum class Deps { ready, waiting, failed };
   struct Running {
     std::size_t job;
@@ -251,7 +269,16 @@ class Pool {
   void launch(std::size_t i, std::size_t ready) {
     Job& job = plan_.jobs[i];
     const fs::path d = dir(i);
-    fs::create_directories(d);
+    // The job's run takes its directory's lock. Held here first, while the directory is made
+    // ready: a job of a runner killed a moment ago may still be ending its interrupted step
+    // there, and is waited for rather than clashed with.
+    std::optional<OutputLock> ready_lock;
+    try {
+      ready_lock.emplace(d, OutputLock::Mode::exclusive, "dssi matrix run, preparing job " + job.id, ".dssi.lock", 30.0);
+    } catch (const DirectoryInUse& e) {
+      finish_failed(i, e.what());
+      return;
+    }
     fs::remove(d / "summary.json");
     finished_.erase(job.id);
     std::string text;
@@ -263,6 +290,7 @@ class Pool {
     }
     write_file_atomically(d / "scene.yaml", text);
     write_job_json(d, job);
+    ready_lock.reset();  // the run takes it over
     int threads = threads_;
     if (threads <= 0) {
       const int free_cores = std::max(1, cores_ - busy_threads());
@@ -316,8 +344,14 @@ class Pool {
       const Job& job = plan_.jobs[r.job];
       const fs::path d = dir(r.job);
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count() - r.started;
-      if (WIFSIGNALED(status) && g_signal != 0) continue;  // interrupted: left for the next run
+      if (g_signal != 0) continue;  // this runner was interrupted: the job is left for the next run
       const auto s = read_job_summary(d);
+      if (!s && job_interrupted(d)) {
+        // stopped by a signal of its own (scancel of one task, say): not failed, run again next time
+        ++report_.interrupted_jobs;
+        log_->warn("job {} was interrupted; the same command runs it again", job.id);
+        continue;
+      }
       if (!s) {
         const std::string why = WIFSIGNALED(status)
                                     ? fmt::format("killed by signal {}", WTERMSIG(status))

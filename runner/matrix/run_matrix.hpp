@@ -26,6 +26,7 @@ struct MatrixRunOptions {
 
 struct MatrixRunReport {
   int ran = 0, failed = 0, skipped = 0, left = 0;
+  int interrupted_jobs = 0;  // stopped by a signal of their own: left to run again
   bool interrupted = false;
 };
 
