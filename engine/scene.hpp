@@ -30,6 +30,25 @@ struct SavedWallContact {
   double tangential = 0, rolling = 0;
 };
 
+// A flat wall where an interrupted run's checkpoint found it, by name.
+struct SavedWallMotion {
+  std::string wall;
+  double ax = 0, ay = 0, bx = 0, by = 0, vx = 0, vy = 0;  // its ends (or point) and velocity
+  double ux = 0, uy = 0;                                  // its displacement since the start
+  double servo_stiffness = 0;                             // a servo's last gain
+};
+
+// Where an interrupted run stood at its checkpoint, beyond what a state carries: the world
+// starts at that step, with the run's own references, so that it goes on as it would have.
+struct ResumePoint {
+  std::uint64_t step = 0;
+  std::uint64_t escaped = 0;
+  std::vector<double> x0, y0;                   // per particle: the reference positions
+  std::vector<std::int32_t> image_x, image_y;   // per particle: a periodic cell's wraps
+  double cell_length0[2] = {0, 0};              // a periodic cell's lengths at the start
+  std::vector<SavedWallMotion> walls;
+};
+
 struct Scene {
   double thickness = 1.0;  // out-of-plane thickness (m): mass = rho * pi r^2 * thickness
   Gravity gravity;
@@ -62,6 +81,7 @@ struct Scene {
   // new bonds are made only for pairs involving a later particle.
   std::size_t restored_particles = 0;
   std::vector<SavedBond> saved_bonds;
+  std::optional<ResumePoint> resume;  // set by `dssi run --resume` only
 };
 
 }  // namespace dssi

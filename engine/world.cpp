@@ -156,6 +156,33 @@ World::World(Scene scene, int threads) : scene_(std::move(scene)), threads_(thre
   restore_contact_history(scene_.contact_history);
   scene_.contact_history.clear();
   scene_.saved_bonds.clear();
+  if (scene_.resume) resume_at(*scene_.resume);
+  scene_.resume.reset();
+}
+
+void World::resume_at(const ResumePoint& r) {
+  const std::size_t n = p_.size();
+  if (r.x0.size() != n || r.y0.size() != n) throw SceneError("the checkpoint's reference positions do not match its particles", "resume");
+  step_ = r.step;
+  escaped_ = r.escaped;
+  p_.x0 = r.x0;
+  p_.y0 = r.y0;
+  if (cell_.any()) {
+    if (r.image_x.size() != n || r.image_y.size() != n) throw SceneError("the checkpoint's cell images do not match its particles", "resume");
+    cell_.image_x = r.image_x;
+    cell_.image_y = r.image_y;
+    for (int a = 0; a < 2; ++a)
+      if (cell_.periodic[a]) cell_.length0[a] = r.cell_length0[a];
+  }
+  for (std::size_t k = 0; k < walls_.walls.size(); ++k) {
+    Wall& w = walls_.walls[k];
+    const auto it = std::find_if(r.walls.begin(), r.walls.end(), [&](const SavedWallMotion& m) { return m.wall == w.name; });
+    if (it == r.walls.end()) throw SceneError("the checkpoint has no wall named '" + w.name + "'", "resume");
+    w.ax = it->ax, w.ay = it->ay, w.bx = it->bx, w.by = it->by, w.vx = it->vx, w.vy = it->vy;
+    walls_.ux[k] = it->ux;
+    walls_.uy[k] = it->uy;
+    walls_.servo_stiffness[k] = it->servo_stiffness;
+  }
 }
 
 void World::restore_contact_history(const std::vector<SavedContact>& saved) {

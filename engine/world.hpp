@@ -93,6 +93,7 @@ class World {
   void sync_list_cell();
   void freeze_escaped();
   void restore_contact_history(const std::vector<SavedContact>& saved);
+  void resume_at(const ResumePoint& r);
 
   Scene scene_;
   int threads_ = 0;

@@ -34,6 +34,7 @@ add_library(dssi_runner STATIC
   study/repose.cpp
   vtk_writer.cpp
   state_file.cpp
+  checkpoint_file.cpp
   matrix/expression.cpp
   matrix/yaml_path.cpp
   matrix/matrix_file.cpp

@@ -24,6 +24,10 @@ class BlowUpWatch {
   explicit BlowUpWatch(BlowUpLimits limits) : limits_(limits) {}
   // The reason to stop, if any.
   std::optional<std::string> check(const World& w);
+  // what a checkpoint keeps of it
+  [[nodiscard]] double last_kinetic_energy() const { return last_ke_; }
+  [[nodiscard]] int growing_intervals() const { return growing_; }
+  void resume(double last_ke, int growing) { last_ke_ = last_ke, growing_ = growing; }
 
  private:
   BlowUpLimits limits_;

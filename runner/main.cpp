@@ -62,8 +62,14 @@ int main(int argc, char** argv) {
   std::string scene;
   dssi::runner::RunOptions opt;
   auto* run = app.add_subcommand("run", "run one scene file");
-  run->add_option("scene", scene, "scene file (YAML)")->required()->check(CLI::ExistingFile);
-  run->add_option("-o,--out", opt.out, "output directory")->required();
+  std::string resume_dir;
+  auto* scene_opt = run->add_option("scene", scene, "scene file (YAML)")->check(CLI::ExistingFile);
+  auto* out_opt = run->add_option("-o,--out", opt.out, "output directory");
+  run->add_option("--checkpoint-every", opt.checkpoint_every,
+                  "write DIR/checkpoint.csv every T simulated seconds, to resume from")->check(CLI::PositiveNumber);
+  auto* resume_opt = run->add_option("--resume", resume_dir, "go on from DIR/checkpoint.csv of an interrupted run")
+                         ->check(CLI::ExistingDirectory);
+  resume_opt->excludes(scene_opt)->excludes(out_opt);
   run->add_option("-t,--threads", opt.threads, "engine threads (default: OpenMP's)")->check(CLI::NonNegativeNumber);
   run->add_flag("--generic-kernel", opt.generic_kernel,
                 "run the contact kernel with every slot compiled in (for benchmarks)");
@@ -87,6 +93,9 @@ int main(int argc, char** argv) {
   mrun->add_option("--stage", stage, "all, needs (prerequisites only) or jobs (the matrix's jobs only)")
       ->check(CLI::IsMember({"all", "needs", "jobs"}));
   mrun->add_flag("--retry-failed", mopt.retry_failed, "run failed jobs again (by default they count as finished)");
+  mrun->add_option("--checkpoint-every", mopt.checkpoint_every,
+                   "each job checkpoints every T simulated seconds; an interrupted job resumes from its last")
+      ->check(CLI::PositiveNumber);
   auto* status = matrix->add_subcommand("status", "which jobs of a matrix run are finished, failed or left");
   status->add_option("dir", mdir, "output directory of `dssi matrix run`")->required()->check(CLI::ExistingDirectory);
   auto* collect = matrix->add_subcommand("collect", "build results.csv, results.jsonl and the summary tables");
@@ -103,12 +112,18 @@ int main(int argc, char** argv) {
   submit->add_option("--account", sopt.account, "Slurm account");
   submit->add_option("--sbatch", sopt.extra, "a further sbatch option, e.g. --sbatch=--mem=4G (repeatable)");
   submit->add_flag("--dry-run", sopt.dry_run, "write the sbatch scripts without submitting them");
+  submit->add_flag("--retry-failed", sopt.retry_failed, "run failed jobs again");
+  submit->add_option("--checkpoint-every", sopt.checkpoint_every,
+                     "each job checkpoints every T simulated seconds: a task stopped at its time limit resumes when resubmitted")
+      ->check(CLI::PositiveNumber);
 
   CLI11_PARSE(app, argc, argv);
   try {
     if (*run) {
-      auto spec = dssi::runner::load_scene_file(scene);
-      const auto outcome = dssi::runner::run_scene(std::move(spec), opt);
+      if (resume_dir.empty() && (scene.empty() || opt.out.empty()))
+        throw dssi::runner::InputError("run: give a scene file and -o DIR, or --resume DIR");
+      const auto outcome = resume_dir.empty() ? dssi::runner::run_scene(dssi::runner::load_scene_file(scene), opt)
+                                              : dssi::runner::resume_run(resume_dir, opt);
       if (outcome.interrupted_by) return 128 + outcome.interrupted_by;
       return outcome.ok ? 0 : 1;
     }
@@ -134,6 +149,11 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*submit) {
+      if (mx::plan_finished(plan, mopt.out, sopt.retry_failed)) {
+        fmt::print("every job of {} in {} has finished{}: nothing submitted\n", spec.name, mopt.out.string(),
+                   sopt.retry_failed ? " ok" : " (--retry-failed runs the failed ones again)");
+        return 0;
+      }
       const auto rep = mx::submit_slurm(plan, mfile, mopt.out, self_exe(), sopt);
       for (const auto& f : rep.scripts) fmt::print("wrote {}\n", f.string());
       if (!rep.slurm_ids.empty()) {

@@ -7,7 +7,10 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <bit>
+#include <cmath>
+#include <fstream>
 #include <chrono>
 #include <cstdio>
 #include <limits>
@@ -18,6 +21,7 @@
 #include "engine/world.hpp"
 #include "runner/atomic_file.hpp"
 #include "runner/blow_up_watch.hpp"
+#include "runner/checkpoint_file.hpp"
 #include "runner/interrupt_signals.hpp"
 #include "runner/json_writer.hpp"
 #include "runner/output_lock.hpp"
@@ -203,8 +207,9 @@ std::string summary_json(const RunSpec& spec, const World* w, const RunOutcome& 
     j.field("steps", w->step_count());
     j.field("simulated_time", w->time());
     j.field("wall_time_s", out.wall_seconds);
+    // over the steps this process ran (a resumed run's are fewer than its step count)
     j.field("particle_steps_per_second",
-            out.wall_seconds > 0 ? n * static_cast<double>(w->step_count()) / out.wall_seconds : 0.0);
+            out.wall_seconds > 0 ? n * static_cast<double>(out.steps_run) / out.wall_seconds : 0.0);
     j.key("phase_time_s").begin_object();
     j.field("search", w->phase_times().search).field("forces", w->phase_times().forces);
     j.field("update", w->phase_times().update).end_object();
@@ -252,9 +257,9 @@ bool settled(const RunSpec& spec, const World& w) {
 }
 
 // The log goes to the terminal and to DIR/run.log, a line at a time (`tail -f` follows a run).
-std::shared_ptr<spdlog::logger> make_logger(const fs::path& dir) {
+std::shared_ptr<spdlog::logger> make_logger(const fs::path& dir, bool truncate) {
   auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
-  auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>((dir / "run.log").string(), true);
+  auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>((dir / "run.log").string(), truncate);
   auto log = std::make_shared<spdlog::logger>("dssi", spdlog::sinks_init_list{console, file});
   log->set_pattern("[%H:%M:%S] %v");
   log->flush_on(spdlog::level::trace);
@@ -265,19 +270,26 @@ std::shared_ptr<spdlog::logger> make_logger(const fs::path& dir) {
 // Called with the directory's lock held, so every .partial here is stale too (a run killed with
 // -9 mid-rename). The matrix's own files of a job directory (scene.yaml, job.json, output.log)
 // stay.
-void remove_earlier_results(const fs::path& dir) {
+// A resumed run keeps what its checkpoint vouches for: the series (read before this), the
+// frames and the checkpoint itself.
+void remove_earlier_results(const fs::path& dir, bool resuming) {
   for (const char* stale : {"summary.json", "series.csv", "profile.csv", "particles.pvd", "contacts.pvd", "state.csv"})
     fs::remove(dir / stale);
-  fs::remove_all(dir / "vtk");
+  if (!resuming) fs::remove_all(dir / "vtk"), fs::remove(dir / "checkpoint.csv");
   std::vector<fs::path> partial;
   for (const auto& e : fs::directory_iterator(dir))
     if (e.path().extension() == ".partial") partial.push_back(e.path());
   for (const auto& f : partial) fs::remove(f);
 }
 
-}  // namespace
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
-RunOutcome run_scene(RunSpec spec, const RunOptions& opt) {
+RunOutcome run(RunSpec spec, const RunOptions& opt, const Checkpoint* resume) {
   const int threads = thread_count(opt.threads);
   // The world is built, and so the scene checked to its end, before the output directory is
   // touched: a refused scene leaves an earlier run's results as they were.
@@ -293,9 +305,22 @@ RunOutcome run_scene(RunSpec spec, const RunOptions& opt) {
   } catch (const SceneError& e) {
     throw InputError(scene_error_message(spec, e));
   }
+  const std::uint64_t first_step = world->step_count();  // 0, or a resumed run's checkpoint step
+  RunProgress progress;
+  if (opt.checkpoint_every > 0) {
+    if (spec.scene.energy)
+      throw InputError("--checkpoint-every: checkpoints do not carry the energy ledger's books; record no energy.* quantity, or run without checkpoints");
+    const fs::path scene_file = fs::absolute(spec.source);
+    if (!fs::is_regular_file(scene_file)) throw InputError("--checkpoint-every: the scene must come from a file, to resume from");
+    progress.scene_file = scene_file.string();
+    progress.scene_hash = scene_text_hash(read_text(scene_file));
+    progress.checkpoint_every = opt.checkpoint_every;
+  }
   const OutputLock lock(opt.out, OutputLock::Mode::exclusive, "dssi run " + spec.source);
-  remove_earlier_results(opt.out);
-  auto log = make_logger(opt.out);
+  // the series the checkpoint counts, read before anything here is removed
+  const std::string earlier_series = resume ? read_text(opt.out / "series.csv.partial") : std::string();
+  remove_earlier_results(opt.out, resume != nullptr);
+  auto log = make_logger(opt.out, resume == nullptr);
   const InterruptSignals signals;
   RunOutcome out;
   std::vector<StudyResult> results;
@@ -309,23 +334,43 @@ RunOutcome run_scene(RunSpec spec, const RunOptions& opt) {
     log->info("{}: {} particles ({} contact pairs listed, {} bonds), dt = {:.4g} s = {:.3f} of critical, {} steps, {} threads",
               spec.name, w.particles().size(), w.contacts().size(), w.bonds().size(), w.dt(),
               w.dt() / w.critical_step().dt, spec.steps, threads);
-    SeriesRecorder series(spec, w, opt.out / "series.csv");
-    series.record(w);
+    std::optional<SeriesRecorder> recorder;
+    if (resume) recorder.emplace(spec, opt.out / "series.csv", earlier_series, resume->progress.series_rows);
+    else recorder.emplace(spec, w, opt.out / "series.csv");
+    SeriesRecorder& series = *recorder;
+    if (!resume) series.record(w);
     if (spec.vtk_every > 0) {
       vtk.emplace(opt.out, spec.vtk_contacts);
-      vtk->write_frame(w);
+      if (resume) vtk->resume(resume->progress.particle_frames, resume->progress.contact_frames);
+      else vtk->write_frame(w);
     }
+    if (resume)
+      log->info("resumed at step {}, t = {:.6g} s, from {}", w.step_count(), w.time(), (opt.out / "checkpoint.csv").string());
     // the analyses' snapshots, taken at the first step at or after each requested time
     std::vector<double> pending = snapshot_times(spec.analysis);
-    std::map<double, Snapshot> snapshots;
+    std::map<double, Snapshot> snapshots = resume ? resume->progress.snapshots : std::map<double, Snapshot>{};
     auto take_due_snapshots = [&] {
       for (double t : pending)
         if (!snapshots.count(t) && w.time() >= t - 0.5 * w.dt()) snapshots[t] = take_snapshot(w);
     };
     take_due_snapshots();
     BlowUpWatch watch(spec.blow_up);
+    if (resume) watch.resume(resume->progress.watch_last_ke, resume->progress.watch_growing);
     double next_progress = opt.progress_seconds;
-    for (std::uint64_t s = 1; s <= spec.steps; ++s) {
+    // the first checkpoint time after the start (or the resumed step)
+    const double every = opt.checkpoint_every;
+    double next_checkpoint = every > 0 ? every * (std::floor(w.time() / every + 0.5 * w.dt() / every) + 1) : 0;
+    auto write_checkpoint_now = [&] {
+      progress.series_rows = series.rows();
+      progress.snapshots = snapshots;
+      progress.particle_frames = vtk ? vtk->particle_frames() : VtkFrames{};
+      progress.contact_frames = vtk ? vtk->contact_frames() : VtkFrames{};
+      progress.watch_last_ke = watch.last_kinetic_energy();
+      progress.watch_growing = watch.growing_intervals();
+      series.flush();
+      write_checkpoint(opt.out / "checkpoint.csv", w, progress);
+    };
+    for (std::uint64_t s = w.step_count() + 1; s <= spec.steps; ++s) {
       world->step();
       if (signals.received()) {
         out.interrupted_by = signals.received();
@@ -341,6 +386,10 @@ RunOutcome run_scene(RunSpec spec, const RunOptions& opt) {
         }
       }
       if (vtk && (s % spec.vtk_every == 0 || s == spec.steps)) vtk->write_frame(w);
+      if (every > 0 && w.time() >= next_checkpoint - 0.5 * w.dt()) {
+        write_checkpoint_now();
+        while (next_checkpoint <= w.time() + 0.5 * w.dt()) next_checkpoint += every;
+      }
       if (const double t = elapsed(); t >= next_progress) {
         const double frac = static_cast<double>(s) / static_cast<double>(spec.steps);
         log->info("step {}/{} ({:.1f} %), t = {:.4g} s, {:.3g} M particle-steps/s, ETA {:.0f} s", s,
@@ -362,6 +411,7 @@ RunOutcome run_scene(RunSpec spec, const RunOptions& opt) {
       const std::string dir = opt.out.string();
       results = evaluate_studies(spec.analysis, StudyInputs{w, series, snapshots, dir});
       series.commit();
+      fs::remove(opt.out / "checkpoint.csv");  // the run is whole: nothing to resume
       out.ok = true;
     }
   } catch (const std::exception& e) {
@@ -376,6 +426,7 @@ RunOutcome run_scene(RunSpec spec, const RunOptions& opt) {
     }
   }
   out.steps = world ? world->step_count() : 0;
+  out.steps_run = out.steps - first_step;
   out.results = results;
   write_file_atomically(opt.out / "summary.json", summary_json(spec, world.get(), out, threads, opt.generic_kernel, results));
   if (world && world->escaped() > 0)
@@ -383,7 +434,7 @@ RunOutcome run_scene(RunSpec spec, const RunOptions& opt) {
   if (out.ok)
     log->info("{}: done, {} steps in {:.2f} s ({:.3g} M particle-steps/s); results in {}", spec.name,
               out.steps, out.wall_seconds,
-              static_cast<double>(world->particles().size()) * static_cast<double>(out.steps) /
+              static_cast<double>(world->particles().size()) * static_cast<double>(out.steps_run) /
                   out.wall_seconds / 1e6,
               opt.out.string());
   if (!results.empty()) {
@@ -394,6 +445,51 @@ RunOutcome run_scene(RunSpec spec, const RunOptions& opt) {
   }
   log->flush();
   return out;
+}
+
+}  // namespace
+
+RunOutcome run_scene(RunSpec spec, const RunOptions& opt) { return run(std::move(spec), opt, nullptr); }
+
+RunOutcome resume_run(const fs::path& dir, RunOptions opt) {
+  const fs::path file = dir / "checkpoint.csv";
+  if (!fs::exists(file)) throw InputError(file.string() + ": no checkpoint to resume from (run with --checkpoint-every T)");
+  Checkpoint c;
+  try {
+    c = read_checkpoint(file);
+  } catch (const std::exception& e) {
+    throw InputError(e.what());
+  }
+  const std::string text = read_text(c.progress.scene_file);
+  if (text.empty() && !fs::exists(c.progress.scene_file))
+    throw InputError(file.string() + ": the scene it was made from, " + c.progress.scene_file + ", is gone");
+  if (scene_text_hash(text) != c.progress.scene_hash)
+    throw InputError(c.progress.scene_file + ": the scene file has changed since the checkpoint; a resume would not be the same run");
+  RunSpec spec = load_scene_file(c.progress.scene_file);
+  // the checkpoint's particles replace the scene's own, matched by material and group name
+  Scene& sc = spec.scene;
+  sc.particles = Particles{};
+  for (std::size_t k = 0; k < c.state.particles.size(); ++k) {
+    ParticleSpec ps = c.state.particles[k];
+    const auto m = std::find_if(sc.materials.begin(), sc.materials.end(), [&](const Material& x) { return x.name == c.state.materials[k]; });
+    const auto g = std::find(sc.groups.begin(), sc.groups.end(), c.state.groups[k]);
+    if (m == sc.materials.end() || g == sc.groups.end())
+      throw InputError(fmt::format("{}: particle {} has material '{}' and group '{}', which the scene does not define", file.string(), k,
+                                   c.state.materials[k], c.state.groups[k]));
+    ps.material = static_cast<std::uint16_t>(m - sc.materials.begin());
+    ps.group = static_cast<std::uint16_t>(g - sc.groups.begin());
+    sc.particles.add(ps);
+  }
+  sc.contact_history = c.state.contacts;
+  sc.saved_bonds = c.state.bonds;
+  sc.wall_history = c.state.walls;
+  sc.saved_cell = c.state.cell;
+  sc.restored_particles = c.state.particles.size();
+  sc.resume = c.resume;
+  for (const auto& w : c.state.warnings) spec.warnings.push_back(w);
+  opt.out = dir;
+  if (opt.checkpoint_every <= 0) opt.checkpoint_every = c.progress.checkpoint_every;  // as the run had them
+  return run(std::move(spec), opt, &c);
 }
 
 }  // namespace dssi::runner

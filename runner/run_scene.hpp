@@ -13,6 +13,7 @@ struct RunOptions {
   int threads = 0;              // 0: OpenMP's default
   double progress_seconds = 2;  // wall-time interval between progress lines
   bool generic_kernel = false;  // benchmarks: every contact slot compiled in (same physics)
+  double checkpoint_every = 0;  // simulated seconds between checkpoints (DIR/checkpoint.csv); 0: none
 };
 
 struct RunOutcome {
@@ -20,7 +21,8 @@ struct RunOutcome {
   std::vector<StudyResult> results;  // of the scene's analysis section
   std::string error;
   double wall_seconds = 0;
-  std::uint64_t steps = 0;
+  std::uint64_t steps = 0;      // the world's step count at the end
+  std::uint64_t steps_run = 0;  // of them, the steps this process ran (fewer for a resumed run)
   int interrupted_by = 0;  // the signal that stopped the run (SIGINT, SIGTERM), else 0
 };
 
@@ -30,5 +32,10 @@ struct RunOutcome {
 // "interrupted" and its series so far in series.csv.partial.
 // The spec is taken by value: its particles move into the engine.
 RunOutcome run_scene(RunSpec spec, const RunOptions& opt);
+
+// `dssi run --resume DIR`: goes on from DIR/checkpoint.csv (runner/checkpoint_file.hpp) with the
+// scene file it names, which must be unchanged, to the result the uninterrupted run gives, bit
+// for bit. Input errors (no checkpoint, a changed scene) are thrown before DIR is touched.
+RunOutcome resume_run(const std::filesystem::path& dir, RunOptions opt);
 
 }  // namespace dssi::runner

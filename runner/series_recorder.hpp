@@ -14,6 +14,11 @@ namespace dssi::runner {
 class SeriesRecorder {
  public:
   SeriesRecorder(const RunSpec& spec, const World& w, const std::filesystem::path& file);
+  // A resumed run's: the first `rows` data rows of `earlier` (the interrupted run's
+  // series.csv.partial) are kept, as text and as values; throws when it has fewer, or another
+  // header than this scene's.
+  SeriesRecorder(const RunSpec& spec, const std::filesystem::path& file, const std::string& earlier, std::size_t rows);
+  [[nodiscard]] std::size_t rows() const { return times_.size(); }
   void record(const World& w);
   void commit() { file_.commit(); }
   void flush() { file_.flush(); }  // whole rows so far, in series.csv.partial
@@ -23,6 +28,8 @@ class SeriesRecorder {
   [[nodiscard]] const std::vector<double>& column(std::size_t q) const { return columns_[q]; }
 
  private:
+  std::string header() const;
+
   const RunSpec& spec_;
   AtomicFile file_;
   std::string line_;

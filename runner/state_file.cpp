@@ -15,7 +15,7 @@
 
 namespace dssi::runner {
 
-void write_state(const std::filesystem::path& path, const World& w) {
+std::string state_text(const World& w, const std::vector<StateSection>& extra) {
   const Particles& p = w.particles();
   const Scene& s = w.scene();
   const auto contacts = w.saved_contacts();
@@ -26,8 +26,10 @@ void write_state(const std::filesystem::path& path, const World& w) {
   std::string materials;
   for (const auto& m : s.materials) materials += (materials.empty() ? "" : ",") + m.name;
   std::string out = fmt::format("# dssi state 2\n# time {} thickness {}\n", w.time(), s.thickness);
-  out += fmt::format("# counts particles {} contacts {} bonds {} walls {} cell {}\n", p.size(), contacts.size(),
+  out += fmt::format("# counts particles {} contacts {} bonds {} walls {} cell {}", p.size(), contacts.size(),
                      bonds.size(), wall_contacts.size(), axes);
+  for (const auto& e : extra) out += fmt::format(" {} {}", e.name, e.rows.size());
+  out += "\n";
   out += "# materials " + materials + "\n";
   out += "particles\nmaterial,group,fixed,x,y,theta,vx,vy,omega,radius,mass,inertia\n";
   for (std::size_t i = 0; i < p.size(); ++i)
@@ -45,9 +47,15 @@ void write_state(const std::filesystem::path& path, const World& w) {
     if (cell.periodic[a])
       out += fmt::format("{},{},{},{},{}\n", a == 0 ? "x" : "y", cell.centre[a], cell.length[a], cell.strain_rate[a],
                          cell.servo_response[a]);
+  for (const auto& e : extra) {
+    out += e.name + "\n" + e.columns + "\n";
+    for (const auto& r : e.rows) out += r + "\n";
+  }
   out += "end\n";
-  write_file_atomically(path, out);
+  return out;
 }
+
+void write_state(const std::filesystem::path& path, const World& w) { write_file_atomically(path, state_text(w)); }
 
 namespace {
 
@@ -70,6 +78,7 @@ constexpr const char* kSections[] = {"particles", "contacts", "bonds", "walls", 
 
 struct Counts {
   std::size_t particles = 0, contacts = 0, bonds = 0, walls = 0, cell = 0;
+  std::map<std::string, std::size_t> extra;  // a checkpoint's own sections
 };
 
 Counts read_counts(const std::string& line, const std::string& where) {
@@ -84,12 +93,13 @@ Counts read_counts(const std::string& line, const std::string& where) {
       throw std::runtime_error(where + ": expected '# counts particles N contacts N bonds N walls N cell N'");
     *slot[k] = static_cast<std::size_t>(index(value, SIZE_MAX, where));
   }
+  for (std::string value; ss >> key >> value;) c.extra[key] = static_cast<std::size_t>(index(value, SIZE_MAX, where));
   return c;
 }
 
 }  // namespace
 
-LoadedState read_state(const std::filesystem::path& path) {
+LoadedState read_state(const std::filesystem::path& path, std::map<std::string, StateRows>* extra) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path.string() + ": cannot open the state file");
   LoadedState st;
@@ -131,7 +141,8 @@ LoadedState read_state(const std::filesystem::path& path) {
       ended = true;
       continue;
     }
-    if (std::find(std::begin(kSections), std::end(kSections), line) != std::end(kSections)) {
+    const bool extra_section = counts && counts->extra.count(line) > 0;
+    if (extra_section || std::find(std::begin(kSections), std::end(kSections), line) != std::end(kSections)) {
       if (std::find(seen.begin(), seen.end(), line) != seen.end()) throw std::runtime_error(where + ": a second '" + line + "' section");
       section = line;
       seen.push_back(line);
@@ -146,6 +157,10 @@ LoadedState read_state(const std::filesystem::path& path) {
     }
     ++rows[section];
     const auto f = split_cells(line);
+    if (counts && counts->extra.count(section)) {  // a checkpoint's: kept as text for its reader
+      if (extra) (*extra)[section].push_back({where, std::vector<std::string>(f.begin(), f.end())});
+      continue;
+    }
     const std::size_t np = st.particles.size();
     if (section == "particles") {
       if (f.size() != 12) throw std::runtime_error(where + ": a particle needs 12 fields");
@@ -206,6 +221,10 @@ LoadedState read_state(const std::filesystem::path& path) {
       throw std::runtime_error(fmt::format("{}: the '{}' section is missing (the file ends at line {})", last_where, sec, n));
   const std::pair<const char*, std::size_t> expected[] = {{"particles", counts->particles}, {"contacts", counts->contacts},
                                                           {"bonds", counts->bonds}, {"walls", counts->walls}, {"cell", counts->cell}};
+  for (const auto& [sec, want] : counts->extra)
+    if (rows[sec] != want)
+      throw std::runtime_error(fmt::format("{}: the '{}' section has {} rows, the header says {}: the file is not whole",
+                                           last_where, sec, rows[sec], want));
   for (const auto& [sec, want] : expected)
     if (rows[sec] != want)
       throw std::runtime_error(fmt::format("{}: the '{}' section has {} rows, the header says {}: the file is not whole",

@@ -27,6 +27,7 @@
 // index out of range is an error naming the file and line. Version 1 files (no counts, no `end`,
 // written before 2026-12-16) stay readable, with a warning that a cut would go unnoticed.
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,6 +38,22 @@
 namespace dssi::runner {
 
 void write_state(const std::filesystem::path& path, const World& w);
+
+// A section of a checkpoint's own, after the state's (runner/checkpoint_file.hpp): its name, its
+// column line and its rows. The counts line counts it too.
+struct StateSection {
+  std::string name, columns;
+  std::vector<std::string> rows;
+};
+// The text of w's state file, with those sections before the closing line.
+std::string state_text(const World& w, const std::vector<StateSection>& extra = {});
+
+// An extra section's rows as read: each row's cells and its file:line.
+struct StateRow {
+  std::string where;
+  std::vector<std::string> cells;
+};
+using StateRows = std::vector<StateRow>;
 
 struct LoadedState {
   std::vector<ParticleSpec> particles;
@@ -49,7 +66,9 @@ struct LoadedState {
   std::vector<std::string> warnings;            // for the scene's warnings (version 1 files)
 };
 
-// Reads a state file; throws std::runtime_error naming the file and line of a bad entry.
-LoadedState read_state(const std::filesystem::path& path);
+// Reads a state file; throws std::runtime_error naming the file and line of a bad entry. The
+// sections a checkpoint adds (those its counts line names beyond the five) go to `extra`, if
+// given; a plain read checks their counts and skips them, so a checkpoint also starts a scene.
+LoadedState read_state(const std::filesystem::path& path, std::map<std::string, StateRows>* extra = nullptr);
 
 }  // namespace dssi::runner

@@ -17,6 +17,13 @@ class VtkWriter {
   VtkWriter(std::filesystem::path dir, bool contacts);
   void write_frame(const World& w);
   void write_indexes() const;
+  // A resumed run's: the frames the interrupted run wrote up to its checkpoint.
+  void resume(std::vector<std::pair<double, std::string>> particles, std::vector<std::pair<double, std::string>> contacts) {
+    particle_frames_ = std::move(particles);
+    contact_frames_ = std::move(contacts);
+  }
+  [[nodiscard]] const std::vector<std::pair<double, std::string>>& particle_frames() const { return particle_frames_; }
+  [[nodiscard]] const std::vector<std::pair<double, std::string>>& contact_frames() const { return contact_frames_; }
 
  private:
   void write_index(const std::string& stem, const std::vector<std::pair<double, std::string>>& frames) const;

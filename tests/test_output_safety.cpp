@@ -273,3 +273,133 @@ TEST_CASE("state files prove they are whole - a cut or missing section or non-fi
   CHECK(read_file(d / "out" / "summary.json").find("a version 1 state file") != std::string::npos);
   fs::remove_all(d);
 }
+
+namespace {
+
+// Runs SCENE straight into DIR/straight, then with checkpoints into DIR/cut, stops that one with
+// SIGTERM once a checkpoint is written, resumes it, and returns the two directories.
+std::pair<fs::path, fs::path> straight_and_resumed(const fs::path& d, const std::string& scene, const std::string& every,
+                                                   const std::string& checkpoint_holds = "\nend\n") {
+  write_file(d, "s.yaml", scene);
+  const std::string s = (d / "s.yaml").string();
+  REQUIRE(run_dssi("run " + s + " -o " + (d / "straight").string(), d / "straight.log") == 0);
+  const pid_t cut = spawn_dssi({"run", s, "-o", (d / "cut").string(), "--checkpoint-every", every}, d / "cut.log");
+  REQUIRE(wait_for_text(d / "cut" / "checkpoint.csv", checkpoint_holds));
+  kill(cut, SIGTERM);
+  const int rc = wait_exit(cut);
+  // it may have run to its end before the signal came: then there is nothing to resume
+  REQUIRE(rc == 128 + SIGTERM);
+  CHECK(read_file(d / "cut" / "summary.json").find("\"status\": \"interrupted\"") != std::string::npos);
+  CHECK(run_dssi("run --resume " + (d / "cut").string(), d / "resume.log") == 0);
+  CHECK(read_file(d / "resume.log").find("resumed at step") != std::string::npos);
+  CHECK_FALSE(fs::exists(d / "cut" / "checkpoint.csv"));  // a whole run leaves nothing to resume
+  return {d / "straight", d / "cut"};
+}
+
+// summary.json's results section (the analyses' numbers), which a resumed run must match
+std::string results_of(const fs::path& dir) {
+  const std::string s = read_file(dir / "summary.json");
+  const auto a = s.find("\"results\"");
+  return a == std::string::npos ? "" : s.substr(a, s.find('}', s.find('}', a) + 1) - a);
+}
+
+}  // namespace
+
+TEST_CASE("an interrupted run resumed from its checkpoint ends as the straight run - series and VTK and analysis bit for bit") {
+  // the bundled footing (a bed settling, a bonded footing under a ramped load, VTK frames) with
+  // a settlement analysis, whose snapshot at 0.1 s the checkpoint resumed from must carry
+  const auto d = fresh_dir("resume_footing");
+  const std::string scene = read_file(source_path("experiments/examples/footing.yaml")) +
+                            "analysis:\n  settlement: {group: soil, initial_time: 0.1, center: 0.2615, half_width: 0.04, "
+                            "force: 400, young_2d: 1.0e7, reference: 0.15}\n";
+  const auto [straight, resumed] = straight_and_resumed(d, scene, "0.05", "\nsnapshot_particles\nkey,i,x,y\n0.1,0,");
+  CHECK(read_file(straight / "series.csv") == read_file(resumed / "series.csv"));
+  CHECK(read_file(straight / "particles.pvd") == read_file(resumed / "particles.pvd"));
+  CHECK(read_file(straight / "vtk" / "particles_000004.vtp") == read_file(resumed / "vtk" / "particles_000004.vtp"));
+  CHECK(results_of(straight).size() > 20);
+  CHECK(results_of(straight) == results_of(resumed));
+  CHECK(read_file(straight / "profile.csv") == read_file(resumed / "profile.csv"));
+  fs::remove_all(d);
+}
+
+TEST_CASE("a resumed run carries a periodic cell's servo and wraps - and flat servo walls - bit for bit") {
+  const std::string materials = R"(materials:
+  sand: {density: 2500, k_n: 1.0e6, c_n: 30, k_t: 2.5e5, c_t: 10, mu_t: 0.4, mu_r: 0.1, rolling: epsd}
+  wall: {density: 2500, k_n: 1.0e6, c_n: 30, k_t: 2.5e5, c_t: 10, mu_t: 0.4}
+)";
+  SUBCASE("periodic cell") {
+    const auto d = fresh_dir("resume_cell");
+    const std::string scene = "dt: 2.0e-5\nsteps: 60000\nsearch: {skin: 0.0005}\n" + materials +
+                              "particles:\n  - random: {material: sand, lower: [0, 0], upper: [0.1, 0.08], count: 70, "
+                              "diameter: [0.006, 0.009], seed: 5, vx: 0.3, vy: -0.2}\n"
+                              "periodic:\n  x: {from: 0, to: 0.1, stress: 2.0e4, max_strain_rate: 2}\n"
+                              "  y: {from: 0, to: 0.08, stress: 1.0e4, max_strain_rate: 2}\n"
+                              "record: {every: 1.0e-3, quantities: [cell.lx, cell.ey, cell.sxx, group.sand.ux, particle.3.x]}\n";
+    const auto [straight, resumed] = straight_and_resumed(d, scene, "0.1");
+    CHECK(read_file(straight / "series.csv") == read_file(resumed / "series.csv"));
+    fs::remove_all(d);
+  }
+  SUBCASE("servo walls") {
+    const auto d = fresh_dir("resume_walls");
+    const std::string scene = "gravity: [0, -9.81]\ndt: 2.0e-5\nsteps: 60000\nsearch: {skin: 0.0005}\n" + materials +
+                              "particles:\n  - random: {material: sand, lower: [0.002, 0.002], upper: [0.198, 0.15], count: 150, "
+                              "diameter: [0.006, 0.009], seed: 4}\n" + R"(walls:
+  - {name: floor, material: wall, plane: {point: [0, 0], normal: [0, 1]}}
+  - {name: left, material: wall, segment: {from: [0, 0], to: [0, 0.3]}}
+  - {name: right, material: wall, segment: {from: [0.2, 0], to: [0.2, 0.3]}, servo: {force: 20, direction: [-1, 0], max_speed: 0.05}}
+  - {name: lid, material: wall, segment: {from: [-0.01, 0.16], to: [0.21, 0.16]}, servo: {force: 30, direction: [0, -1], max_speed: 0.05}}
+record: {every: 1.0e-3, quantities: [kinetic_energy, wall.lid.uy, wall.lid.fy, wall.right.ux]}
+)";
+    const auto [straight, resumed] = straight_and_resumed(d, scene, "0.1");
+    CHECK(read_file(straight / "series.csv") == read_file(resumed / "series.csv"));
+    fs::remove_all(d);
+  }
+}
+
+TEST_CASE("a matrix stopped by SIGTERM resumes its jobs from their checkpoints - the table of a run never stopped") {
+  const auto d = fresh_dir("resume_matrix");
+  // two settling beds in a box with a servo lid, 1.2 s each
+  write_file(d, "s.yaml", R"(gravity: [0, -9.81]
+dt: 2.0e-5
+steps: 60000
+search: {skin: 0.0005}
+materials:
+  sand: {density: 2500, k_n: 1.0e6, c_n: 30, k_t: 2.5e5, c_t: 10, mu_t: 0.4, mu_r: 0.1, rolling: epsd}
+  wall: {density: 2500, k_n: 1.0e6, c_n: 30, k_t: 2.5e5, c_t: 10, mu_t: 0.4}
+particles:
+  - random: {material: sand, lower: [0.002, 0.002], upper: [0.198, 0.15], count: 150, diameter: [0.006, 0.009], seed: 4}
+walls:
+  - {name: floor, material: wall, plane: {point: [0, 0], normal: [0, 1]}}
+  - {name: left, material: wall, segment: {from: [0, 0], to: [0, 0.3]}}
+  - {name: right, material: wall, segment: {from: [0.2, 0], to: [0.2, 0.3]}}
+  - {name: lid, material: wall, segment: {from: [-0.01, 0.16], to: [0.21, 0.16]}, servo: {force: 30, direction: [0, -1], max_speed: 0.05}}
+record: {every: 1.0e-3, quantities: [kinetic_energy, wall.lid.uy]}
+analysis:
+  mean: {quantity: wall.lid.uy, from: 0.8, to: 1.2}
+)");
+  write_file(d, "m.yaml", "name: m\nscene: s.yaml\naxes:\n  f: {path: \"walls[3].servo.force\", values: [30, 60]}\n");
+  const std::string m = (d / "m.yaml").string();
+  REQUIRE(run_dssi("matrix run " + m + " -o " + (d / "straight").string(), d / "straight.log") == 0);
+  const pid_t runner = spawn_dssi({"matrix", "run", m, "-o", (d / "cut").string(), "--checkpoint-every", "0.2"}, d / "cut.log");
+  // both jobs run at once (2 cores, or 1 each): stop them once one has a checkpoint
+  bool checkpointed = false;
+  for (int i = 0; i < 2000 && !checkpointed; ++i) {
+    if (fs::exists(d / "cut" / "jobs"))
+      for (const auto& e : fs::directory_iterator(d / "cut" / "jobs"))
+        checkpointed |= fs::exists(e.path() / "checkpoint.csv") && read_file(e.path() / "checkpoint.csv").find("\nend\n") != std::string::npos;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  REQUIRE(checkpointed);
+  kill(runner, SIGTERM);
+  CHECK(wait_exit(runner) == 130);  // the runner's "interrupted"
+  REQUIRE(run_dssi("matrix run " + m + " -o " + (d / "cut").string() + " --checkpoint-every 0.2", d / "again.log") == 0);
+  CHECK(read_file(d / "cut" / "matrix.log").find("resumed from its checkpoint") != std::string::npos);
+  // the resumed process builds its contact list anew, so its count of builds is its own
+  auto table = [](const fs::path& f) {
+    auto rows = physics_columns(read_csv(f));
+    for (auto& r : rows) r.erase("contact_list_builds");
+    return rows;
+  };
+  CHECK(table(d / "cut" / "results.csv") == table(d / "straight" / "results.csv"));
+  fs::remove_all(d);
+}

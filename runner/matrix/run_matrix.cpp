@@ -43,9 +43,11 @@ Shard parse_shard(const std::string& text) {
   return s;
 }
 
-bool plan_finished(const Plan& plan, const fs::path& out) {
-  return std::all_of(plan.jobs.begin(), plan.jobs.end(),
-                     [&](const Job& j) { return read_job_summary(job_dir(out, j.id)).has_value(); });
+bool plan_finished(const Plan& plan, const fs::path& out, bool only_ok) {
+  return std::all_of(plan.jobs.begin(), plan.jobs.end(), [&](const Job& j) {
+    const auto s = read_job_summary(job_dir(out, j.id));
+    return s && (!only_ok || s->status == "ok");
+  });
 }
 
 namespace {
@@ -269,6 +271,8 @@ class Pool {
   void launch(std::size_t i, std::size_t ready) {
     Job& job = plan_.jobs[i];
     const fs::path d = dir(i);
+    // a job stopped by a signal with a checkpoint goes on from it rather than from the start
+    const bool resume = job_interrupted(d) && fs::exists(d / "checkpoint.csv");
     // The job's run takes its directory's lock. Held here first, while the directory is made
     // ready: a job of a runner killed a moment ago may still be ending its interrupted step
     // there, and is waited for rather than clashed with.
@@ -279,17 +283,19 @@ class Pool {
       finish_failed(i, e.what());
       return;
     }
-    fs::remove(d / "summary.json");
     finished_.erase(job.id);
-    std::string text;
-    try {
-      text = resolve_scene_text(job, opt_.out);
-    } catch (const std::exception& e) {
-      finish_failed(i, e.what());
-      return;
+    if (!resume) {
+      fs::remove(d / "summary.json");
+      std::string text;
+      try {
+        text = resolve_scene_text(job, opt_.out);
+      } catch (const std::exception& e) {
+        finish_failed(i, e.what());
+        return;
+      }
+      write_file_atomically(d / "scene.yaml", text);
+      write_job_json(d, job);
     }
-    write_file_atomically(d / "scene.yaml", text);
-    write_job_json(d, job);
     ready_lock.reset();  // the run takes it over
     int threads = threads_;
     if (threads <= 0) {
@@ -299,6 +305,7 @@ class Pool {
     }
     const std::string exe = opt_.exe.string(), scene = (d / "scene.yaml").string(), out = d.string();
     const std::string threads_text = std::to_string(threads);
+    const std::string every_text = fmt::format("{}", opt_.checkpoint_every);
     const pid_t pid = fork();
     if (pid < 0) {
       finish_failed(i, "fork failed");
@@ -315,12 +322,18 @@ class Pool {
         close(fd);
       }
       setenv("OMP_NUM_THREADS", threads_text.c_str(), 1);
-      execl(exe.c_str(), exe.c_str(), "run", scene.c_str(), "-o", out.c_str(), "-t", threads_text.c_str(),
-            static_cast<char*>(nullptr));
+      if (resume)
+        execl(exe.c_str(), exe.c_str(), "run", "--resume", out.c_str(), "-t", threads_text.c_str(), static_cast<char*>(nullptr));
+      else if (opt_.checkpoint_every > 0)
+        execl(exe.c_str(), exe.c_str(), "run", scene.c_str(), "-o", out.c_str(), "-t", threads_text.c_str(), "--checkpoint-every",
+              every_text.c_str(), static_cast<char*>(nullptr));
+      else
+        execl(exe.c_str(), exe.c_str(), "run", scene.c_str(), "-o", out.c_str(), "-t", threads_text.c_str(),
+              static_cast<char*>(nullptr));
       _exit(127);
     }
     running_[pid] = {i, threads, std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count()};
-    log_->info("job {} started ({} threads){}", job.id, threads, describe(job));
+    log_->info("job {} {} ({} threads){}", job.id, resume ? "resumed from its checkpoint" : "started", threads, describe(job));
   }
 
   static std::string describe(const Job& job) {

@@ -20,6 +20,7 @@ struct MatrixRunOptions {
   Shard shard;
   Stage stage = Stage::all;
   bool retry_failed = false;
+  double checkpoint_every = 0;     // passed to each job's `dssi run`; an interrupted job resumes
   double progress_seconds = 10;    // between progress lines when stderr is not a terminal
   double wait_seconds = 7 * 86400;  // how long a shard waits for another shard's prerequisite
 };
@@ -35,7 +36,7 @@ Shard parse_shard(const std::string& text);
 
 MatrixRunReport run_matrix(Plan& plan, const MatrixRunOptions& opt);
 
-// Is every job of the plan finished (ok or failed)?
-bool plan_finished(const Plan& plan, const std::filesystem::path& out);
+// Is every job of the plan finished (ok or failed; with only_ok, ok)?
+bool plan_finished(const Plan& plan, const std::filesystem::path& out, bool only_ok = false);
 
 }  // namespace dssi::runner::matrix

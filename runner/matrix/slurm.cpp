@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "runner/atomic_file.hpp"
+#include "runner/matrix/matrix_plan.hpp"
 
 namespace dssi::runner::matrix {
 namespace fs = std::filesystem;
@@ -61,8 +62,12 @@ SubmitReport submit_slurm(const Plan& plan, const fs::path& matrix_file, const f
   for (const auto& j : plan.jobs) (j.need.empty() ? jobs : needs) += 1;
   auto tasks = [&](int n) { return opt.max_tasks > 0 ? std::min(n, opt.max_tasks) : n; };
   const std::string base = plan.spec->name;
-  const std::string run = fmt::format("{} matrix run {} -o {} --jobs 1 --threads {}", quoted(exe.string()),
-                                      quoted(m.string()), quoted(out.string()), opt.cpus_per_task);
+  std::string run = fmt::format("{} matrix run {} -o {} --jobs 1 --threads {}", quoted(exe.string()),
+                                quoted(m.string()), quoted(out.string()), opt.cpus_per_task);
+  if (opt.retry_failed) run += " --retry-failed";
+  if (opt.checkpoint_every > 0) run += fmt::format(" --checkpoint-every {}", opt.checkpoint_every);
+  // `dssi matrix status` and `collect` read the plan: there from the moment submit returns
+  write_file_atomically(out / "plan.json", plan_json(plan));
   SubmitReport rep;
   auto write = [&](const std::string& name, const std::string& text) {
     const fs::path f = dir / name;

@@ -13,6 +13,8 @@ namespace dssi::runner::matrix {
 
 struct SlurmOptions {
   int cpus_per_task = 1;
+  bool retry_failed = false;      // the array tasks run failed jobs again
+  double checkpoint_every = 0;    // each job checkpoints; a task killed at its time limit resumes
   int max_tasks = 0;           // array tasks per stage (0: one per job)
   std::string partition, time, account;
   std::vector<std::string> extra;  // further sbatch options, passed as given
