@@ -7,7 +7,12 @@ namespace dssi::runner {
 std::optional<std::string> BlowUpWatch::check(const World& w) {
   const double ratio_dt = w.dt() / w.critical_step().dt;
   const std::string where = fmt::format("blow-up at step {} (t = {:.6g} s)", w.step_count(), w.time());
-  const std::string cause_dt = fmt::format("dt too large for the stiffest contact (dt / critical = {:.3f})", ratio_dt);
+  // the cause named is the one the run shows: an overlap it started with, or a dt near the
+  // critical step; a dt well below it is said to be ruled out
+  std::string cause_dt = ratio_dt > 0.5 ? fmt::format("dt too large for the stiffest contact (dt / critical = {:.3f})", ratio_dt)
+                                        : fmt::format("not dt, at {:.3f} of the critical step; look for a stiffer contact than "
+                                                      "the critical step was estimated for", ratio_dt);
+  if (!initial_overlap_.empty()) cause_dt = initial_overlap_ + "; " + cause_dt;
   if (auto bad = first_non_finite(w.particles(), w.threads()))
     return fmt::format("{}: particle {} has a non-finite position or velocity; likely cause: {} or an extreme load",
                        where, *bad, cause_dt);

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "engine/world.hpp"
 
@@ -28,11 +29,14 @@ class BlowUpWatch {
   [[nodiscard]] double last_kinetic_energy() const { return last_ke_; }
   [[nodiscard]] int growing_intervals() const { return growing_; }
   void resume(double last_ke, int growing) { last_ke_ = last_ke, growing_ = growing; }
+  // a deep overlap the scene allowed at the start: the first suspect of a blow-up
+  void note_initial_overlap(std::string what) { initial_overlap_ = std::move(what); }
 
  private:
   BlowUpLimits limits_;
   double last_ke_ = -1;
   int growing_ = 0;
+  std::string initial_overlap_;
 };
 
 }  // namespace dssi::runner

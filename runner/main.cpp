@@ -4,6 +4,7 @@
 
 #include <malloc.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -17,6 +18,7 @@
 #include "runner/matrix/slurm.hpp"
 #include "runner/run_scene.hpp"
 #include "runner/scene_file.hpp"
+#include "runner/text_number.hpp"
 #include "runner/yaml_reader.hpp"
 
 namespace {
@@ -46,6 +48,26 @@ void print_plan(const mx::Plan& plan) {
   }
 }
 
+// CLI11's PositiveNumber names its range as two 309-digit doubles: these say it as people do.
+const CLI::Validator kAtLeastOne(
+    [](const std::string& text) {
+      const auto v = dssi::runner::parse_number(text);
+      return v && *v >= 1 && *v == std::floor(*v) ? std::string() : "expected a whole number of 1 or more, got '" + text + "'";
+    },
+    "INT >= 1");
+const CLI::Validator kZeroOrMore(
+    [](const std::string& text) {
+      const auto v = dssi::runner::parse_number(text);
+      return v && *v >= 0 && *v == std::floor(*v) ? std::string() : "expected a whole number of 0 or more, got '" + text + "'";
+    },
+    "INT >= 0");
+const CLI::Validator kPositiveSeconds(
+    [](const std::string& text) {
+      const auto v = dssi::runner::parse_number(text);
+      return v && *v > 0 ? std::string() : "expected a positive number of seconds, got '" + text + "'";
+    },
+    "T > 0");
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -66,11 +88,11 @@ int main(int argc, char** argv) {
   auto* scene_opt = run->add_option("scene", scene, "scene file (YAML)")->check(CLI::ExistingFile);
   auto* out_opt = run->add_option("-o,--out", opt.out, "output directory");
   run->add_option("--checkpoint-every", opt.checkpoint_every,
-                  "write DIR/checkpoint.csv every T simulated seconds, to resume from")->check(CLI::PositiveNumber);
+                  "write DIR/checkpoint.csv every T simulated seconds, to resume from")->check(kPositiveSeconds);
   auto* resume_opt = run->add_option("--resume", resume_dir, "go on from DIR/checkpoint.csv of an interrupted run")
                          ->check(CLI::ExistingDirectory);
   resume_opt->excludes(scene_opt)->excludes(out_opt);
-  run->add_option("-t,--threads", opt.threads, "engine threads (default: OpenMP's)")->check(CLI::NonNegativeNumber);
+  run->add_option("-t,--threads", opt.threads, "engine threads (default: OpenMP's)")->check(kZeroOrMore);
   run->add_flag("--generic-kernel", opt.generic_kernel,
                 "run the contact kernel with every slot compiled in (for benchmarks)");
 
@@ -86,16 +108,16 @@ int main(int argc, char** argv) {
   auto* mrun = matrix->add_subcommand("run", "run the jobs of a matrix (finished ones are skipped)");
   mrun->add_option("matrix", mfile, "matrix file (YAML)")->required()->check(CLI::ExistingFile);
   mrun->add_option("-o,--out", mopt.out, "output directory")->required();
-  mrun->add_option("-j,--jobs", mopt.jobs, "jobs at once (default: the cores / threads)")->check(CLI::PositiveNumber);
+  mrun->add_option("-j,--jobs", mopt.jobs, "jobs at once (default: the cores / threads)")->check(kAtLeastOne);
   mrun->add_option("-t,--threads", mopt.threads, "engine threads per job (default: 1 per job when all cores have "
-                                                 "one; the free cores when fewer jobs are ready)")->check(CLI::PositiveNumber);
+                                                 "one; the free cores when fewer jobs are ready)")->check(kAtLeastOne);
   mrun->add_option("--shard", shard, "run only share i of n of the jobs (i/n, 0 <= i < n)");
   mrun->add_option("--stage", stage, "all, needs (prerequisites only) or jobs (the matrix's jobs only)")
       ->check(CLI::IsMember({"all", "needs", "jobs"}));
   mrun->add_flag("--retry-failed", mopt.retry_failed, "run failed jobs again (by default they count as finished)");
   mrun->add_option("--checkpoint-every", mopt.checkpoint_every,
                    "each job checkpoints every T simulated seconds; an interrupted job resumes from its last")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositiveSeconds);
   auto* status = matrix->add_subcommand("status", "which jobs of a matrix run are finished, failed or left");
   status->add_option("dir", mdir, "output directory of `dssi matrix run`")->required()->check(CLI::ExistingDirectory);
   auto* collect = matrix->add_subcommand("collect", "build results.csv, results.jsonl and the summary tables");
@@ -105,8 +127,8 @@ int main(int argc, char** argv) {
   submit->add_option("-o,--out", mopt.out, "output directory, on a file system every node sees")->required();
   bool slurm = false;
   submit->add_flag("--slurm", slurm, "submit with sbatch (the only scheduler supported)")->required();
-  submit->add_option("--cpus-per-task", sopt.cpus_per_task, "cores (engine threads) per array task")->check(CLI::PositiveNumber);
-  submit->add_option("--max-tasks", sopt.max_tasks, "array tasks per stage (default: one per job)")->check(CLI::PositiveNumber);
+  submit->add_option("--cpus-per-task", sopt.cpus_per_task, "cores (engine threads) per array task")->check(kAtLeastOne);
+  submit->add_option("--max-tasks", sopt.max_tasks, "array tasks per stage (default: one per job)")->check(kAtLeastOne);
   submit->add_option("--partition", sopt.partition, "Slurm partition");
   submit->add_option("--time", sopt.time, "time limit per array task (sbatch --time)");
   submit->add_option("--account", sopt.account, "Slurm account");
@@ -115,9 +137,21 @@ int main(int argc, char** argv) {
   submit->add_flag("--retry-failed", sopt.retry_failed, "run failed jobs again");
   submit->add_option("--checkpoint-every", sopt.checkpoint_every,
                      "each job checkpoints every T simulated seconds: a task stopped at its time limit resumes when resubmitted")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositiveSeconds);
 
-  CLI11_PARSE(app, argc, argv);
+  // usage errors exit 2 with the dssi: prefix, as the README says; --help and --version exit 0
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "dssi: " << e.what() << " (dssi --help lists the commands and options)\n";
+    return 2;
+  }
   try {
     if (*run) {
       if (resume_dir.empty() && (scene.empty() || opt.out.empty()))

@@ -50,6 +50,23 @@ std::string scene_error_message(const RunSpec& spec, const SceneError& e) {
   return spec.source + ": " + (e.key.empty() ? "" : e.key + ": ") + e.what();
 }
 
+// Deeper than this share of the pass-through depth at the start is an error (allow_initial_overlap
+// lifts it): a settled bed under its own weight holds well under 1 %.
+constexpr double kInitialOverlapLimit = 0.1;
+
+// "particles[2].random", and where the file has it: the entry of the scene that made particle i
+std::string source_of(const RunSpec& spec, std::size_t i) {
+  std::string out = spec.source;
+  for (const auto& [first, path] : spec.particle_sources)
+    if (first <= i) {
+      // the entry's own line is not kept, its keys' are: the first of them (by name) is in it
+      const auto at = spec.key_locations.lower_bound(path + ".");
+      const bool inside = at != spec.key_locations.end() && at->first.rfind(path + ".", 0) == 0;
+      out = (inside ? at->second : spec.source) + ": " + path;
+    }
+  return out;
+}
+
 // A slot's model name as a scene spells it (the bond slot as `bonded`'s value).
 std::string model_name(contact::Slot slot, std::uint8_t m) {
   if (slot == contact::kBond) return m ? "true" : "false";
@@ -293,6 +310,19 @@ RunOutcome run(RunSpec spec, const RunOptions& opt, const Checkpoint* resume) {
   const int threads = thread_count(opt.threads);
   // The world is built, and so the scene checked to its end, before the output directory is
   // touched: a refused scene leaves an earlier run's results as they were.
+  // a particle the domain does not hold at the start would be frozen before the first step
+  if (spec.scene.has_domain && !resume) {
+    const Scene& sc = spec.scene;
+    const Particles& p = sc.particles;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (!p.fixed[i] && !(p.x[i] >= sc.domain_lower[0] && p.x[i] <= sc.domain_upper[0] && p.y[i] >= sc.domain_lower[1] &&
+                           p.y[i] <= sc.domain_upper[1])) {
+        const auto at = spec.key_locations.find("domain.lower");
+        throw InputError(fmt::format("{}: domain: particle {} ({}) starts at ({:.6g}, {:.6g}), outside the domain [{:.6g}, {:.6g}] x [{:.6g}, {:.6g}]",
+                                     at != spec.key_locations.end() ? at->second : spec.source, i, source_of(spec, i), p.x[i], p.y[i],
+                                     sc.domain_lower[0], sc.domain_upper[0], sc.domain_lower[1], sc.domain_upper[1]));
+      }
+  }
   std::unique_ptr<World> world;
   try {
     // the particles move into the world rather than being copied: one copy of a million-disk
@@ -305,6 +335,14 @@ RunOutcome run(RunSpec spec, const RunOptions& opt, const Checkpoint* resume) {
   } catch (const SceneError& e) {
     throw InputError(scene_error_message(spec, e));
   }
+  // Disks placed deep in each other start with forces of k_n times the overlap: the run blows up
+  // and the watch can only guess why. Refused here, naming both and what made them.
+  const Overlap start = resume ? Overlap{} : deepest_initial_overlap(world->particles(), world->contacts(), spec.scene.restored_particles);
+  if (start.ratio > kInitialOverlapLimit && !spec.allow_initial_overlap)
+    throw InputError(fmt::format(
+        "{}: particle {} overlaps particle {} (made by {}) by {:.4g} m at the start, {:.2f} of the depth at which one "
+        "passes through the other; move them apart, or set allow_initial_overlap: true",
+        source_of(spec, start.j), start.j, start.i, source_of(spec, start.i), start.depth, start.ratio));
   const std::uint64_t first_step = world->step_count();  // 0, or a resumed run's checkpoint step
   RunProgress progress;
   if (opt.checkpoint_every > 0) {
@@ -331,6 +369,9 @@ RunOutcome run(RunSpec spec, const RunOptions& opt, const Checkpoint* resume) {
     if (opt.generic_kernel) world->use_generic_kernel();
     const World& w = *world;
     for (const auto& warning : spec.warnings) log->warn("{}: {}", spec.source, warning);
+    if (opt.threads > omp_get_num_procs())
+      log->warn("--threads {} is more than the {} cores here: the threads take turns on them, slower than {}", opt.threads,
+                omp_get_num_procs(), omp_get_num_procs());
     log->info("{}: {} particles ({} contact pairs listed, {} bonds), dt = {:.4g} s = {:.3f} of critical, {} steps, {} threads",
               spec.name, w.particles().size(), w.contacts().size(), w.bonds().size(), w.dt(),
               w.dt() / w.critical_step().dt, spec.steps, threads);
@@ -355,6 +396,9 @@ RunOutcome run(RunSpec spec, const RunOptions& opt, const Checkpoint* resume) {
     };
     take_due_snapshots();
     BlowUpWatch watch(spec.blow_up);
+    if (start.ratio > kInitialOverlapLimit)
+      watch.note_initial_overlap(fmt::format("particles {} and {} overlapping by {:.2f} of their pass-through depth at the start "
+                                             "(allow_initial_overlap: true)", start.i, start.j, start.ratio));
     if (resume) watch.resume(resume->progress.watch_last_ke, resume->progress.watch_growing);
     double next_progress = opt.progress_seconds;
     // the first checkpoint time after the start (or the resumed step)

@@ -20,7 +20,8 @@ using YAML::Node;
 constexpr std::string_view kTopKeys[] = {
     "name",      "description", "thickness", "gravity", "dt",       "duration", "steps",      "allow_unstable_dt",
     "search",    "bond_tolerance", "materials", "pairs", "particles", "loads",   "motion",     "record",
-    "analysis",  "vtk",         "save_state", "stop",   "domain",   "accuracy", "walls",      "periodic"};
+    "analysis",  "vtk",         "save_state", "stop",   "domain",   "accuracy", "walls",      "periodic",
+    "allow_initial_overlap"};
 
 // The scene-wide scalars: name, thickness, gravity, dt, search.
 void read_globals(SceneContext& cx, const Node& root) {
@@ -36,6 +37,7 @@ void read_globals(SceneContext& cx, const Node& root) {
   if (root["dt"]) cx.spec.dt_location = in.location(root["dt"]);
   if (root["accuracy"]) cx.spec.dt_location = in.location(root["accuracy"]);
   s.allow_unstable_dt = in.boolean(root, "", "allow_unstable_dt").value_or(false);
+  cx.spec.allow_initial_overlap = in.boolean(root, "", "allow_initial_overlap").value_or(false);
   s.bond_tolerance = in.non_negative_number(root, "", "bond_tolerance", s.bond_tolerance);
   if (const Node search = root["search"]) {
     if (in.check_map(search, "search", {"skin"}))

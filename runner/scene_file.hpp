@@ -28,6 +28,10 @@ struct RunSpec {
   // what the scene gives but the run will not use, said in run.log and summary.json
   std::vector<std::string> warnings;
   std::vector<Study> analysis;  // the `analysis:` section, in the order it is evaluated
+  // which entry of `particles:` made which particles: (first index, "particles[2].random"),
+  // ascending, for messages that name a particle
+  std::vector<std::pair<std::size_t, std::string>> particle_sources;
+  bool allow_initial_overlap = false;  // the scene accepts disks that overlap deeply at the start
   std::uint64_t vtk_every = 0;  // steps between VTK frames (0: none)
   bool save_state = false;      // write DIR/state.csv at the end
   // Stop early once settled: kinetic energy below `stop_ratio` times the potential energy above

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "runner/text_number.hpp"
@@ -21,9 +22,33 @@ YAML::Node YamlReader::load() {
   return load_text(text.str());
 }
 
+namespace {
+
+// yaml-cpp keeps both entries of a key given twice, and a lookup finds the first: the second
+// value would be silently ignored. Every map of the document, at any depth, is checked.
+void find_duplicate_keys(const YAML::Node& n, const std::string& path, YamlReader& in) {
+  if (n.IsMap()) {
+    std::map<std::string, YAML::Mark> seen;
+    for (const auto& kv : n) {
+      if (!kv.first.IsScalar()) continue;
+      const std::string key = kv.first.Scalar();
+      const auto [it, fresh] = seen.emplace(key, kv.first.Mark());
+      if (!fresh)
+        in.error(kv.first, join(path, key), fmt::format("duplicate key: it is already given at line {}", it->second.line + 1));
+      find_duplicate_keys(kv.second, join(path, key), in);
+    }
+  } else if (n.IsSequence()) {
+    for (std::size_t k = 0; k < n.size(); ++k) find_duplicate_keys(n[k], fmt::format("{}[{}]", path, k), in);
+  }
+}
+
+}  // namespace
+
 YAML::Node YamlReader::load_text(const std::string& text) {
   try {
-    return YAML::Load(text);
+    YAML::Node root = YAML::Load(text);
+    find_duplicate_keys(root, "", *this);
+    return root;
   } catch (const YAML::ParserException& e) {
     errors_.push_back(file_ + ":" + std::to_string(e.mark.line + 1) + ":" +
                       std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);

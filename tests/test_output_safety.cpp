@@ -403,3 +403,58 @@ analysis:
   CHECK(table(d / "cut" / "results.csv") == table(d / "straight" / "results.csv"));
   fs::remove_all(d);
 }
+
+TEST_CASE("every message true - duplicate keys - initial overlap - particles outside the domain - usage errors - threads") {
+  const auto d = fresh_dir("messages");
+  write_file(d, "good.yaml", kScene);
+  const std::string out = (d / "out").string();
+  REQUIRE(run_dssi("run " + (d / "good.yaml").string() + " -o " + out, d / "good.log") == 0);
+  const auto before = contents(d / "out");
+  struct Case {
+    const char* what;
+    std::string scene, message;
+  };
+  const std::string two_disks = R"(dt: 2.0e-5
+steps: 10
+materials:
+  sand: {density: 2500, k_n: 1.0e6}
+particles:
+  - disk: {material: sand, x: 0, y: 0, radius: 0.01}
+  - lattice: {material: sand, kind: rectangular, origin: [0.005, 0], columns: 2, rows: 1, radius: 0.01, spacing: 0.02}
+)";
+  const Case cases[] = {
+      {"dt twice", scene_with("steps: 200", "steps: 200\ndt: 1.0e-5"), "s.yaml:3:1: dt: duplicate key: it is already given at line 1"},
+      {"a key twice in a flow map", scene_with("k_n: 1.0e6,", "k_n: 1.0e6, k_n: 2.0e6,"), "materials.sand.k_n: duplicate key"},
+      {"disks on top of each other", two_disks,
+       "s.yaml:7:70: particles[1].lattice: particle 1 overlaps particle 0 (made by " + (d / "s.yaml").string() +
+           ":6:12: particles[0].disk) by 0.015 m at the start, 1.50 of the depth"},
+      {"a disk outside the domain", kScene + "domain: {lower: [-1, 0.021], upper: [1, 1]}\n",  // the fixed disk may be
+       "domain: particle 1 (" + (d / "s.yaml").string() + ":8:12: particles[1].disk) starts at (0, 0.02), outside the domain"},
+  };
+  for (const auto& c : cases) {
+    write_file(d, "s.yaml", c.scene);
+    CHECK(run_dssi("run " + (d / "s.yaml").string() + " -o " + out, d / "bad.log") == 2);
+    const std::string msg = read_file(d / "bad.log");
+    INFO(c.what, ": ", msg);
+    CHECK(msg.find(c.message) != std::string::npos);
+    CHECK(contents(d / "out") == before);
+  }
+  // allowed, the overlap runs, and the blow-up it causes is blamed on it, not on dt
+  write_file(d, "s.yaml", two_disks + "allow_initial_overlap: true\n");
+  CHECK(run_dssi("run " + (d / "s.yaml").string() + " -o " + (d / "allowed").string(), d / "allowed.log") == 1);
+  const std::string failed = read_file(d / "allowed" / "summary.json");
+  CHECK(failed.find("overlapping by 1.50 of their pass-through depth at the start") != std::string::npos);
+  CHECK(failed.find("not dt, at 0.028 of the critical step") != std::string::npos);
+  // usage errors: exit 2, the dssi: prefix, ranges as people write them
+  CHECK(run_dssi("run --bogus", d / "u1.log") == 2);
+  CHECK(read_file(d / "u1.log").rfind("dssi: ", 0) == 0);
+  CHECK(run_dssi("", d / "u2.log") == 2);
+  CHECK(run_dssi("run " + (d / "missing.yaml").string() + " -o " + out, d / "u3.log") == 2);
+  CHECK(run_dssi("matrix run " + (d / "good.yaml").string() + " -o " + out + " --jobs 0", d / "u4.log") == 2);
+  CHECK(read_file(d / "u4.log").find("--jobs: expected a whole number of 1 or more, got '0'") != std::string::npos);
+  CHECK(run_dssi("--version", d / "u5.log") == 0);
+  // more threads than cores: run, and say so
+  CHECK(run_dssi("run " + (d / "good.yaml").string() + " -o " + (d / "threads").string() + " --threads 4096", d / "t.log") == 0);
+  CHECK(read_file(d / "threads" / "run.log").find("--threads 4096 is more than the") != std::string::npos);
+  fs::remove_all(d);
+}

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# What does the energy ledger cost? Runs the README's footing example (1,872 disks: friction,
+# What does the energy ledger cost? Runs the README's footing example (1,850 disks: friction,
 # constant rolling, bonds, gravity, a load) cut to 10,000 steps, as it is and with the ledger's
 # columns recorded (which turns the ledger on), alternating the two so that machine noise hits
 # them alike; prints the median particle-steps per second of each and their ratio.

@@ -1,6 +1,7 @@
 # A small soil-structure scene: a polydisperse soil bed settles under gravity in a box of fixed
 # boundary disks, while a bonded strip footing resting on it is loaded by a ramp to 400 N
-# (per 1 m of thickness) and held. 1,872 disks, 30,000 steps: a few seconds on 2 cores.
+# (per 1 m of thickness) and held. 1,850 disks, 30,000 steps: a few seconds on 2 cores. No disk
+# starts inside another (the lattice clears the box's disks, the footing the lattice's top row).
 name: footing-demo
 thickness: 1.0            # m; masses are density * pi r^2 * thickness
 gravity: [0, -9.81]       # m/s^2
@@ -24,9 +25,9 @@ pairs:                    # footing-soil contacts: soil stiffness, compression-o
 
 particles:
   - box:     {material: wall, group: walls, lower: [0, 0], upper: [0.52, 0.4], radius: 0.00125}
-  - lattice: {material: soil, group: soil, kind: hexagonal, origin: [0.005, 0.005],
-              columns: 60, rows: 22, radius: 0.0042, spacing: 0.0086, radius_jitter: 0.2, seed: 7}
-  - lattice: {material: footing, group: footing, kind: rectangular, origin: [0.2215, 0.171],
+  - lattice: {material: soil, group: soil, kind: hexagonal, origin: [0.0075, 0.0075],
+              columns: 59, rows: 22, radius: 0.0042, spacing: 0.0086, radius_jitter: 0.2, seed: 7}
+  - lattice: {material: footing, group: footing, kind: rectangular, origin: [0.2215, 0.1735],
               columns: 10, rows: 2, radius: 0.004, spacing: 0.008}
 
 loads:

@@ -36,6 +36,7 @@ class ParticlesReader : public SectionReader {
       }
       const std::string kind = item.begin()->first.as<std::string>();
       const Node g = item.begin()->second;
+      spec_.particle_sources.emplace_back(spec_.scene.particles.size(), path + "." + kind);
       const std::string gp = path + "." + kind;
       const auto* generator = std::find_if(std::begin(kGenerators), std::end(kGenerators),
                                            [&](const Generator& gen) { return kind == gen.name; });
