@@ -428,6 +428,8 @@ particles:
       {"disks on top of each other", two_disks,
        "s.yaml:7:70: particles[1].lattice: particle 1 overlaps particle 0 (made by " + (d / "s.yaml").string() +
            ":6:12: particles[0].disk) by 0.015 m at the start, 1.50 of the depth"},
+      {"a lattice of 1e6 x 1e6 disks", replaced(two_disks, "columns: 2, rows: 1,", "columns: 1000000, rows: 1000000,"),
+       "particles[1].lattice: 1e+12 disks would need about"},
       {"a disk outside the domain", kScene + "domain: {lower: [-1, 0.021], upper: [1, 1]}\n",  // the fixed disk may be
        "domain: particle 1 (" + (d / "s.yaml").string() + ":8:12: particles[1].disk) starts at (0, 0.02), outside the domain"},
   };
@@ -453,6 +455,11 @@ particles:
   CHECK(run_dssi("matrix run " + (d / "good.yaml").string() + " -o " + out + " --jobs 0", d / "u4.log") == 2);
   CHECK(read_file(d / "u4.log").find("--jobs: expected a whole number of 1 or more, got '0'") != std::string::npos);
   CHECK(run_dssi("--version", d / "u5.log") == 0);
+  // a range of a billion values is refused with its size, not with std::bad_alloc
+  write_file(d, "m.yaml", "name: m\nscene: good.yaml\naxes:\n  k: {path: materials.sand.k_n, range: {from: 1, to: 1.0e9, step: 1}}\n");
+  CHECK(run_dssi("matrix plan " + (d / "m.yaml").string(), d / "m.log") == 2);
+  CHECK(read_file(d / "m.log").find("m.yaml:4:67: axes.k.range.step: this range has 1e+09 values; an axis takes at most 1000000") != std::string::npos);
+  CHECK(read_file(d / "m.log").find("empty axis") == std::string::npos);
   // more threads than cores: run, and say so
   CHECK(run_dssi("run " + (d / "good.yaml").string() + " -o " + (d / "threads").string() + " --threads 4096", d / "t.log") == 0);
   CHECK(read_file(d / "threads" / "run.log").find("--threads 4096 is more than the") != std::string::npos);

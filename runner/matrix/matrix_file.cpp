@@ -186,6 +186,7 @@ class MatrixParser {
         if (p.IsScalar() && path_of(p, ap, p.Scalar(), parsed)) a.path = parsed;
       }
       if (d["values"] && d["range"]) in_.error(d, ap, "give either values or range, not both");
+      const std::size_t errors_before = in_.errors().size();
       if (const Node v = d["values"]) {
         if (!v.IsSequence()) in_.error(v, join(ap, "values"), "expected a list");
         else
@@ -195,11 +196,16 @@ class MatrixParser {
       } else {
         in_.error(d, ap, "missing values or range");
       }
-      if (a.values.empty() && (d["values"] || d["range"])) in_.error(d, ap, "empty axis: no values");
+      // (a range already refused says why it is empty)
+      if (a.values.empty() && (d["values"] || d["range"]) && in_.errors().size() == errors_before)
+        in_.error(d, ap, "empty axis: no values");
       axis_nodes_.push_back(kv.first);
       spec_.axes.push_back(std::move(a));
     }
   }
+
+  // far beyond any study, and below what the plan's memory (a scene text per job) can hold
+  static constexpr double kMaxAxisValues = 1e6;
 
   std::vector<Node> range(const Node& r, const std::string& rp) {
     std::vector<Node> out;
@@ -219,10 +225,18 @@ class MatrixParser {
         return out;
       }
       const double n = std::floor((*to - *from) / *step * (1 + 1e-12) + 1e-9);
+      if (n + 1 > kMaxAxisValues) {
+        in_.error(r["step"], join(rp, "step"), fmt::format("this range has {:.3g} values; an axis takes at most {}", n + 1, kMaxAxisValues));
+        return out;
+      }
       for (long long i = 0; i <= static_cast<long long>(n); ++i) v.push_back(*from + static_cast<double>(i) * *step);
     } else if (count) {
       if (*count < 1) {
         in_.error(r["count"], join(rp, "count"), "must be at least 1");
+        return out;
+      }
+      if (static_cast<double>(*count) > kMaxAxisValues) {
+        in_.error(r["count"], join(rp, "count"), fmt::format("{} values; an axis takes at most {}", *count, kMaxAxisValues));
         return out;
       }
       if (scale == "log" && !(*from > 0 && *to > 0)) {

@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -95,7 +98,26 @@ class ParticlesReader : public SectionReader {
   int count(const Node& g, const std::string& path, const char* key) {
     const auto v = in_.integer(g, path, key, true).value_or(1);
     if (v < 1) in_.error(g[key], join(path, key), "must be at least 1");
+    if (v > std::numeric_limits<int>::max()) {
+      in_.error(g[key], join(path, key), fmt::format("{} is more than the {} a generator makes", v, std::numeric_limits<int>::max()));
+      return 1;
+    }
     return static_cast<int>(std::max<long long>(v, 1));
+  }
+
+  // A generator asked for more disks than this machine could hold is refused before it
+  // allocates them, with the estimate: a run keeps about 300 B per disk (docs/performance.md,
+  // memory: 294 B at 1,000,000 disks), and the scene holds a copy of them as it is read.
+  bool fits_in_memory(const Node& g, const std::string& path, double disks) {
+    constexpr double kBytesPerDisk = 300 + sizeof(ParticleSpec);
+    const double need = disks * kBytesPerDisk;
+    const double have = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+    if (have > 0 && need > have) {
+      in_.error(g, path, fmt::format("{:.3g} disks would need about {:.3g} GB ({} B each), more than this machine's {:.3g} GB",
+                                     disks, need / 1e9, kBytesPerDisk, have / 1e9));
+      return false;
+    }
+    return true;
   }
 
 #define DSSI_COMMON_KEYS "material", "group", "fixed", "vx", "vy", "omega"
@@ -107,7 +129,9 @@ class ParticlesReader : public SectionReader {
     const auto dir = in_.vec2(g, path, "direction").value_or(std::array<double, 2>{1, 0});
     const double r = radius(g, path);
     const double spacing = in_.number(g, path, "spacing").value_or(2 * r);
-    add(make_row(start[0], start[1], dir[0], dir[1], count(g, path, "count"), r, spacing), c);
+    const int n = count(g, path, "count");
+    if (!fits_in_memory(g, path, n)) return;
+    add(make_row(start[0], start[1], dir[0], dir[1], n, r, spacing), c);
   }
 
   void lattice(const Node& g, const std::string& path) {
@@ -126,9 +150,10 @@ class ParticlesReader : public SectionReader {
     if (jitter < 0 || jitter >= 1) in_.error(g["radius_jitter"], join(path, "radius_jitter"), "must be in [0, 1)");
     const auto seed = in_.integer(g, path, "seed").value_or(1);
     const bool shifted = in_.boolean(g, path, "shift_first_row").value_or(false);
-    auto geom = make_lattice(kind == "hexagonal", origin[0], origin[1], count(g, path, "columns"),
-                             count(g, path, "rows"), r, spacing, jitter, static_cast<std::uint64_t>(seed),
-                             shifted);
+    const int columns = count(g, path, "columns"), rows = count(g, path, "rows");
+    if (!fits_in_memory(g, path, static_cast<double>(columns) * static_cast<double>(rows))) return;
+    auto geom = make_lattice(kind == "hexagonal", origin[0], origin[1], columns, rows, r, spacing, jitter,
+                             static_cast<std::uint64_t>(seed), shifted);
     if (const Node on = g["place_on"]) place_on(on, join(path, "place_on"), geom);
     add(geom, c);
   }
@@ -281,6 +306,7 @@ class ParticlesReader : public SectionReader {
       return;
     }
     const int n = count(g, path, "count");
+    if (!fits_in_memory(g, path, n)) return;
     const auto seed = static_cast<std::uint64_t>(in_.integer(g, path, "seed").value_or(1));
     std::string why;
     auto geom = make_random_packing(lo[0], lo[1], hi[0], hi[1], n, d[0], d[1], seed, why);
