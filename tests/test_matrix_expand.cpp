@@ -200,6 +200,9 @@ zip: [[a, b]]
   CHECK(bad.find("1 of the matrix's job scenes are invalid") != std::string::npos);
   CHECK(bad.find("k = -5") != std::string::npos);
   CHECK(bad.find("materials.soil.k_n: must be positive") != std::string::npos);
+  // located where the value is written: the axis's line of the matrix file, not a line of the
+  // scene text the plan emitted
+  CHECK(bad.find("m.yaml:3:3 (the matrix sets materials.soil.k_n): materials.soil.k_n: must be positive") != std::string::npos);
 
   const std::string same = matrix_error("scene: scene.yaml\naxes:\n  x: {values: [1, 2]}\n", "mx_same");
   CHECK(same.find("resolve to the same scene") != std::string::npos);

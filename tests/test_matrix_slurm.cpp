@@ -41,7 +41,12 @@ TEST_CASE("matrix status and collect answer right after submit - before the firs
   // in before its first task starts, whatever the cluster's speed
   const std::string m = source_path("experiments/frequency_sweep/fast.yaml");
   const auto d = fresh_dir("mx_submit_status");
-  REQUIRE(run_dssi("matrix submit " + m + " -o " + (d / "q").string() + " --slurm --dry-run", d / "submit.log") == 0);
+  REQUIRE(run_dssi("matrix submit " + m + " -o " + (d / "q").string() + " --slurm --dry-run --retry-failed --checkpoint-every 0.5",
+                   d / "submit.log") == 0);
+  // the array tasks run failed jobs again, and checkpoint (and resume) theirs
+  const std::string jobs = read_file(d / "q" / "slurm" / "jobs.sbatch");
+  CHECK(jobs.find(" --retry-failed") != std::string::npos);
+  CHECK(jobs.find(" --checkpoint-every 0.5") != std::string::npos);
   CHECK(run_dssi("matrix status " + (d / "q").string(), d / "status.log") == 0);
   CHECK(read_file(d / "status.log").find("jobs: 0 of 5 ok, 0 failed, 5 to run") != std::string::npos);
   CHECK(run_dssi("matrix collect " + (d / "q").string(), d / "collect.log") == 3);  // 3: jobs still to run

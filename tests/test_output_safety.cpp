@@ -447,6 +447,12 @@ particles:
   const std::string failed = read_file(d / "allowed" / "summary.json");
   CHECK(failed.find("overlapping by 1.50 of their pass-through depth at the start") != std::string::npos);
   CHECK(failed.find("not dt, at 0.028 of the critical step") != std::string::npos);
+  // a job scene's error in a key the matrix leaves alone is cited at the base scene's line
+  write_file(d, "radius.yaml", replaced(kScene, "x: 0, y: 0.02, radius: 0.01", "x: 0, y: 0.02, radius: -0.01"));
+  write_file(d, "mr.yaml", "name: m\nscene: radius.yaml\naxes:\n  k: {path: materials.sand.k_n, values: [1.0e6, 2.0e6]}\n");
+  CHECK(run_dssi("matrix plan " + (d / "mr.yaml").string(), d / "mr.log") == 2);
+  CHECK(read_file(d / "mr.log").find((d / "radius.yaml").string() + ":8:51: particles[1].disk.radius: must be positive") !=
+        std::string::npos);
   // usage errors: exit 2, the dssi: prefix, ranges as people write them
   CHECK(run_dssi("run --bogus", d / "u1.log") == 2);
   CHECK(read_file(d / "u1.log").rfind("dssi: ", 0) == 0);

@@ -227,15 +227,118 @@ std::string describe_job(const Job& j) {
 }
 }  // namespace
 
+namespace {
+
+// Where a key of a job's scene comes from: the matrix entry that sets it for the job (an axis,
+// set or derive), else the base scene file.
+struct KeyOrigin {
+  std::string path, where;
+};
+
+std::vector<KeyOrigin> matrix_origins(const MatrixSpec& spec, const Job& j) {
+  std::vector<KeyOrigin> out;
+  const SceneRecipe* recipe = &spec.main;
+  for (const Need& n : spec.needs)
+    if (n.name == j.need) recipe = &n.recipe;
+  if (j.need.empty())
+    for (const Axis& a : spec.axes)
+      if (a.path) out.push_back({to_string(*a.path), a.where});
+  for (const Setting& st : recipe->set) out.push_back({to_string(st.path), st.where});
+  for (const Setting& st : recipe->derive) out.push_back({to_string(st.path), st.where});
+  return out;
+}
+
+bool within(const std::string& key, const std::string& prefix) {
+  return key == prefix || (key.size() > prefix.size() && key.compare(0, prefix.size(), prefix) == 0 &&
+                           (key[prefix.size()] == '.' || key[prefix.size()] == '['));
+}
+
+// The scene reader located the job's errors in the scene text the plan emitted, which is no
+// file: each is put back where its key is written, in the matrix file or in the base scene.
+std::string relocate(const std::string& message, const std::string& label, const std::vector<KeyOrigin>& origins,
+                     const std::map<std::string, std::string>& base_locations, const std::string& base_file) {
+  std::string out;
+  std::size_t at = 0;
+  while (at < message.size()) {
+    std::size_t end = message.find('\n', at);
+    if (end == std::string::npos) end = message.size();
+    std::string line = message.substr(at, end - at);
+    at = end + 1;
+    const std::string lead = "  " + label + ":";
+    if (line.rfind(lead, 0) != 0) {
+      if (line.find(label) != std::string::npos) continue;  // the "N errors in <label>:" line
+      out += "\n" + line;
+      continue;
+    }
+    // "  <label>:L:C: key: what" -> "key: what"
+    std::size_t rest = line.find(": ", lead.size());
+    if (rest == std::string::npos) {
+      out += "\n" + line;
+      continue;
+    }
+    const std::string tail = line.substr(rest + 2);
+    const std::string key = tail.substr(0, tail.find(": "));
+    std::string where;
+    for (const auto& o : origins)
+      if (within(key, o.path)) where = o.where + " (the matrix sets " + o.path + ")";
+    if (where.empty()) {
+      for (std::string k = key; !k.empty() && where.empty();) {
+        if (const auto it = base_locations.find(k); it != base_locations.end()) where = it->second;
+        const auto cut = k.find_last_of(".[");
+        k = cut == std::string::npos ? "" : k.substr(0, cut);
+      }
+      if (where.empty()) where = base_file;
+    }
+    out += "\n  " + where + ": " + tail;
+  }
+  return out;
+}
+
+}  // namespace
+
 void check_job_scenes(const Plan& plan) {
   std::string errors;
   int bad = 0;
+  std::map<std::string, std::map<std::string, std::string>> locations;  // base file -> key -> file:line:col
+  auto base_locations = [&](const std::string& file) -> const std::map<std::string, std::string>& {
+    auto it = locations.find(file);
+    if (it != locations.end()) return it->second;
+    std::map<std::string, std::string> keys;
+    try {
+      keys = load_scene_file(file).key_locations;
+    } catch (const InputError& e) {
+      // an invalid base scene keeps no locations, but its errors name theirs: "  file:L:C: key: what"
+      const std::string text = e.what();
+      for (std::size_t at = 0; at < text.size();) {
+        std::size_t end = text.find('\n', at);
+        if (end == std::string::npos) end = text.size();
+        const std::string line = text.substr(at, end - at);
+        at = end + 1;
+        if (line.rfind("  " + file + ":", 0) != 0) continue;
+        const std::size_t loc_end = line.find(": ", file.size() + 3);
+        if (loc_end == std::string::npos) continue;
+        const std::string rest = line.substr(loc_end + 2);
+        keys.emplace(rest.substr(0, rest.find(": ")), line.substr(2, loc_end - 2));
+      }
+    } catch (const std::exception&) {
+      // unreadable: its keys are cited by file only
+    }
+    return locations.emplace(file, std::move(keys)).first->second;
+  };
   for (const Job& j : plan.jobs) {
     if (!j.waiting.empty()) continue;  // checked when its prerequisites have run
+    // named in the matrix's directory, which anchors the scene's relative paths as before
+    const std::string label = (plan.spec->source.parent_path() / ("job " + j.id)).string();
     try {
-      (void)load_scene_text(emit(j.scene), plan.spec->source.string() + " [" + describe_job(j) + "]");
+      (void)load_scene_text(emit(j.scene), label);
     } catch (const InputError& e) {
-      if (++bad <= 5) errors += std::string("\n") + e.what();
+      if (++bad > 5) continue;
+      const SceneRecipe* recipe = &plan.spec->main;
+      for (const Need& n : plan.spec->needs)
+        if (n.name == j.need) recipe = &n.recipe;
+      const std::string base = recipe->base_file.string();
+      errors += fmt::format("\n{}, on {}:{}", describe_job(j), base,
+                            relocate(e.what(), label, matrix_origins(*plan.spec, j), base_locations(base), base));
     }
   }
   if (bad > 0)
