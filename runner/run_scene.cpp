@@ -310,7 +310,7 @@ RunOutcome run(RunSpec spec, const RunOptions& opt, const Checkpoint* resume) {
   const int threads = thread_count(opt.threads);
   // The world is built, and so the scene checked to its end, before the output directory is
   // touched: a refused scene leaves an earlier run's results as they were.
-  // a particle the domain does not hold at the start would be frozen before the first step
+  // A particle the domain does not hold at the start would be frozen before the first step.
   if (spec.scene.has_domain && !resume) {
     const Scene& sc = spec.scene;
     const Particles& p = sc.particles;
