@@ -85,6 +85,11 @@ class World {
   // For benchmarks and tests: run the kernel with every slot compiled in (same physics), with
   // the history storage it needs.
   void use_generic_kernel();
+  // Threads for the steps to come: any count gives the same bits, so this may change mid-run.
+  void set_threads(int threads) {
+    threads_ = threads;
+    list_options_.threads = threads;
+  }
   // Forces a contact-list rebuild at the next step (after the state was edited from outside).
   void invalidate_contacts() { rebuild_ = true; }
 

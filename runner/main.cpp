@@ -93,6 +93,8 @@ int main(int argc, char** argv) {
                          ->check(CLI::ExistingDirectory);
   resume_opt->excludes(scene_opt)->excludes(out_opt);
   run->add_option("-t,--threads", opt.threads, "engine threads (default: OpenMP's)")->check(kZeroOrMore);
+  run->add_flag("--fixed-threads", opt.fixed_threads,
+                "run at --threads throughout, even where 1 thread would be faster (benchmarks)");
   run->add_flag("--generic-kernel", opt.generic_kernel,
                 "run the contact kernel with every slot compiled in (for benchmarks)");
 

@@ -28,6 +28,7 @@
 #include "runner/series_recorder.hpp"
 #include "runner/state_file.hpp"
 #include "runner/study/study.hpp"
+#include "runner/thread_tuner.hpp"
 #include "runner/vtk_writer.hpp"
 #include "runner/yaml_reader.hpp"
 
@@ -215,6 +216,12 @@ std::string summary_json(const RunSpec& spec, const World* w, const RunOutcome& 
   j.field("thickness_m", spec.scene.thickness);
   j.field("resident_memory_bytes", resident_memory_bytes());
   j.field("threads", threads);
+  // how many steps ran at each thread count (the runner picks the faster on a busy machine)
+  if (!out.thread_steps.empty()) {
+    j.key("steps_at_threads").begin_object();
+    for (const auto& [t, n] : out.thread_steps) j.field(std::to_string(t), n);
+    j.end_object();
+  }
   if (w) {
     const double n = static_cast<double>(w->particles().size());
     j.field("particles", static_cast<std::uint64_t>(w->particles().size()));
@@ -414,8 +421,12 @@ RunOutcome run(RunSpec spec, const RunOptions& opt, const Checkpoint* resume) {
       series.flush();
       write_checkpoint(opt.out / "checkpoint.csv", w, progress);
     };
+    ThreadTuner tuner(opt.fixed_threads ? 1 : threads, opt.tuner_window_seconds);
+    int running_threads = threads;
     for (std::uint64_t s = w.step_count() + 1; s <= spec.steps; ++s) {
       world->step();
+      if (!opt.fixed_threads)
+        if (const int t = tuner.after_step(elapsed()); t != running_threads) world->set_threads(running_threads = t);
       if (signals.received()) {
         out.interrupted_by = signals.received();
         break;
@@ -444,6 +455,8 @@ RunOutcome run(RunSpec spec, const RunOptions& opt, const Checkpoint* resume) {
       }
     }
     out.wall_seconds = elapsed();
+    out.thread_steps = tuner.steps_at();
+    if (opt.fixed_threads) out.thread_steps = {{threads, w.step_count() - first_step}};
     if (out.interrupted_by) {
       // what was recorded stays, whole rows only, as series.csv.partial; nothing else is written
       series.flush();
@@ -481,6 +494,11 @@ RunOutcome run(RunSpec spec, const RunOptions& opt, const Checkpoint* resume) {
               static_cast<double>(world->particles().size()) * static_cast<double>(out.steps_run) /
                   out.wall_seconds / 1e6,
               opt.out.string());
+  if (out.thread_steps.size() > 1) {
+    std::string spread;
+    for (const auto& [t, n] : out.thread_steps) spread += fmt::format("{}{} steps on {} thread{}", spread.empty() ? "" : ", ", n, t, t == 1 ? "" : "s");
+    log->info("{}: {} (the faster count as the machine's load went; --fixed-threads pins it)", spec.name, spread);
+  }
   if (!results.empty()) {
     log->info("{:<34} {:>14} {:>14} {:>14}", "result", "dssi", "paper", "analytic");
     auto num = [](const std::optional<double>& v) { return v ? fmt::format("{:.6g}", *v) : std::string("-"); };

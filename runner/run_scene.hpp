@@ -1,6 +1,7 @@
 #pragma once
 // `dssi run`: one scene file to DIR/summary.json, DIR/series.csv and DIR/run.log.
 #include <filesystem>
+#include <map>
 #include <string>
 
 #include "runner/scene_file.hpp"
@@ -13,6 +14,8 @@ struct RunOptions {
   int threads = 0;              // 0: OpenMP's default
   double progress_seconds = 2;  // wall-time interval between progress lines
   bool generic_kernel = false;  // benchmarks: every contact slot compiled in (same physics)
+  bool fixed_threads = false;   // run at `threads` throughout (benchmarks); else runner/thread_tuner.hpp
+  double tuner_window_seconds = 0.02;  // the tuner's measuring window (tests: 0 switches every 3 steps)
   double checkpoint_every = 0;  // simulated seconds between checkpoints (DIR/checkpoint.csv); 0: none
 };
 
@@ -24,6 +27,7 @@ struct RunOutcome {
   std::uint64_t steps = 0;      // the world's step count at the end
   std::uint64_t steps_run = 0;  // of them, the steps this process ran (fewer for a resumed run)
   int interrupted_by = 0;  // the signal that stopped the run (SIGINT, SIGTERM), else 0
+  std::map<int, std::uint64_t> thread_steps;  // steps run at each thread count
 };
 
 // Runs the scene; never throws for a failure inside the run (it is recorded in summary.json

@@ -13,6 +13,8 @@
 #include <thread>
 
 #include "runner/output_lock.hpp"
+#include "runner/run_scene.hpp"
+#include "runner/scene_file.hpp"
 #include "tests/matrix_helpers.hpp"
 
 namespace fs = std::filesystem;
@@ -469,5 +471,30 @@ particles:
   // more threads than cores: run, and say so
   CHECK(run_dssi("run " + (d / "good.yaml").string() + " -o " + (d / "threads").string() + " --threads 4096", d / "t.log") == 0);
   CHECK(read_file(d / "threads" / "run.log").find("--threads 4096 is more than the") != std::string::npos);
+  fs::remove_all(d);
+}
+
+TEST_CASE("the thread tuner switching counts as it measures leaves the run's output as on 1 thread") {
+  // the bundled footing (1,850 disks: the parallel loops run) for 3,000 steps
+  const auto d = fresh_dir("tuner");
+  const std::string scene = replaced(read_file(source_path("experiments/examples/footing.yaml")), "duration: 0.6", "duration: 0.06");
+  write_file(d, "s.yaml", scene);
+  dssi::runner::RunOptions fixed;
+  fixed.out = d / "one";
+  fixed.threads = 1;
+  fixed.fixed_threads = true;
+  fixed.progress_seconds = 1e9;
+  dssi::runner::RunOptions tuned = fixed;
+  tuned.out = d / "tuned";
+  tuned.threads = 2;
+  tuned.fixed_threads = false;
+  tuned.tuner_window_seconds = 0;  // a new window every 3 steps: the count changes all the time
+  REQUIRE(dssi::runner::run_scene(dssi::runner::load_scene_file((d / "s.yaml").string()), fixed).ok);
+  const auto o = dssi::runner::run_scene(dssi::runner::load_scene_file((d / "s.yaml").string()), tuned);
+  REQUIRE(o.ok);
+  REQUIRE(o.thread_steps.size() == 2);  // it ran at both counts
+  CHECK(o.thread_steps.at(1) > 100);
+  CHECK(o.thread_steps.at(2) > 100);
+  CHECK(read_file(d / "one" / "series.csv") == read_file(d / "tuned" / "series.csv"));
   fs::remove_all(d);
 }

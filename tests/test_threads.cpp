@@ -96,3 +96,15 @@ TEST_CASE("identical output for 1 and 2 threads on a settling bed with every fea
   CHECK(one == two);
   CHECK(one == three);
 }
+
+TEST_CASE("switching between 1 and 2 threads mid-run (the runner's thread tuner) changes no bit") {
+  // the tuner may change the count at any step: here every 7 steps, against a run on 1 thread
+  const int steps = 1500;
+  const std::uint64_t one = run_with_threads(1, steps);
+  World w(settling_bed(60, 40), 2);
+  for (int s = 0; s < steps; ++s) {
+    if (s % 7 == 0) w.set_threads(1 + (s / 7) % 2);
+    w.step();
+  }
+  CHECK(state_hash(w.particles()) == one);
+}

@@ -129,7 +129,8 @@ def max_rss_kb(stderr):
 
 
 def run_dssi(exe, scene_path, out, threads, bed_disks):
-    cmd = ["/usr/bin/time", "-v", exe, "run", scene_path, "-o", out, "-t", str(threads)]
+    # pinned: a benchmark's "2 threads" is two threads, not what the runner's tuner would pick
+    cmd = ["/usr/bin/time", "-v", exe, "run", scene_path, "-o", out, "-t", str(threads), "--fixed-threads"]
     p = subprocess.run(cmd, capture_output=True, text=True, env=dict(os.environ, OMP_NUM_THREADS=str(threads)))
     if p.returncode != 0:
         raise SystemExit(f"dssi failed: {p.stderr[-2000:]}")
