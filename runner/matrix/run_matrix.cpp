@@ -180,7 +180,7 @@ class Pool {
         progress(now(), todo.size());
         next_progress = now() + (tty_ ? 1.0 : opt_.progress_seconds);
       }
-      if (!progressed) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      if (!progressed) wait_for_a_job(std::chrono::milliseconds(100));
     }
     if (g_signal != 0) {
       report_.interrupted = true;
@@ -219,6 +219,20 @@ class Pool {
   }
 
   static const char* stage_name(Stage s) { return s == Stage::needs ? "needs" : s == Stage::jobs ? "jobs" : "all"; }
+
+  // Sleeps until a running job ends, or `most` at the latest (the loop also prints progress
+  // and watches other shards' prerequisites). A fixed 100 ms sleep left every slot idle that
+  // long after each job: 97 ms per job against 20 ms of stepping for a 100-disk job
+  // (tools/bench_small_jobs.sh).
+  void wait_for_a_job(std::chrono::milliseconds most) {
+    const auto until = std::chrono::steady_clock::now() + most;
+    while (std::chrono::steady_clock::now() < until && g_signal == 0) {
+      siginfo_t info{};
+      // WNOWAIT: only look; reap() collects it
+      if (!running_.empty() && waitid(P_ALL, 0, &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid != 0) return;
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+  }
 
   enum class Deps { ready, waiting, failed };
   struct Running {
