@@ -17,7 +17,7 @@ sed -e 's/quantities: \[kinetic_energy,/quantities: [energy.kinetic, energy.elas
 grep -q energy.total "$work/ledger.yaml"
 for r in $(seq 1 "$reps"); do
   for variant in plain ledger; do
-    "$dssi" run "$work/$variant.yaml" -o "$work/out" -t "$threads" >/dev/null 2>&1
+    "$dssi" run "$work/$variant.yaml" -o "$work/out" -t "$threads" --fixed-threads >/dev/null 2>&1
     rate=$(python3 -c "import json;print(json.load(open('$work/out/summary.json'))['particle_steps_per_second'])")
     echo "$variant $rate" >>"$work/rates"
   done

@@ -18,7 +18,7 @@ for r in $(seq 1 "$reps"); do
   for scene in full frictionless; do
     for kernel in specialised generic; do
       flag=""; [ "$kernel" = generic ] && flag=--generic-kernel
-      "$dssi" run "$work/$scene.yaml" -o "$work/out" -t "$threads" $flag >/dev/null 2>&1
+      "$dssi" run "$work/$scene.yaml" -o "$work/out" -t "$threads" --fixed-threads $flag >/dev/null 2>&1
       rate=$(python3 -c "import json;print(json.load(open('$work/out/summary.json'))['particle_steps_per_second'])")
       echo "$scene $kernel $rate" >>"$work/rates"
     done

@@ -14,7 +14,7 @@ threads=${2:-2}
 dssi=./build/release/dssi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-"$dssi" run experiments/bench/lattice_periodic.yaml -o "$work/prep" -t "$threads" >/dev/null 2>&1
+"$dssi" run experiments/bench/lattice_periodic.yaml -o "$work/prep" -t "$threads" --fixed-threads >/dev/null 2>&1
 # the walled variant's state: the same disks without the cell section, and walls on its extent
 sed '/^cell$/,$d' "$work/prep/state.csv" >"$work/open_state.csv"
 walls=$(python3 - "$work/open_state.csv" <<'PY'
@@ -39,7 +39,7 @@ head_of() {  # a scene of 2,000 steps from state file $1
 { head_of prep/state.csv; printf 'periodic:\n  x: {stress: 2.0e3, max_strain_rate: 0.5}\n  y: {stress: 2.0e3, max_strain_rate: 0.5}\n'; } >"$work/servo.yaml"
 for r in $(seq 1 "$reps"); do
   for variant in open fixed servo; do
-    "$dssi" run "$work/$variant.yaml" -o "$work/out" -t "$threads" >/dev/null 2>&1
+    "$dssi" run "$work/$variant.yaml" -o "$work/out" -t "$threads" --fixed-threads >/dev/null 2>&1
     rate=$(python3 -c "import json;print(json.load(open('$work/out/summary.json'))['particle_steps_per_second'])")
     contacts=$(tail -1 "$work/out/series.csv" | cut -d, -f2)
     echo "$variant $rate $contacts" >>"$work/rates"

@@ -2,6 +2,10 @@
 # of fixed disks, with friction, rolling resistance and damping. tools/bench_kernel.sh derives
 # a frictionless variant from it with sed (mu_t and mu_r set to 0).
 name: bench-bed
+# The lattice's first row starts inside the box's floor disks (their centres 5 mm apart, radii
+# 5 mm each), as it has in every measurement of docs/performance.md: kept, so that those stay
+# comparable, and said here rather than refused.
+allow_initial_overlap: true
 gravity: [0, -9.81]
 dt: 1.0e-5
 steps: 2000
