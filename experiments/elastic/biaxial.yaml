@@ -13,6 +13,10 @@
 # A cohesionless sample has no unconfined strength: without the confining walls it would slump
 # (mu_t = 0.1), which is why the paper's figure shows boundaries around it.
 name: elastic-biaxial
+# The rows of wall disks take the place of the sample's own side walls (dropped), and touch the
+# grains that leaned on those: by up to 0.4 mm, which is over 0.1 of the small grains' radius at
+# 10,000 grains and more (poisson_convergence/random.yaml). As every recorded run had them.
+allow_initial_overlap: true
 gravity: [0, 0]
 dt: 5.0e-5
 duration: 0.8
