@@ -24,6 +24,9 @@ namespace dssi {
 
 struct PhaseTimes {
   double search = 0, forces = 0, update = 0;  // seconds of wall time
+  // The wall time inside World::step: the denominator of every particle-steps-per-second figure
+  // (summary.json, the logs, tools/bench.py, tools/ab.sh), so none counts reading or writing.
+  [[nodiscard]] double stepping() const { return search + forces + update; }
 };
 
 // Which materials some particle has, by id.

@@ -189,6 +189,12 @@ double resident_memory_bytes() {
   return got == 2 ? static_cast<double>(pages_resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) : 0.0;
 }
 
+// Particle-steps per second of stepping time (PhaseTimes::stepping), the one rate dssi reports.
+double stepping_rate(const World& w, std::uint64_t steps_run) {
+  const double t = w.phase_times().stepping();
+  return t > 0 ? static_cast<double>(w.particles().size()) * static_cast<double>(steps_run) / t : 0.0;
+}
+
 std::string summary_json(const RunSpec& spec, const World* w, const RunOutcome& out, int threads,
                          bool generic, const std::vector<StudyResult>& results) {
   JsonWriter j;
@@ -223,17 +229,18 @@ std::string summary_json(const RunSpec& spec, const World* w, const RunOutcome& 
     j.end_object();
   }
   if (w) {
-    const double n = static_cast<double>(w->particles().size());
     j.field("particles", static_cast<std::uint64_t>(w->particles().size()));
     j.field("dt", w->dt());
     j.field("critical_dt", w->critical_step().dt);
     j.field("dt_over_critical", w->dt() / w->critical_step().dt);
     j.field("steps", w->step_count());
     j.field("simulated_time", w->time());
+    j.field("setup_time_s", out.setup_seconds);
     j.field("wall_time_s", out.wall_seconds);
-    // over the steps this process ran (a resumed run's are fewer than its step count)
-    j.field("particle_steps_per_second",
-            out.wall_seconds > 0 ? n * static_cast<double>(out.steps_run) / out.wall_seconds : 0.0);
+    j.field("stepping_time_s", w->phase_times().stepping());
+    // over the steps this process ran (a resumed run's are fewer than its step count) and the
+    // time inside them: recording, frames and analyses are in wall_time_s only
+    j.field("particle_steps_per_second", stepping_rate(*w, out.steps_run));
     j.key("phase_time_s").begin_object();
     j.field("search", w->phase_times().search).field("forces", w->phase_times().forces);
     j.field("update", w->phase_times().update).end_object();
@@ -371,6 +378,7 @@ RunOutcome run(RunSpec spec, const RunOptions& opt, const Checkpoint* resume) {
   std::vector<StudyResult> results;
   std::optional<VtkWriter> vtk;
   const auto t0 = std::chrono::steady_clock::now();
+  out.setup_seconds = std::chrono::duration<double>(t0 - opt.started).count();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   try {
     if (opt.generic_kernel) world->use_generic_kernel();
@@ -448,8 +456,7 @@ RunOutcome run(RunSpec spec, const RunOptions& opt, const Checkpoint* resume) {
       if (const double t = elapsed(); t >= next_progress) {
         const double frac = static_cast<double>(s) / static_cast<double>(spec.steps);
         log->info("step {}/{} ({:.1f} %), t = {:.4g} s, {:.3g} M particle-steps/s, ETA {:.0f} s", s,
-                  spec.steps, 100 * frac, w.time(),
-                  static_cast<double>(w.particles().size()) * static_cast<double>(s) / t / 1e6,
+                  spec.steps, 100 * frac, w.time(), stepping_rate(w, s - first_step) / 1e6,
                   t * (1 - frac) / frac);
         next_progress = t + opt.progress_seconds;
       }
@@ -489,10 +496,8 @@ RunOutcome run(RunSpec spec, const RunOptions& opt, const Checkpoint* resume) {
   if (world && world->escaped() > 0)
     log->warn("{}: {} particles left the domain and were frozen where they left it", spec.name, world->escaped());
   if (out.ok)
-    log->info("{}: done, {} steps in {:.2f} s ({:.3g} M particle-steps/s); results in {}", spec.name,
-              out.steps, out.wall_seconds,
-              static_cast<double>(world->particles().size()) * static_cast<double>(out.steps_run) /
-                  out.wall_seconds / 1e6,
+    log->info("{}: done, {} steps in {:.2f} s after {:.2f} s of setup ({:.3g} M particle-steps/s of stepping); results in {}",
+              spec.name, out.steps, out.wall_seconds, out.setup_seconds, stepping_rate(*world, out.steps_run) / 1e6,
               opt.out.string());
   if (out.thread_steps.size() > 1) {
     std::string spread;

@@ -1,5 +1,6 @@
 #pragma once
 // `dssi run`: one scene file to DIR/summary.json, DIR/series.csv and DIR/run.log.
+#include <chrono>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -17,13 +18,16 @@ struct RunOptions {
   bool fixed_threads = false;   // run at `threads` throughout (benchmarks); else runner/thread_tuner.hpp
   double tuner_window_seconds = 0.02;  // the tuner's measuring window (tests: 0 switches every 3 steps)
   double checkpoint_every = 0;  // simulated seconds between checkpoints (DIR/checkpoint.csv); 0: none
+  // Where setup_time_s starts: the options are made at the top of main, before the scene is read.
+  std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
 };
 
 struct RunOutcome {
   bool ok = false;
   std::vector<StudyResult> results;  // of the scene's analysis section
   std::string error;
-  double wall_seconds = 0;
+  double wall_seconds = 0;      // from the first step's start to the end, outputs included
+  double setup_seconds = 0;     // from RunOptions::started to the first step: reading, generating, the first list
   std::uint64_t steps = 0;      // the world's step count at the end
   std::uint64_t steps_run = 0;  // of them, the steps this process ran (fewer for a resumed run)
   int interrupted_by = 0;  // the signal that stopped the run (SIGINT, SIGTERM), else 0

@@ -54,7 +54,7 @@ inline std::vector<CsvRow> read_csv(const std::filesystem::path& p) {
 // The table without the columns that time the run (they differ between any two runs).
 inline std::vector<CsvRow> physics_columns(std::vector<CsvRow> rows) {
   for (auto& r : rows) {
-    for (const char* timing : {"wall_time_s", "search_time_s", "forces_time_s", "update_time_s", "particle_steps_per_second"})
+    for (const char* timing : {"setup_time_s", "wall_time_s", "stepping_time_s", "search_time_s", "forces_time_s", "update_time_s", "particle_steps_per_second"})
       r.erase(timing);
   }
   return rows;

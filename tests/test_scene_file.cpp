@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -144,6 +145,38 @@ TEST_CASE("a run writes complete results - byte-identical for 1 and 2 threads") 
   // header + one row at t = 0 + one every 10 steps
   CHECK(std::count(series[0].begin(), series[0].end(), '\n') == 1 + 1 + 200);
   CHECK(series[0].rfind("time,kinetic_energy,contacts,group.sand.uy,particle.5.vx,thickness_m\n", 0) == 0);
+  fs::remove_all(dir);
+}
+
+namespace {
+
+// A number field of a summary.json ("key": value), NaN where absent.
+double summary_number(const std::string& json, const std::string& key) {
+  const auto at = json.find("\"" + key + "\": ");
+  return at == std::string::npos ? std::nan("") : std::strtod(json.c_str() + at + key.size() + 4, nullptr);
+}
+
+}  // namespace
+
+TEST_CASE("summary.json's rate is over stepping time - setup and outputs are timed apart") {
+  const auto dir = test::fresh_dir("rate");
+  // a frame of every particle after every step: writing dominates the loop's wall time
+  std::string scene = kGood;
+  scene += "vtk: {every: 1.0e-5}\n";
+  RunOptions opt;
+  opt.out = dir / "out";
+  opt.progress_seconds = 1e9;
+  REQUIRE(run_scene(load_scene_file(test::write_file(dir, "s.yaml", scene).string()), opt).ok);
+  const std::string s = test::read_file(opt.out / "summary.json");
+  const double stepping = summary_number(s, "stepping_time_s"), wall = summary_number(s, "wall_time_s");
+  // the one definition: particles x steps / the time inside World::step (its three phases)
+  CHECK(stepping == doctest::Approx(summary_number(s, "search_time_s") + summary_number(s, "forces_time_s") +
+                                    summary_number(s, "update_time_s")).epsilon(1e-9));
+  CHECK(summary_number(s, "particle_steps_per_second") ==
+        doctest::Approx(summary_number(s, "particles") * summary_number(s, "steps") / stepping).epsilon(1e-9));
+  // 2,001 frames cost more than 2,000 steps of 6 disks, and none of it is stepping
+  CHECK(wall > 2 * stepping);
+  CHECK(summary_number(s, "setup_time_s") > 0);
   fs::remove_all(dir);
 }
 

@@ -26,9 +26,9 @@ namespace {
 
 // A run's own figures; the *_time_s and per-second ones are the only columns that differ between
 // two runs of the same matrix.
-const std::vector<std::string> kRunColumns = {"particles",     "steps",         "simulated_time",
-                                              "contact_list_builds", "wall_time_s", "search_time_s",
-                                              "forces_time_s", "update_time_s", "particle_steps_per_second"};
+const std::vector<std::string> kRunColumns = {"particles",      "steps",           "simulated_time", "contact_list_builds",
+                                              "setup_time_s",   "wall_time_s",     "stepping_time_s", "search_time_s",
+                                              "forces_time_s",  "update_time_s",   "particle_steps_per_second"};
 
 struct Row {
   std::string id, status, error;
