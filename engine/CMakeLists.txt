@@ -15,6 +15,7 @@ add_library(dssi_engine STATIC
   periodic_cell.cpp
   stability.cpp
   energy_ledger.cpp
+  spatial_order.cpp
   world.cpp
 )
 # The engine sees only itself: its include path is a directory holding just a link to engine/,

@@ -82,8 +82,19 @@ std::size_t BondList::remove_broken(std::size_t n) {
   return dropped;
 }
 
+void BondList::sort_by_pair() {
+  std::vector<std::uint32_t> order(size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return i[a] != i[b] ? i[a] < i[b] : j[a] < j[b]; });
+  auto apply = [&](auto& v) {
+    auto copy = v;
+    for (std::size_t k = 0; k < order.size(); ++k) v[k] = copy[order[k]];
+  };
+  apply(i), apply(j), apply(rest_gap), apply(tangential), apply(rolling), apply(broken);
+}
+
 BondList make_bonds(const Particles& p, const PairTable& table, double tolerance, CellGrid& grid,
-                    std::size_t first_new, const GridWrap& wrap) {
+                    const std::vector<std::uint8_t>& restored, const GridWrap& wrap) {
   BondList bonds;
   const std::size_t n = p.size();
   double r_max = 0;
@@ -96,7 +107,7 @@ BondList make_bonds(const Particles& p, const PairTable& table, double tolerance
   for (std::uint32_t a = 0; a < n; ++a) {
     std::vector<std::pair<std::uint32_t, double>> found;  // partner, rest gap (to its nearest image)
     for_each_near_image(grid, p.x[a], p.y[a], [&](std::uint32_t b, int sx, int sy) {
-      if (b <= a || b < first_new || !table(p.material[a], p.material[b]).bonded()) return;
+      if (b <= a || (!restored.empty() && restored[a] && restored[b]) || !table(p.material[a], p.material[b]).bonded()) return;
       if (p.fixed[a] && p.fixed[b]) return;
       const double dx = p.x[b] + sx * wrap.length[0] - p.x[a], dy = p.y[b] + sy * wrap.length[1] - p.y[a];
       const double gap = std::hypot(dx, dy) - p.radius[a] - p.radius[b];

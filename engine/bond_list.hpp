@@ -28,6 +28,8 @@ class BondList {
   void add(std::uint32_t a, std::uint32_t b, double gap);
   // Rebuilds the per-particle index; call after adding or removing bonds.
   void index(std::size_t n_particles);
+  // Orders the bonds by (i, j); call index() after.
+  void sort_by_pair();
   // Drops broken bonds, keeping the order of the rest; returns how many were dropped.
   std::size_t remove_broken(std::size_t n_particles);
 
@@ -38,10 +40,10 @@ class BondList {
 
 // Bonds every pair of particles whose materials form bonds and whose surface gap is at most
 // `tolerance` times the smaller radius (overlapping pairs included).
-// With first_new > 0, only pairs with a particle at or after first_new are considered (the others
-// came bonded, or not, from a saved state). In a periodic cell (`wrap`) pairs are found across
+// Pairs of two `restored` particles (empty: none) are left out: they came bonded, or not, from a
+// saved state. In a periodic cell (`wrap`) pairs are found across
 // its seams, to the nearest image; the particles must lie inside it.
 BondList make_bonds(const Particles& p, const PairTable& table, double tolerance, CellGrid& grid,
-                    std::size_t first_new = 0, const GridWrap& wrap = {});
+                    const std::vector<std::uint8_t>& restored = {}, const GridWrap& wrap = {});
 
 }  // namespace dssi

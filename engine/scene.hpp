@@ -47,6 +47,8 @@ struct ResumePoint {
   std::vector<std::int32_t> image_x, image_y;   // per particle: a periodic cell's wraps
   double cell_length0[2] = {0, 0};              // a periodic cell's lengths at the start
   std::vector<SavedWallMotion> walls;
+  // the world's order at the checkpoint (World::ids): a resumed run must sum in the same order
+  std::vector<std::uint32_t> order;
 };
 
 struct Scene {
@@ -59,6 +61,10 @@ struct Scene {
   // Keep the energy ledger (engine/energy_ledger.hpp): costs a second evaluation of every
   // contact per step, and changes no result.
   bool energy = false;
+  // Keep the particles in spatial order inside the engine (engine/spatial_order.hpp): faster
+  // for a generated bed, and invisible outside it (World::ids maps the engine's order to the
+  // scene's). It changes the order of the force sums, so the last bits of a trajectory.
+  bool spatial_order = false;
   // Optional simulation domain: a particle that leaves it is frozen where it is (made a fixed
   // particle) and counted, so that a grain falling away forever costs nothing (and does not force
   // a contact search every step).

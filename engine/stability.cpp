@@ -75,10 +75,11 @@ Overlap deepest_overlap(const Particles& p, const ContactList& list) {
   return worst;
 }
 
-Overlap deepest_initial_overlap(const Particles& p, const ContactList& list, std::size_t restored) {
+Overlap deepest_initial_overlap(const Particles& p, const ContactList& list, std::size_t restored,
+                                const std::vector<std::uint32_t>& ids) {
   Overlap worst;
   for_each_touching(p, list, [&](std::uint32_t i, std::uint32_t j, std::uint32_t, double d2) {
-    if ((p.fixed[i] && p.fixed[j]) || (i < restored && j < restored)) return;
+    if ((p.fixed[i] && p.fixed[j]) || (ids[i] < restored && ids[j] < restored)) return;
     const double depth = p.radius[i] + p.radius[j] - std::sqrt(d2);
     const double ratio = depth / pass_through_depth(p, i, j);
     if (ratio > worst.ratio) worst = {i, j, depth, ratio};

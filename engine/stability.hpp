@@ -50,8 +50,10 @@ struct Overlap {
 double pass_through_depth(const Particles& p, std::size_t i, std::size_t j);
 Overlap deepest_overlap(const Particles& p, const ContactList& list);
 // The same over the pairs a run's start may not hold deep: not two fixed particles (walls of
-// disks may overlap harmlessly), nor two of the first `restored` (a saved state's own contacts).
-Overlap deepest_initial_overlap(const Particles& p, const ContactList& list, std::size_t restored);
+// disks may overlap harmlessly), nor two with ids (ids[i]: the scene's index of particle i)
+// below `restored` (a saved state's own contacts).
+Overlap deepest_initial_overlap(const Particles& p, const ContactList& list, std::size_t restored,
+                                const std::vector<std::uint32_t>& ids);
 
 // Index of the first particle with a non-finite position or velocity, if any.
 std::optional<std::size_t> first_non_finite(const Particles& p, int threads = 0);

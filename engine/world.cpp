@@ -1,11 +1,15 @@
 #include "engine/world.hpp"
 
+#include "engine/spatial_order.hpp"
+
 #include <omp.h>
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <utility>
 
 namespace dssi {
@@ -131,13 +135,23 @@ World::World(Scene scene, int threads) : scene_(std::move(scene)), threads_(thre
   max_diameter_ = max_diameter(p_);
   GridWrap wrap;
   if (cell_.any()) wrap = wrap_particles(cell_, p_, max_diameter_ + scene_.skin, threads_);
-  if (features_.bonds) bonds_ = make_bonds(p_, table_, scene_.bond_tolerance, grid_, scene_.restored_particles, wrap);
+  // which particles came from a saved state (their bonds are the saved ones), in the engine's order
+  std::vector<std::uint8_t> restored(p_.size(), 0);
+  std::fill_n(restored.begin(), std::min(scene_.restored_particles, p_.size()), std::uint8_t{1});
+  if (scene_.resume && !scene_.resume->order.empty()) order_particles(scene_.resume->order, restored);
+  else if (scene_.spatial_order) order_particles(spatial_order(p_, max_diameter_ + scene_.skin), restored);
+  else order_particles({}, restored);
+  if (features_.bonds) bonds_ = make_bonds(p_, table_, scene_.bond_tolerance, grid_, restored, wrap);
   for (const auto& b : scene_.saved_bonds) {
     if (b.i >= b.j || b.j >= scene_.restored_particles) throw SceneError("saved bond between invalid particles", "particles");
-    bonds_.add(b.i, b.j, b.rest_gap);
+    const std::uint32_t a = index_[b.i], c = index_[b.j];
+    bonds_.add(a, c, b.rest_gap);
     bonds_.tangential.back() = b.tangential;
-    bonds_.rolling.back() = b.rolling;
+    // the rolling history is omega_i - omega_j integrated: it changes sign with the pair's ends
+    bonds_.rolling.back() = a < c ? b.rolling : -b.rolling;
   }
+  // by pair, so that the saved bonds' order in the file does not decide the sums' order
+  if (scene_.spatial_order && !scene_.saved_bonds.empty()) bonds_.sort_by_pair();
   if (!scene_.saved_bonds.empty()) bonds_.index(p_.size());
   list_options_.skin = scene_.skin;
   list_options_.threads = threads_;
@@ -160,17 +174,48 @@ World::World(Scene scene, int threads) : scene_(std::move(scene)), threads_(thre
   scene_.resume.reset();
 }
 
+void World::order_particles(std::vector<std::uint32_t> order, std::vector<std::uint8_t>& restored) {
+  const std::size_t n = p_.size();
+  if (order.empty()) {
+    ids_.resize(n);
+    std::iota(ids_.begin(), ids_.end(), 0u);
+    index_ = ids_;
+    return;
+  }
+  std::vector<std::uint8_t> seen(n, 0);
+  bool valid = order.size() == n;
+  for (std::size_t k = 0; valid && k < n; ++k) valid = order[k] < n && !seen[order[k]]++;
+  if (!valid) throw SceneError("the particle order is not a permutation of the particles", "resume");
+  permute_particles(p_, order);
+  permute(restored, order);
+  permute(cell_.image_x, order);
+  permute(cell_.image_y, order);
+  // the flat walls' histories, one row of particles per wall
+  for (auto* h : {&walls_.tangential, &walls_.rolling})
+    for (std::size_t k = 0; k < walls_.walls.size(); ++k) {
+      std::vector<double> row(h->begin() + static_cast<std::ptrdiff_t>(k * n), h->begin() + static_cast<std::ptrdiff_t>((k + 1) * n));
+      for (std::size_t i = 0; i < n; ++i) (*h)[k * n + i] = row[order[i]];
+    }
+  index_ = inverse_order(order);
+  ids_ = std::move(order);
+}
+
 void World::resume_at(const ResumePoint& r) {
   const std::size_t n = p_.size();
   if (r.x0.size() != n || r.y0.size() != n) throw SceneError("the checkpoint's reference positions do not match its particles", "resume");
   step_ = r.step;
   escaped_ = r.escaped;
-  p_.x0 = r.x0;
-  p_.y0 = r.y0;
+  // the checkpoint lists particles by id, as the scene does
+  for (std::size_t k = 0; k < n; ++k) {
+    p_.x0[k] = r.x0[ids_[k]];
+    p_.y0[k] = r.y0[ids_[k]];
+  }
   if (cell_.any()) {
     if (r.image_x.size() != n || r.image_y.size() != n) throw SceneError("the checkpoint's cell images do not match its particles", "resume");
-    cell_.image_x = r.image_x;
-    cell_.image_y = r.image_y;
+    for (std::size_t k = 0; k < n; ++k) {
+      cell_.image_x[k] = r.image_x[ids_[k]];
+      cell_.image_y[k] = r.image_y[ids_[k]];
+    }
     for (int a = 0; a < 2; ++a)
       if (cell_.periodic[a]) cell_.length0[a] = r.cell_length0[a];
   }
@@ -188,13 +233,16 @@ void World::resume_at(const ResumePoint& r) {
 void World::restore_contact_history(const std::vector<SavedContact>& saved) {
   for (const auto& s : saved) {
     if (s.i >= s.j || s.j >= p_.size()) throw SceneError("saved contact between invalid particles", "particles");
-    const auto first = list_.partner.begin() + list_.offset[s.i];
-    const auto last = list_.partner.begin() + list_.offset[s.i + 1];
-    const auto it = std::lower_bound(first, last, s.j);
-    if (it == last || *it != s.j) continue;  // no longer neighbours: its history has ended
+    // by id in the file; the list's pair runs from the lower engine index, and the rolling
+    // history (omega_i - omega_j integrated) changes sign with the pair's ends
+    const std::uint32_t a = std::min(index_[s.i], index_[s.j]), b = std::max(index_[s.i], index_[s.j]);
+    const auto first = list_.partner.begin() + list_.offset[a];
+    const auto last = list_.partner.begin() + list_.offset[a + 1];
+    const auto it = std::lower_bound(first, last, b);
+    if (it == last || *it != b) continue;  // no longer neighbours: its history has ended
     const auto c = static_cast<std::size_t>(it - list_.partner.begin());
     if (!list_.tangential.empty()) list_.tangential[c] = s.tangential;
-    if (!list_.rolling.empty()) list_.rolling[c] = s.rolling;
+    if (!list_.rolling.empty()) list_.rolling[c] = index_[s.i] < index_[s.j] ? s.rolling : -s.rolling;
   }
 }
 
@@ -203,15 +251,22 @@ std::vector<SavedContact> World::saved_contacts() const {
   for_each_pair(list_, [&](std::uint32_t i, std::uint32_t j, std::uint32_t c) {
     const double t = list_.tangential.empty() ? 0.0 : list_.tangential[c];
     const double r = list_.rolling.empty() ? 0.0 : list_.rolling[c];
-    if (t != 0.0 || r != 0.0) out.push_back({i, j, t, r});
+    if (t == 0.0 && r == 0.0) return;
+    if (ids_[i] < ids_[j]) out.push_back({ids_[i], ids_[j], t, r});
+    else out.push_back({ids_[j], ids_[i], t, -r});
   });
+  std::sort(out.begin(), out.end(), [](const SavedContact& a, const SavedContact& b) { return std::tie(a.i, a.j) < std::tie(b.i, b.j); });
   return out;
 }
 
 std::vector<SavedBond> World::saved_bonds() const {
   std::vector<SavedBond> out;
-  for (std::size_t b = 0; b < bonds_.size(); ++b)
-    out.push_back({bonds_.i[b], bonds_.j[b], bonds_.rest_gap[b], bonds_.tangential[b], bonds_.rolling[b]});
+  for (std::size_t b = 0; b < bonds_.size(); ++b) {
+    const std::uint32_t i = ids_[bonds_.i[b]], j = ids_[bonds_.j[b]];
+    if (i < j) out.push_back({i, j, bonds_.rest_gap[b], bonds_.tangential[b], bonds_.rolling[b]});
+    else out.push_back({j, i, bonds_.rest_gap[b], bonds_.tangential[b], -bonds_.rolling[b]});
+  }
+  std::sort(out.begin(), out.end(), [](const SavedBond& a, const SavedBond& b) { return std::tie(a.i, a.j) < std::tie(b.i, b.j); });
   return out;
 }
 
@@ -219,9 +274,10 @@ std::vector<SavedWallContact> World::saved_wall_contacts() const {
   std::vector<SavedWallContact> out;
   const std::size_t n = p_.size();
   for (std::size_t k = 0; k < walls_.walls.size(); ++k)
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t id = 0; id < n; ++id) {
+      const std::size_t i = index_[id];
       const double t = walls_.tangential[k * n + i], r = walls_.rolling[k * n + i];
-      if (t != 0.0 || r != 0.0) out.push_back({walls_.walls[k].name, static_cast<std::uint32_t>(i), t, r});
+      if (t != 0.0 || r != 0.0) out.push_back({walls_.walls[k].name, static_cast<std::uint32_t>(id), t, r});
     }
   return out;
 }

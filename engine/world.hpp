@@ -77,6 +77,12 @@ class World {
   [[nodiscard]] double time() const { return static_cast<double>(step_) * scene_.dt; }
   [[nodiscard]] double dt() const { return scene_.dt; }
   [[nodiscard]] int threads() const { return thread_count(threads_); }
+  // The engine's order against the scene's: particles()[k] is the scene's particle ids()[k],
+  // and the scene's particle id is particles()[index_of(id)]. Identity without spatial order.
+  // Everything the world hands out by particle (saved contacts, bonds, wall contacts) is by id.
+  [[nodiscard]] const std::vector<std::uint32_t>& ids() const { return ids_; }
+  [[nodiscard]] std::uint32_t id_of(std::size_t k) const { return ids_[k]; }
+  [[nodiscard]] std::uint32_t index_of(std::size_t id) const { return index_[id]; }
   // Particles frozen after leaving the scene's domain.
   [[nodiscard]] std::uint64_t escaped() const { return escaped_; }
 
@@ -102,10 +108,12 @@ class World {
   void freeze_escaped();
   void restore_contact_history(const std::vector<SavedContact>& saved);
   void resume_at(const ResumePoint& r);
+  void order_particles(std::vector<std::uint32_t> order, std::vector<std::uint8_t>& restored);
 
   Scene scene_;
   int threads_ = 0;
   Particles p_;
+  std::vector<std::uint32_t> ids_, index_;  // engine order -> scene id, and back
   PairTable table_;
   contact::Features features_;
   CriticalStep critical_;

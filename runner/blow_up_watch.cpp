@@ -15,7 +15,7 @@ std::optional<std::string> BlowUpWatch::check(const World& w) {
   if (!initial_overlap_.empty()) cause_dt = initial_overlap_ + "; " + cause_dt;
   if (auto bad = first_non_finite(w.particles(), w.threads()))
     return fmt::format("{}: particle {} has a non-finite position or velocity; likely cause: {} or an extreme load",
-                       where, *bad, cause_dt);
+                       where, w.id_of(*bad), cause_dt);
   const Overlap o = deepest_overlap(w.particles(), w.contacts());
   if (o.ratio > limits_.max_overlap) {
     const Particles& p = w.particles();
@@ -24,7 +24,7 @@ std::optional<std::string> BlowUpWatch::check(const World& w) {
         "{}: particles {} and {} overlap by {:.4g} m, {:.3g} of the depth at which one passes through the other "
         "({:.4g} m, limit {}); likely cause: a contact too soft for its load (overlap = force / k_n), {}, or a "
         "prescribed motion driving a particle into another (radii {:.4g} m {} and {:.4g} m {})",
-        where, o.i, o.j, o.depth, o.ratio, pass_through_depth(p, o.i, o.j), limits_.max_overlap, cause_dt,
+        where, w.id_of(o.i), w.id_of(o.j), o.depth, o.ratio, pass_through_depth(p, o.i, o.j), limits_.max_overlap, cause_dt,
         p.radius[o.i], role(o.i), p.radius[o.j], role(o.j));
   }
   const double ke = kinetic_energy(w.particles());

@@ -52,11 +52,15 @@ void write_checkpoint(const std::filesystem::path& path, const World& w, const R
               fmt::format("cell_length0_x,{}", cell.length0[0]),
               fmt::format("cell_length0_y,{}", cell.length0[1])};
   extra.push_back(std::move(run));
-  StateSection ref{"reference", "i,x0,y0,image_x,image_y", {}};
+  // by the scene's numbers, as the particles are; `place`: where the engine keeps the particle,
+  // which the resumed run must keep too, to sum in the same order (World::ids)
+  StateSection ref{"reference", "i,x0,y0,image_x,image_y,place", {}};
   ref.rows.reserve(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i)
-    ref.rows.push_back(fmt::format("{},{},{},{},{}", i, p.x0[i], p.y0[i], cell.image_x.empty() ? 0 : cell.image_x[i],
-                                   cell.image_y.empty() ? 0 : cell.image_y[i]));
+  for (std::size_t id = 0; id < p.size(); ++id) {
+    const std::size_t i = w.index_of(id);
+    ref.rows.push_back(fmt::format("{},{},{},{},{},{}", id, p.x0[i], p.y0[i], cell.image_x.empty() ? 0 : cell.image_x[i],
+                                   cell.image_y.empty() ? 0 : cell.image_y[i], i));
+  }
   extra.push_back(std::move(ref));
   StateSection wm{"wall_motion", "wall,ax,ay,bx,by,vx,vy,ux,uy,servo_stiffness", {}};
   for (std::size_t k = 0; k < walls.walls.size(); ++k) {
@@ -66,6 +70,7 @@ void write_checkpoint(const std::filesystem::path& path, const World& w, const R
   }
   extra.push_back(std::move(wm));
   StateSection snaps{"snapshots", "key,time,cell_length_x,cell_length_y,cell_stress_xx,cell_stress_yy", {}};
+  // in the engine's order, which the resumed run keeps (the analyses index them as it does)
   StateSection snap_p{"snapshot_particles", "key,i,x,y", {}};
   StateSection snap_w{"snapshot_walls", "key,k,ux,uy", {}};
   for (const auto& [key, s] : progress.snapshots) {
@@ -121,13 +126,21 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
   c.resume.cell_length0[1] = number(value("cell_length0_y"), 1);
   const StateRows& ref = section(extra, "reference", path);
   if (ref.size() != n) throw std::runtime_error(fmt::format("{}: the reference section has {} rows for {} particles", path.string(), ref.size(), n));
+  // a checkpoint without the place column came from a build that kept the scene's order
+  const bool placed = n > 0 && ref[0].cells.size() == 6;
+  c.resume.order.resize(n);
+  std::vector<std::uint8_t> taken(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    need_cells(ref[i], 5);
+    need_cells(ref[i], placed ? 6 : 5);
     if (number(ref[i], 0) != static_cast<double>(i)) throw std::runtime_error(ref[i].where + ": reference rows must follow the particles, in order");
     c.resume.x0.push_back(number(ref[i], 1));
     c.resume.y0.push_back(number(ref[i], 2));
     c.resume.image_x.push_back(static_cast<std::int32_t>(number(ref[i], 3)));
     c.resume.image_y.push_back(static_cast<std::int32_t>(number(ref[i], 4)));
+    const double place = placed ? number(ref[i], 5) : static_cast<double>(i);
+    if (place < 0 || place >= static_cast<double>(n) || place != std::floor(place) || taken[static_cast<std::size_t>(place)]++)
+      throw std::runtime_error(ref[i].where + ": place must be a particle index that no other row holds");
+    c.resume.order[static_cast<std::size_t>(place)] = static_cast<std::uint32_t>(i);
   }
   for (const auto& r : section(extra, "wall_motion", path)) {
     need_cells(r, 10);

@@ -227,7 +227,7 @@ double evaluate(const Quantity& q, const World& w) {
     case Quantity::Kind::max_overlap: return deepest_overlap(p, w.contacts()).ratio;
     case Quantity::Kind::contacts_between:
       return static_cast<double>(touching_contacts_between(w, q.index, q.index2));
-    case Quantity::Kind::particle: return field_of(p, w.cell(), q.index, q.field);
+    case Quantity::Kind::particle: return field_of(p, w.cell(), w.index_of(q.index), q.field);  // q.index: the scene's
     // before the first step the books are not open: nan, which pandas reads as missing
     case Quantity::Kind::energy:
       return w.energy_started() ? energy_field(w.energy(), q.index) : std::numeric_limits<double>::quiet_NaN();

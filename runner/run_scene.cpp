@@ -351,7 +351,8 @@ RunOutcome run(RunSpec spec, const RunOptions& opt, const Checkpoint* resume) {
   }
   // Disks placed deep in each other start with forces of k_n times the overlap: the run blows up
   // and the watch can only guess why. Refused here, naming both and what made them.
-  const Overlap start = resume ? Overlap{} : deepest_initial_overlap(world->particles(), world->contacts(), spec.scene.restored_particles);
+  Overlap start = resume ? Overlap{} : deepest_initial_overlap(world->particles(), world->contacts(), spec.scene.restored_particles, world->ids());
+  start.i = world->id_of(start.i), start.j = world->id_of(start.j);  // the scene's numbers, for the messages
   if (start.ratio > kInitialOverlapLimit && !spec.allow_initial_overlap)
     throw InputError(fmt::format(
         "{}: particle {} overlaps particle {} (made by {}) by {:.4g} m at the start, {:.2f} of the depth at which one "

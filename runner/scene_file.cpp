@@ -23,6 +23,9 @@ constexpr std::string_view kTopKeys[] = {
     "analysis",  "vtk",         "save_state", "stop",   "domain",   "accuracy", "walls",      "periodic",
     "allow_initial_overlap"};
 
+// A scene's particles are kept in spatial order unless its `search: {order: input}` says not.
+constexpr bool kSpatialOrderByDefault = false;
+
 // The scene-wide scalars: name, thickness, gravity, dt, search.
 void read_globals(SceneContext& cx, const Node& root) {
   YamlReader& in = cx.in;
@@ -39,9 +42,17 @@ void read_globals(SceneContext& cx, const Node& root) {
   s.allow_unstable_dt = in.boolean(root, "", "allow_unstable_dt").value_or(false);
   cx.spec.allow_initial_overlap = in.boolean(root, "", "allow_initial_overlap").value_or(false);
   s.bond_tolerance = in.non_negative_number(root, "", "bond_tolerance", s.bond_tolerance);
+  s.spatial_order = kSpatialOrderByDefault;
   if (const Node search = root["search"]) {
-    if (in.check_map(search, "search", {"skin"}))
+    if (in.check_map(search, "search", {"skin", "order"})) {
       s.skin = in.non_negative_number(search, "search", "skin", s.skin);
+      // the engine's particle order: `spatial` (neighbours in space near in memory) or `input`
+      // (as listed); outputs are in the listed order either way
+      if (const auto order = in.text(search, "search", "order")) {
+        if (*order == "spatial" || *order == "input") s.spatial_order = *order == "spatial";
+        else in.error(search["order"], "search.order", "expected spatial or input, got '" + *order + "'");
+      }
+    }
   }
 }
 

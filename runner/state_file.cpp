@@ -32,10 +32,13 @@ std::string state_text(const World& w, const std::vector<StateSection>& extra) {
   out += "\n";
   out += "# materials " + materials + "\n";
   out += "particles\nmaterial,group,fixed,x,y,theta,vx,vy,omega,radius,mass,inertia\n";
-  for (std::size_t i = 0; i < p.size(); ++i)
+  // by the scene's numbers, as contacts, bonds and wall contacts are (World::ids)
+  for (std::size_t id = 0; id < p.size(); ++id) {
+    const std::size_t i = w.index_of(id);
     out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", s.materials[p.material[i]].name,
                        s.groups[p.group[i]], int(p.fixed[i]), p.x[i], p.y[i], p.theta[i], p.vx[i],
                        p.vy[i], p.omega[i], p.radius[i], p.mass[i], p.inertia[i]);
+  }
   out += "contacts\ni,j,tangential,rolling\n";
   for (const auto& c : contacts) out += fmt::format("{},{},{},{}\n", c.i, c.j, c.tangential, c.rolling);
   out += "bonds\ni,j,rest_gap,tangential,rolling\n";

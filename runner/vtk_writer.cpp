@@ -37,33 +37,35 @@ void VtkWriter::write_frame(const World& w) {
   // z < 2 marks a rattler, whose kinetic energy no contact damps (how a sample that will not
   // settle is taken apart)
   const std::vector<std::uint32_t> coordination = coordination_numbers(w);
+  // points by the scene's numbers (World::ids), whatever order the engine keeps them in: point
+  // `id` is particle index_of(id)
   std::string s = header();
   s += fmt::format("<Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\">\n<Points>\n", n, n);
-  data_array(s, "Float64", "position", 3, n, [&](auto i) { return fmt::format("{} {} 0", p.x[i], p.y[i]); });
+  data_array(s, "Float64", "position", 3, n, [&](auto id) { const std::size_t i = w.index_of(id); return fmt::format("{} {} 0", p.x[i], p.y[i]); });
   s += "</Points>\n<Verts>\n";
   data_array(s, "Int64", "connectivity", 1, n, [](auto i) { return std::to_string(i); });
   data_array(s, "Int64", "offsets", 1, n, [](auto i) { return std::to_string(i + 1); });
   s += "</Verts>\n<PointData Scalars=\"radius\" Vectors=\"velocity\">\n";
-  data_array(s, "Float64", "radius", 1, n, [&](auto i) { return fmt::format("{}", p.radius[i]); });
-  data_array(s, "Float64", "velocity", 3, n, [&](auto i) { return fmt::format("{} {} 0", p.vx[i], p.vy[i]); });
+  data_array(s, "Float64", "radius", 1, n, [&](auto id) { const std::size_t i = w.index_of(id); return fmt::format("{}", p.radius[i]); });
+  data_array(s, "Float64", "velocity", 3, n, [&](auto id) { const std::size_t i = w.index_of(id); return fmt::format("{} {} 0", p.vx[i], p.vy[i]); });
   // with a periodic cell's wraps undone: the positions are in the cell, the displacements not
   const CellState& cell = w.cell();
-  data_array(s, "Float64", "displacement", 3, n, [&](auto i) {
+  data_array(s, "Float64", "displacement", 3, n, [&](auto id) { const std::size_t i = w.index_of(id);
     return fmt::format("{} {} 0", unwrapped_x(cell, p, i) - p.x0[i], unwrapped_y(cell, p, i) - p.y0[i]);
   });
-  data_array(s, "Float64", "omega", 1, n, [&](auto i) { return fmt::format("{}", p.omega[i]); });
-  data_array(s, "Float64", "force", 3, n, [&](auto i) { return fmt::format("{} {} 0", p.fx[i], p.fy[i]); });
+  data_array(s, "Float64", "omega", 1, n, [&](auto id) { const std::size_t i = w.index_of(id); return fmt::format("{}", p.omega[i]); });
+  data_array(s, "Float64", "force", 3, n, [&](auto id) { const std::size_t i = w.index_of(id); return fmt::format("{} {} 0", p.fx[i], p.fy[i]); });
   // per particle and unit thickness, as the recorded kinetic_energy (0 for fixed particles)
-  data_array(s, "Float64", "kinetic_energy_translational", 1, n, [&](auto i) {
+  data_array(s, "Float64", "kinetic_energy_translational", 1, n, [&](auto id) { const std::size_t i = w.index_of(id);
     return fmt::format("{}", p.fixed[i] ? 0.0 : 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]));
   });
-  data_array(s, "Float64", "kinetic_energy_rotational", 1, n, [&](auto i) {
+  data_array(s, "Float64", "kinetic_energy_rotational", 1, n, [&](auto id) { const std::size_t i = w.index_of(id);
     return fmt::format("{}", p.fixed[i] ? 0.0 : 0.5 * p.inertia[i] * p.omega[i] * p.omega[i]);
   });
-  data_array(s, "Int32", "coordination", 1, n, [&](auto i) { return std::to_string(coordination[i]); });
-  data_array(s, "Int32", "material", 1, n, [&](auto i) { return std::to_string(p.material[i]); });
-  data_array(s, "Int32", "group", 1, n, [&](auto i) { return std::to_string(p.group[i]); });
-  data_array(s, "Int32", "fixed", 1, n, [&](auto i) { return std::to_string(p.fixed[i]); });
+  data_array(s, "Int32", "coordination", 1, n, [&](auto id) { const std::size_t i = w.index_of(id); return std::to_string(coordination[i]); });
+  data_array(s, "Int32", "material", 1, n, [&](auto id) { const std::size_t i = w.index_of(id); return std::to_string(p.material[i]); });
+  data_array(s, "Int32", "group", 1, n, [&](auto id) { const std::size_t i = w.index_of(id); return std::to_string(p.group[i]); });
+  data_array(s, "Int32", "fixed", 1, n, [&](auto id) { const std::size_t i = w.index_of(id); return std::to_string(p.fixed[i]); });
   s += "</PointData>\n</Piece>\n</PolyData>\n</VTKFile>\n";
   const std::string name = fmt::format("vtk/particles_{:06d}.vtp", frame);
   write_file_atomically(dir_ / name, s);
@@ -82,21 +84,21 @@ void VtkWriter::write_frame(const World& w) {
   for_each_touching(p, l, [&](std::uint32_t i, std::uint32_t j, std::uint32_t k, double) {
     // a contact across a periodic cell's seam would be drawn across the whole cell: left out
     if (l.periodic() && (l.image_x[k] != 0 || l.image_y[k] != 0)) return;
-    a.push_back(i);
-    c.push_back(j);
+    a.push_back(w.id_of(i));
+    c.push_back(w.id_of(j));
     force.push_back(contact_force[k]);
     bonded.push_back(0);
   });
   for (std::size_t k = 0; k < b.size(); ++k) {
-    a.push_back(b.i[k]);
-    c.push_back(b.j[k]);
+    a.push_back(w.id_of(b.i[k]));
+    c.push_back(w.id_of(b.j[k]));
     force.push_back(std::hypot(b.fj_x[k], b.fj_y[k]));
     bonded.push_back(1);
   }
   const std::size_t m = a.size();
   std::string t = header();
   t += fmt::format("<Piece NumberOfPoints=\"{}\" NumberOfLines=\"{}\">\n<Points>\n", n, m);
-  data_array(t, "Float64", "position", 3, n, [&](auto i) { return fmt::format("{} {} 0", p.x[i], p.y[i]); });
+  data_array(t, "Float64", "position", 3, n, [&](auto id) { const std::size_t i = w.index_of(id); return fmt::format("{} {} 0", p.x[i], p.y[i]); });
   t += "</Points>\n<Lines>\n";
   // a flat list of 2 m point ids, two per line
   data_array(t, "Int64", "connectivity", 1, m, [&](auto k) { return fmt::format("{} {}", a[k], c[k]); });

@@ -145,4 +145,60 @@ inline MaterialSpec floor_contact(double m, double mu_t, double mu_r, RollingMod
   return spec;
 }
 
+// A settling bed with every feature on: a box of fixed disks, loose polydisperse soil with
+// friction and constant rolling resistance thrown about at 0.1 m/s, and a bonded block with EPSD
+// rolling pushed down into it at a prescribed speed; rebuilds the list as it settles.
+inline Scene settling_bed(int columns, int rows, bool full_physics = true) {
+  MaterialSpec soil;
+  soil.k_n = 1e6;
+  soil.c_n = 40;
+  soil.k_t = 2.5e5;
+  soil.c_t = 10;
+  soil.mu_t = 0.4;
+  soil.mu_r = 0.1;
+  soil.rolling = RollingModel::constant;
+  if (!full_physics) soil.mu_t = soil.mu_r = 0;
+  MaterialSpec block = soil;
+  block.bonded = full_physics;
+  block.rolling = RollingModel::epsd;
+  MaterialSpec wall = soil;
+  Scene s = empty_scene(2e-5, {material(soil, "soil"), material(block, "block"),
+                                     material(wall, "wall")});
+  s.groups = {"soil", "block", "wall"};
+  s.gravity = {0, -9.81};
+  s.skin = 0.001;
+  const double r = 0.005;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  // box of fixed disks
+  const double width = 2 * r * columns + 4 * r;
+  for (double x = 0; x <= width; x += 2 * r) s.particles.add(disk(s, x, 0, r, 2, true));
+  for (double y = 2 * r; y <= 2 * r * rows * 1.5; y += 2 * r) {
+    s.particles.add(disk(s, 0, y, r, 2, true));
+    s.particles.add(disk(s, width, y, r, 2, true));
+  }
+  // loose polydisperse soil
+  for (int row = 0; row < rows; ++row)
+    for (int col = 0; col < columns; ++col) {
+      auto d = disk(s, 2.1 * r * (col + 1) + 0.3 * r * u(rng), 2.1 * r * (row + 1.5),
+                          r * (0.8 + 0.15 * u(rng)));
+      d.vx = 0.1 * u(rng);
+      d.vy = 0.1 * u(rng);
+      s.particles.add(d);
+    }
+  // a bonded block on top, pushed down at constant speed
+  for (int row = 0; row < 2; ++row)
+    for (int col = 0; col < 8; ++col) {
+      auto d = disk(s, width / 2 + 2 * r * (col - 4), 2.1 * r * (rows + 3) + 2 * r * row, r, 1);
+      d.group = 1;
+      s.particles.add(d);
+    }
+  GroupMotion push;
+  push.group = 1;
+  push.y = MotionKind::velocity;
+  push.fy = TimeFunction::constant(-0.05);
+  s.motions = {push};
+  return s;
+}
+
 }  // namespace dssi::test

@@ -1,0 +1,71 @@
+#include "engine/spatial_order.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <utility>
+
+namespace dssi {
+
+std::uint64_t hilbert_index(std::uint32_t side, std::uint32_t x, std::uint32_t y) {
+  std::uint64_t d = 0;
+  for (std::uint32_t s = side / 2; s > 0; s /= 2) {
+    const std::uint32_t rx = (x & s) ? 1 : 0, ry = (y & s) ? 1 : 0;
+    d += static_cast<std::uint64_t>(s) * s * ((3 * rx) ^ ry);
+    // turn the quadrant so that the curve inside it starts where the last one ended
+    if (ry == 0) {
+      if (rx == 1) {
+        x = side - 1 - x;
+        y = side - 1 - y;
+      }
+      std::swap(x, y);
+    }
+  }
+  return d;
+}
+
+std::vector<std::uint32_t> spatial_order(const Particles& p, double cell) {
+  const std::size_t n = p.size();
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  if (n < 2 || !(cell > 0)) return order;
+  const auto [x_lo, x_hi] = std::minmax_element(p.x.begin(), p.x.end());
+  const auto [y_lo, y_hi] = std::minmax_element(p.y.begin(), p.y.end());
+  const double extent = std::max(*x_hi - *x_lo, *y_hi - *y_lo);
+  // the curve's index holds 2^31 cells a side; a wider scene gets coarser cells, which order as well
+  const double step = std::max(cell, extent / 1073741824.0);
+  std::uint32_t side = 1;
+  while (side <= extent / step) side *= 2;
+  std::vector<std::uint64_t> key(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto cx = static_cast<std::uint32_t>(std::min<double>(side - 1, std::floor((p.x[i] - *x_lo) / step)));
+    const auto cy = static_cast<std::uint32_t>(std::min<double>(side - 1, std::floor((p.y[i] - *y_lo) / step)));
+    key[i] = hilbert_index(side, cx, cy);
+  }
+  // ties (disks of one cell) by position, so that the input order never decides; two disks at
+  // the same centre last by id
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    if (key[a] != key[b]) return key[a] < key[b];
+    if (p.x[a] != p.x[b]) return p.x[a] < p.x[b];
+    if (p.y[a] != p.y[b]) return p.y[a] < p.y[b];
+    return a < b;
+  });
+  return order;
+}
+
+std::vector<std::uint32_t> inverse_order(const std::vector<std::uint32_t>& order) {
+  std::vector<std::uint32_t> inv(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) inv[order[k]] = static_cast<std::uint32_t>(k);
+  return inv;
+}
+
+void permute_particles(Particles& p, const std::vector<std::uint32_t>& order) {
+  for (auto* v : {&p.x, &p.y, &p.theta, &p.vx, &p.vy, &p.omega, &p.fx, &p.fy, &p.torque, &p.radius, &p.inv_mass,
+                  &p.inv_inertia, &p.mass, &p.x0, &p.y0, &p.inertia})
+    permute(*v, order);
+  permute(p.material, order);
+  permute(p.group, order);
+  permute(p.fixed, order);
+}
+
+}  // namespace dssi

@@ -1,0 +1,42 @@
+#pragma once
+// Spatial order: the engine keeps particles in an order of its own, in which neighbours in
+// space are neighbours in memory, and maps it to the order the scene gave them (their ids).
+//
+// Why: the force pass works on blocks of consecutive particles (contact_list.hpp), and a pair
+// whose two disks lie in different blocks costs a slot and a gather; the kernel also reads j's
+// state at random addresses when j is far away in memory. A bed made by a generator is stored
+// in placement order, in which most pairs cross blocks.
+//
+// The order is a Hilbert curve over square cells of the largest diameter, and within a cell
+// by position: a function of where the particles are, not of the order they came in, so a
+// scene and a shuffled copy of it run the same arithmetic and give the same bits.
+#include <cstdint>
+#include <vector>
+
+#include "engine/particles.hpp"
+
+namespace dssi {
+
+// Index of cell (x, y) along the Hilbert curve that fills a side x side grid (side a power of
+// two): consecutive indices are edge-adjacent cells.
+std::uint64_t hilbert_index(std::uint32_t side, std::uint32_t x, std::uint32_t y);
+
+// The particles' ids in spatial order: order[k] is the particle that goes to place k.
+std::vector<std::uint32_t> spatial_order(const Particles& p, double cell);
+
+// The inverse permutation: inverse(order)[order[k]] = k.
+std::vector<std::uint32_t> inverse_order(const std::vector<std::uint32_t>& order);
+
+// Moves every array of p so that new[k] = old[order[k]].
+void permute_particles(Particles& p, const std::vector<std::uint32_t>& order);
+
+// The same for any per-particle array.
+template <class T>
+void permute(std::vector<T>& v, const std::vector<std::uint32_t>& order) {
+  if (v.empty()) return;
+  std::vector<T> out(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[order[k]];
+  v.swap(out);
+}
+
+}  // namespace dssi
