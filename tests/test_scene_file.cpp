@@ -180,6 +180,55 @@ TEST_CASE("summary.json's rate is over stepping time - setup and outputs are tim
   fs::remove_all(dir);
 }
 
+TEST_CASE("search.order: spatial runs the physics of the listed order - outputs by the scene's numbers") {
+  const auto dir = test::fresh_dir("order");
+  // the thread test's scene: 600 jittered disks thrown onto a floor, a state saved at the end
+  std::string scene = kGood;
+  scene.insert(scene.find("record:"),
+               "  - row: {material: sand, start: [1.0, 0.0], count: 40, radius: 0.01, fixed: true, group: floor}\n"
+               "  - lattice: {material: sand, group: heap, origin: [1.0, 0.025], columns: 30, rows: 20, radius: 0.01, vy: -1,"
+               " spacing: 0.02, radius_jitter: 0.1, seed: 5}\n");
+  scene += "save_state: true\nsteps: 300\n";
+  scene.replace(scene.find("steps: 2000\n"), 12, "");
+  std::string state[2];
+  for (int k = 0; k < 2; ++k) {
+    std::string s = scene + (k ? "search: {skin: 0.001, order: spatial}\n" : "search: {skin: 0.001, order: input}\n");
+    const RunSpec spec = load_scene_file(test::write_file(dir, "s" + std::to_string(k) + ".yaml", s).string());
+    CHECK(spec.scene.spatial_order == (k == 1));
+    RunOptions opt;
+    opt.out = dir / ("out" + std::to_string(k));
+    opt.progress_seconds = 1e9;
+    REQUIRE(run_scene(spec, opt).ok);
+    state[k] = test::read_file(opt.out / "state.csv");
+  }
+  // the same particles in the same rows; positions equal to the rounding that the sums' order
+  // moves (300 steps of a loose heap: far from chaotic growth, so well under a micrometre)
+  std::istringstream a(state[0]), b(state[1]);
+  std::string la, lb;
+  std::size_t rows = 0;
+  double worst = 0;
+  while (std::getline(a, la) && std::getline(b, lb) && la != "contacts") {
+    if (la.rfind("sand,", 0) != 0) continue;
+    ++rows;
+    auto field = [](const std::string& line, int k) {
+      std::size_t at = 0;
+      for (int c = 0; c < k; ++c) at = line.find(',', at) + 1;
+      return std::stod(line.substr(at));
+    };
+    CHECK(field(la, 9) == field(lb, 9));  // the radius: the same disk in the same row
+    worst = std::max({worst, std::abs(field(la, 3) - field(lb, 3)), std::abs(field(la, 4) - field(lb, 4))});
+  }
+  CHECK(rows == 646);
+  CHECK(worst < 1e-6);
+  // a bad value names its key and line
+  const fs::path bad = test::write_file(dir, "bad.yaml", scene + "search: {order: sorted}\n");
+  const std::string e = error_of(bad);
+  CHECK(e.find("bad.yaml:") != std::string::npos);
+  CHECK(e.find("search.order") != std::string::npos);
+  CHECK(e.find("expected spatial or input") != std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST_CASE("a run that blows up is marked failed - names the step - and leaves no series.csv") {
   const auto dir = test::fresh_dir("blowup");
   // A bonded pair at omega dt = 5 > 2: the leapfrog amplitude grows ~23-fold per step.
