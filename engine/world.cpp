@@ -266,7 +266,7 @@ std::vector<SavedBond> World::saved_bonds() const {
     if (i < j) out.push_back({i, j, bonds_.rest_gap[b], bonds_.tangential[b], bonds_.rolling[b]});
     else out.push_back({j, i, bonds_.rest_gap[b], bonds_.tangential[b], -bonds_.rolling[b]});
   }
-  std::sort(out.begin(), out.end(), [](const SavedBond& a, const SavedBond& b) { return std::tie(a.i, a.j) < std::tie(b.i, b.j); });
+  // in the list's order, which a run resumed from them must keep (the bonds' sums follow it)
   return out;
 }
 

@@ -36,6 +36,17 @@ record:
   quantities: [kinetic_energy, contacts, group.sand.uy, particle.5.vx]
 )";
 
+// kGood with 600 more disks, a jittered lattice thrown onto a floor of its own: enough particles
+// (kMinParallelItems = 512) for every parallel loop to run on both threads
+std::string good_with_heap() {
+  std::string big = kGood;
+  big.insert(big.find("record:"),
+             "  - row: {material: sand, start: [1.0, 0.0], count: 40, radius: 0.01, fixed: true, group: floor}\n"
+             "  - lattice: {material: sand, group: heap, origin: [1.0, 0.025], columns: 30, rows: 20, radius: 0.01, vy: -1,"
+             " spacing: 0.02, radius_jitter: 0.1, seed: 5}\n");
+  return big;
+}
+
 std::string error_of(const fs::path& file) {
   try {
     load_scene_file(file.string());
@@ -120,13 +131,7 @@ TEST_CASE("dt above the critical step is refused before anything runs - naming w
 
 TEST_CASE("a run writes complete results - byte-identical for 1 and 2 threads") {
   const auto dir = test::fresh_dir("run");
-  // 600 more disks, a jittered lattice thrown onto a floor of its own: enough particles
-  // (kMinParallelItems = 512) for every parallel loop to run on both threads
-  std::string big = kGood;
-  big.insert(big.find("record:"),
-             "  - row: {material: sand, start: [1.0, 0.0], count: 40, radius: 0.01, fixed: true, group: floor}\n"
-             "  - lattice: {material: sand, group: heap, origin: [1.0, 0.025], columns: 30, rows: 20, radius: 0.01, vy: -1,"
-             " spacing: 0.02, radius_jitter: 0.1, seed: 5}\n");
+  const std::string big = good_with_heap();
   const RunSpec spec = load_scene_file(test::write_file(dir, "s.yaml", big).string());
   REQUIRE(spec.scene.particles.size() >= kMinParallelItems);
   std::string series[2];
@@ -182,21 +187,17 @@ TEST_CASE("summary.json's rate is over stepping time - setup and outputs are tim
 
 TEST_CASE("search.order: spatial runs the physics of the listed order - outputs by the scene's numbers") {
   const auto dir = test::fresh_dir("order");
-  // the thread test's scene: 600 jittered disks thrown onto a floor, a state saved at the end
-  std::string scene = kGood;
-  scene.insert(scene.find("record:"),
-               "  - row: {material: sand, start: [1.0, 0.0], count: 40, radius: 0.01, fixed: true, group: floor}\n"
-               "  - lattice: {material: sand, group: heap, origin: [1.0, 0.025], columns: 30, rows: 20, radius: 0.01, vy: -1,"
-               " spacing: 0.02, radius_jitter: 0.1, seed: 5}\n");
+  // the thread test's heap, with a state saved at the end
+  std::string scene = good_with_heap();
   scene += "save_state: true\nsteps: 300\n";
   scene.replace(scene.find("steps: 2000\n"), 12, "");
   std::string state[2];
   for (int k = 0; k < 2; ++k) {
     std::string s = scene + (k ? "search: {skin: 0.001, order: spatial}\n" : "search: {skin: 0.001, order: input}\n");
-    const RunSpec spec = load_scene_file(test::write_file(dir, "s" + std::to_string(k) + ".yaml", s).string());
+    const RunSpec spec = load_scene_file(test::write_file(dir, k ? "spatial.yaml" : "input.yaml", s).string());
     CHECK(spec.scene.spatial_order == (k == 1));
     RunOptions opt;
-    opt.out = dir / ("out" + std::to_string(k));
+    opt.out = dir / (k ? "out_spatial" : "out_input");
     opt.progress_seconds = 1e9;
     REQUIRE(run_scene(spec, opt).ok);
     state[k] = test::read_file(opt.out / "state.csv");
