@@ -24,7 +24,7 @@ std::uint64_t hilbert_index(std::uint32_t side, std::uint32_t x, std::uint32_t y
   return d;
 }
 
-std::vector<std::uint32_t> spatial_order(const Particles& p, double cell) {
+std::vector<std::uint32_t> spatial_order(const Particles& p, double cell, std::uint32_t tile) {
   const std::size_t n = p.size();
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
@@ -32,15 +32,20 @@ std::vector<std::uint32_t> spatial_order(const Particles& p, double cell) {
   const auto [x_lo, x_hi] = std::minmax_element(p.x.begin(), p.x.end());
   const auto [y_lo, y_hi] = std::minmax_element(p.y.begin(), p.y.end());
   const double extent = std::max(*x_hi - *x_lo, *y_hi - *y_lo);
-  // the curve's index holds 2^31 cells a side; a wider scene gets coarser cells, which order as well
-  const double step = std::max(cell, extent / 1073741824.0);
-  std::uint32_t side = 1;
-  while (side <= extent / step) side *= 2;
+  // the key holds the tile's curve index above the cell's place in its tile: 2^26 cells a side
+  // fit 64 bits with tiles of up to 64; a wider scene gets coarser cells
+  const double step = std::max(cell, extent / 67108864.0);
+  std::uint32_t tile_bits = 0;
+  while (tile_bits < 6 && (2u << tile_bits) <= tile) ++tile_bits;
+  const std::uint32_t t = 1u << tile_bits;
+  std::uint32_t tiles = 1;
+  while (static_cast<double>(tiles) * t <= extent / step) tiles *= 2;
   std::vector<std::uint64_t> key(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const auto cx = static_cast<std::uint32_t>(std::min<double>(side - 1, std::floor((p.x[i] - *x_lo) / step)));
-    const auto cy = static_cast<std::uint32_t>(std::min<double>(side - 1, std::floor((p.y[i] - *y_lo) / step)));
-    key[i] = hilbert_index(side, cx, cy);
+    const auto cx = static_cast<std::uint32_t>(std::min<double>(tiles * t - 1, std::floor((p.x[i] - *x_lo) / step)));
+    const auto cy = static_cast<std::uint32_t>(std::min<double>(tiles * t - 1, std::floor((p.y[i] - *y_lo) / step)));
+    const std::uint64_t inside = static_cast<std::uint64_t>(cy & (t - 1)) * t + (cx & (t - 1));
+    key[i] = (hilbert_index(tiles, cx >> tile_bits, cy >> tile_bits) << (2 * tile_bits)) | inside;
   }
   // ties (disks of one cell) by position, so that the input order never decides; two disks at
   // the same centre last by id

@@ -7,9 +7,13 @@
 // state at random addresses when j is far away in memory. A bed made by a generator is stored
 // in placement order, in which most pairs cross blocks.
 //
-// The order is a Hilbert curve over square cells of the largest diameter, and within a cell
-// by position: a function of where the particles are, not of the order they came in, so a
-// scene and a shuffled copy of it run the same arithmetic and give the same bits.
+// The order: square cells of the largest diameter (+ skin) are grouped in square tiles of
+// about one force-pass block; tiles follow a Hilbert curve, so that consecutive blocks are
+// neighbours, and cells inside a tile go row by row, so that a particle's neighbours sit at
+// regular offsets (a Hilbert curve down to single cells ran the benchmark bed 4 % slower than
+// its stored row order, tiles of 16 or 32 cells 2 %: docs/performance.md). Within a cell by
+// position. All of it is a function of where the particles are, not of the order they came in,
+// so a scene and a shuffled copy of it run the same arithmetic and give the same bits.
 #include <cstdint>
 #include <vector>
 
@@ -21,8 +25,9 @@ namespace dssi {
 // two): consecutive indices are edge-adjacent cells.
 std::uint64_t hilbert_index(std::uint32_t side, std::uint32_t x, std::uint32_t y);
 
-// The particles' ids in spatial order: order[k] is the particle that goes to place k.
-std::vector<std::uint32_t> spatial_order(const Particles& p, double cell);
+// The particles' ids in spatial order: order[k] is the particle that goes to place k. `tile`:
+// cells a side of a tile (rounded down to a power of two, at most 64).
+std::vector<std::uint32_t> spatial_order(const Particles& p, double cell, std::uint32_t tile);
 
 // The inverse permutation: inverse(order)[order[k]] = k.
 std::vector<std::uint32_t> inverse_order(const std::vector<std::uint32_t>& order);

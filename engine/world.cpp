@@ -139,7 +139,11 @@ World::World(Scene scene, int threads) : scene_(std::move(scene)), threads_(thre
   std::vector<std::uint8_t> restored(p_.size(), 0);
   std::fill_n(restored.begin(), std::min(scene_.restored_particles, p_.size()), std::uint8_t{1});
   if (scene_.resume && !scene_.resume->order.empty()) order_particles(scene_.resume->order, restored);
-  else if (scene_.spatial_order) order_particles(spatial_order(p_, max_diameter_ + scene_.skin), restored);
+  else if (scene_.spatial_order) {
+    // a tile of about one force-pass block (a disk a cell): 2^(bits / 2) cells a side
+    const std::uint32_t tile = 1u << ((pair_block_bits(p_.size()) + 1) / 2);
+    order_particles(spatial_order(p_, max_diameter_ + scene_.skin, tile), restored);
+  }
   else order_particles({}, restored);
   if (features_.bonds) bonds_ = make_bonds(p_, table_, scene_.bond_tolerance, grid_, restored, wrap);
   for (const auto& b : scene_.saved_bonds) {
