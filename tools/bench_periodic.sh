@@ -15,8 +15,16 @@ dssi=./build/release/dssi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$dssi" run experiments/bench/lattice_periodic.yaml -o "$work/prep" -t "$threads" --fixed-threads >/dev/null 2>&1
-# the walled variant's state: the same disks without the cell section, and walls on its extent
-sed '/^cell$/,$d' "$work/prep/state.csv" >"$work/open_state.csv"
+# the walled variant's state: the same disks with the cell section emptied (and counted so), and
+# walls on its extent
+python3 - "$work/prep/state.csv" "$work/open_state.csv" <<'PY'
+import re, sys
+text = open(sys.argv[1]).read()
+head, cell = text.split("\ncell\n")
+columns = cell.split("\n")[0]
+head = re.sub(r" cell \d+", " cell 0", head, count=1)
+open(sys.argv[2], "w").write(head + "\ncell\n" + columns + "\nend\n")
+PY
 walls=$(python3 - "$work/open_state.csv" <<'PY'
 import sys
 rows = [l.split(",") for l in open(sys.argv[1]).read().split("\nparticles\n")[1].split("\ncontacts\n")[0].splitlines()[1:]]
