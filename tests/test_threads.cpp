@@ -2,6 +2,7 @@
 // (friction, both rolling models, damping, bonds, a prescribed group, contact-list rebuilds).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <random>
 
@@ -24,9 +25,12 @@ std::uint64_t state_hash(const Particles& p) {
   return h;
 }
 
-std::uint64_t run_with_threads(int threads, int steps) {
-  World w(test::settling_bed(60, 40), threads);
+std::uint64_t run_with_threads(int threads, int steps, bool spatial_order = false) {
+  Scene s = test::settling_bed(60, 40);
+  s.spatial_order = spatial_order;
+  World w(s, threads);
   REQUIRE(w.threads() == threads);
+  if (spatial_order) REQUIRE_FALSE(std::is_sorted(w.ids().begin(), w.ids().end()));  // the order is in force
   w.run(static_cast<std::uint64_t>(steps));
   REQUIRE(w.contacts().builds > 2);
   REQUIRE(w.bonds().size() > 0);
@@ -42,6 +46,11 @@ TEST_CASE("identical output for 1 and 2 threads on a settling bed with every fea
   const std::uint64_t three = run_with_threads(3, steps);
   CHECK(one == two);
   CHECK(one == three);
+}
+
+TEST_CASE("identical output for 1 and 2 threads in the engine's spatial order") {
+  const std::uint64_t one = run_with_threads(1, 1500, true);
+  CHECK(one == run_with_threads(2, 1500, true));
 }
 
 TEST_CASE("switching between 1 and 2 threads mid-run (the runner's thread tuner) changes no bit") {
