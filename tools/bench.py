@@ -27,8 +27,10 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-SIZES = {"10k": 1, "100k": 10, "1m": 100}
-STEPS = {"10k": 4000, "100k": 600, "1m": 200}  # 4e7 particle-steps for the smaller two; 1m long enough for list rebuilds
+SIZES = {"10k": 1, "100k": 10, "1m": 100, "10m": 1000}
+# 4e7 particle-steps for the smaller two; 1m long enough for list rebuilds; 10m (about 3 GB,
+# minutes a run: the scale table of docs/performance.md, without LAMMPS) as few as 1m
+STEPS = {"10k": 4000, "100k": 600, "1m": 200, "10m": 200}
 KN, GN = 1.0e6, 1375.2
 LAMMPS_PSTYLE = {"full": "granular_rolling", "friction": "hooke_history", "frictionless": "hooke_nofric"}
 
