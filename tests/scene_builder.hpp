@@ -162,8 +162,7 @@ inline Scene settling_bed(int columns, int rows, bool full_physics = true) {
   block.bonded = full_physics;
   block.rolling = RollingModel::epsd;
   MaterialSpec wall = soil;
-  Scene s = empty_scene(2e-5, {material(soil, "soil"), material(block, "block"),
-                                     material(wall, "wall")});
+  Scene s = empty_scene(2e-5, {material(soil, "soil"), material(block, "block"), material(wall, "wall")});
   s.groups = {"soil", "block", "wall"};
   s.gravity = {0, -9.81};
   s.skin = 0.001;
@@ -180,8 +179,7 @@ inline Scene settling_bed(int columns, int rows, bool full_physics = true) {
   // loose polydisperse soil
   for (int row = 0; row < rows; ++row)
     for (int col = 0; col < columns; ++col) {
-      auto d = disk(s, 2.1 * r * (col + 1) + 0.3 * r * u(rng), 2.1 * r * (row + 1.5),
-                          r * (0.8 + 0.15 * u(rng)));
+      auto d = disk(s, 2.1 * r * (col + 1) + 0.3 * r * u(rng), 2.1 * r * (row + 1.5), r * (0.8 + 0.15 * u(rng)));
       d.vx = 0.1 * u(rng);
       d.vy = 0.1 * u(rng);
       s.particles.add(d);
