@@ -430,12 +430,11 @@ RunOutcome run(RunSpec spec, const RunOptions& opt, const Checkpoint* resume) {
       series.flush();
       write_checkpoint(opt.out / "checkpoint.csv", w, progress);
     };
-    ThreadTuner tuner(opt.fixed_threads ? 1 : threads, opt.tuner_window_seconds);
+    ThreadTuner tuner(threads, opt.fixed_threads, opt.tuner_window_seconds);
     int running_threads = threads;
     for (std::uint64_t s = w.step_count() + 1; s <= spec.steps; ++s) {
       world->step();
-      if (!opt.fixed_threads)
-        if (const int t = tuner.after_step(elapsed()); t != running_threads) world->set_threads(running_threads = t);
+      if (const int t = tuner.after_step(elapsed()); t != running_threads) world->set_threads(running_threads = t);
       if (signals.received()) {
         out.interrupted_by = signals.received();
         break;
@@ -464,7 +463,6 @@ RunOutcome run(RunSpec spec, const RunOptions& opt, const Checkpoint* resume) {
     }
     out.wall_seconds = elapsed();
     out.thread_steps = tuner.steps_at();
-    if (opt.fixed_threads) out.thread_steps = {{threads, w.step_count() - first_step}};
     if (out.interrupted_by) {
       // what was recorded stays, whole rows only, as series.csv.partial; nothing else is written
       series.flush();

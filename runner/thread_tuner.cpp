@@ -4,7 +4,7 @@ namespace dssi::runner {
 
 int ThreadTuner::after_step(double now) {
   ++steps_at_[current()];
-  if (most_ <= 1) return 1;
+  if (fixed_ || most_ <= 1) return most_;  // nothing to choose
   if (window_start_ < 0) {  // the first step times nothing (the list was just built)
     window_start_ = now;
     return current();

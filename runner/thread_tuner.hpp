@@ -14,9 +14,11 @@ namespace dssi::runner {
 
 class ThreadTuner {
  public:
-  // `most`: the requested thread count (1: nothing to choose). A window lasts `window_s` of
-  // wall time; after a probe of both counts the faster runs for `hold` windows.
-  explicit ThreadTuner(int most, double window_s = 0.02, int hold = 100) : most_(most), window_s_(window_s), hold_(hold) {}
+  // `most`: the requested thread count; `fixed`: run at it throughout (benchmarks), only counting
+  // the steps. A window lasts `window_s` of wall time; after a probe of both counts the faster
+  // runs for `hold` windows.
+  explicit ThreadTuner(int most, bool fixed = false, double window_s = 0.02, int hold = 100)
+      : most_(most), fixed_(fixed), window_s_(window_s), hold_(hold) {}
 
   // After each step, with the wall clock (s): the thread count for the next step.
   int after_step(double now);
@@ -27,6 +29,7 @@ class ThreadTuner {
  private:
   enum class Phase { most, one, hold };
   int most_;
+  bool fixed_;
   double window_s_;
   int hold_;
   Phase phase_ = Phase::most;
