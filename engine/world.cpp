@@ -286,8 +286,15 @@ std::vector<SavedWallContact> World::saved_wall_contacts() const {
   return out;
 }
 
+void World::use_pair_lanes(PairLanes lanes) {
+  const ContactForceFn lane_kernel = select_lane_kernel(features_, cell_.any(), lanes);
+  contact_kernel_ = lane_kernel ? lane_kernel : select_contact_kernel(features_, cell_.any());
+  lanes_ = lane_kernel ? lanes : PairLanes::scalar;
+}
+
 void World::use_generic_kernel() {
   contact_kernel_ = generic_contact_kernel(cell_.any());
+  lanes_ = PairLanes::scalar;
   list_options_.tangential_history = list_options_.rolling_history = true;
   rebuild_contacts();
 }

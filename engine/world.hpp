@@ -15,6 +15,7 @@
 #include "engine/contact_list.hpp"
 #include "engine/energy_ledger.hpp"
 #include "engine/forces.hpp"
+#include "engine/pair_lanes.hpp"
 #include "engine/parallel.hpp"
 #include "engine/scene.hpp"
 #include "engine/scene_error.hpp"
@@ -94,6 +95,12 @@ class World {
   // For benchmarks and tests: run the kernel with every slot compiled in (same physics), with
   // the history storage it needs.
   void use_generic_kernel();
+  // Runs the contact kernel in these SIMD lanes where they cover the scene's physics, else the
+  // scalar kernel (engine/pair_lanes.hpp): the same bits either way. A world starts scalar: the
+  // lanes are slower today (docs/performance.md, "SIMD lanes").
+  void use_pair_lanes(PairLanes lanes);
+  // The lanes the kernel runs in: scalar where none cover the physics (or the generic kernel).
+  [[nodiscard]] PairLanes pair_lanes() const { return lanes_; }
   // Threads for the steps to come: any count gives the same bits, so this may change mid-run.
   void set_threads(int threads) {
     threads_ = threads;
@@ -126,6 +133,7 @@ class World {
   EnergyLedger ledger_;
   double max_diameter_ = 0;
   ContactForceFn contact_kernel_ = nullptr;
+  PairLanes lanes_ = PairLanes::scalar;
   GroupIndex groups_;
   std::vector<std::uint32_t> group_sizes_;
   StepLoads loads_;

@@ -1,0 +1,142 @@
+#include "engine/pair_lanes.hpp"
+
+#include <bit>
+#include <cstdint>
+#include <type_traits>
+
+#include "engine/pair_lanes_args.hpp"
+#include "engine/pair_pass.hpp"
+#include "engine/parallel.hpp"
+
+namespace dssi {
+
+namespace {
+
+using pair_lanes::LaneArgs;
+using pair_lanes::LaneLaw;
+using EntryFn = void (*)(const LaneArgs&, LaneLaw);
+
+// Pairs of materials whose parameters the lanes hold on the stack; a scene with more materials
+// runs the scalar kernel (the parameters are gathered per pair from these arrays).
+constexpr std::size_t kMaxLaneMaterials = 16;
+
+template <bool kFriction, bool kRolling, bool kDamping>
+using LaneLawOf = contact::Law<contact::LinearNormal, std::conditional_t<kFriction, contact::LinearTangential, contact::NoTangential>,
+                               std::conditional_t<kRolling, contact::ConstantRolling, contact::NoRolling>, kDamping>;
+
+template <EntryFn kEntry, bool kFriction, bool kRolling, bool kDamping>
+void lane_contact_forces(Particles& p, const PairTable& table, ContactList& list, double dt, int threads) {
+  const std::size_t pairs = table.n * table.n;
+  if (table.n > kMaxLaneMaterials || (kFriction && list.tangential.size() != list.size())) {
+    pair_pass::contact_forces<LaneLawOf<kFriction, kRolling, kDamping>, false>(p, table, list, dt, threads);
+    return;
+  }
+  constexpr std::size_t kMax = kMaxLaneMaterials * kMaxLaneMaterials;
+  double k_n[kMax], c_n[kMax], k_t[kMax], c_t[kMax], mu_t[kMax], mu_r[kMax];
+  bool uniform = true;
+  for (std::size_t q = 0; q < pairs; ++q) {
+    const ContactParams& cp = table.params[q];
+    k_n[q] = cp.get<contact::LinearNormal>().k_n;
+    c_n[q] = cp.get<contact::LinearNormal>().c_n;
+    k_t[q] = cp.get<contact::LinearTangential>().k_t;
+    c_t[q] = cp.get<contact::LinearTangential>().c_t;
+    mu_t[q] = cp.get<contact::LinearTangential>().mu_t;
+    mu_r[q] = cp.get<contact::ConstantRolling>().mu_r;
+    // bitwise equal, so that a broadcast gives every pair the value a gather would
+    uniform = uniform && std::bit_cast<std::uint64_t>(k_n[q]) == std::bit_cast<std::uint64_t>(k_n[0]) &&
+              std::bit_cast<std::uint64_t>(c_n[q]) == std::bit_cast<std::uint64_t>(c_n[0]) &&
+              std::bit_cast<std::uint64_t>(k_t[q]) == std::bit_cast<std::uint64_t>(k_t[0]) &&
+              std::bit_cast<std::uint64_t>(c_t[q]) == std::bit_cast<std::uint64_t>(c_t[0]) &&
+              std::bit_cast<std::uint64_t>(mu_t[q]) == std::bit_cast<std::uint64_t>(mu_t[0]) &&
+              std::bit_cast<std::uint64_t>(mu_r[q]) == std::bit_cast<std::uint64_t>(mu_r[0]);
+  }
+  const std::size_t n = p.size();
+  LaneArgs a{};
+  a.n = n;
+  a.block = std::size_t{1} << list.block_bits;
+  a.x = p.x.data(), a.y = p.y.data(), a.vx = p.vx.data(), a.vy = p.vy.data(), a.w = p.omega.data();
+  a.r = p.radius.data();
+  a.mat = p.material.data();
+  a.offset = list.offset.data(), a.split = list.split.data(), a.slot_base = list.slot_base.data();
+  a.partner = list.partner.data();
+  a.fj_x = list.fj_x.data(), a.fj_y = list.fj_y.data(), a.tj = list.tj.data();
+  a.fx = p.fx.data(), a.fy = p.fy.data(), a.torque = p.torque.data();
+  a.xi = kFriction ? list.tangential.data() : nullptr;
+  a.materials = table.n;
+  a.k_n = k_n, a.c_n = c_n, a.k_t = k_t, a.c_t = c_t, a.mu_t = mu_t, a.mu_r = mu_r;
+  a.dt = dt;
+  a.threads = thread_count(threads);
+  a.parallel = worth_parallel(n);
+  kEntry(a, LaneLaw{kFriction, kRolling, kDamping, uniform});
+}
+
+template <EntryFn kEntry>
+ContactForceFn lane_kernel_of(bool friction, bool rolling, bool damping) {
+  static constexpr ContactForceFn kKernels[2][2][2] = {
+      {{&lane_contact_forces<kEntry, false, false, false>, &lane_contact_forces<kEntry, false, false, true>},
+       {&lane_contact_forces<kEntry, false, true, false>, &lane_contact_forces<kEntry, false, true, true>}},
+      {{&lane_contact_forces<kEntry, true, false, false>, &lane_contact_forces<kEntry, true, false, true>},
+       {&lane_contact_forces<kEntry, true, true, false>, &lane_contact_forces<kEntry, true, true, true>}}};
+  return kKernels[friction][rolling][damping];
+}
+
+template <class M, class List>
+constexpr std::uint8_t model_index() {
+  return contact::IndexOf<List, M>::value;
+}
+
+}  // namespace
+
+const char* pair_lanes_name(PairLanes lanes) {
+  switch (lanes) {
+    case PairLanes::scalar: return "scalar";
+    case PairLanes::sse2: return "sse2";
+    case PairLanes::avx2: return "avx2";
+    case PairLanes::avx512: return "avx512";
+  }
+  return "scalar";
+}
+
+std::optional<PairLanes> pair_lanes_named(std::string_view name) {
+  for (PairLanes l : {PairLanes::scalar, PairLanes::sse2, PairLanes::avx2, PairLanes::avx512})
+    if (name == pair_lanes_name(l)) return l;
+  return std::nullopt;
+}
+
+bool cpu_has_pair_lanes(PairLanes lanes) {
+  __builtin_cpu_init();
+  switch (lanes) {
+    case PairLanes::scalar:
+    case PairLanes::sse2: return true;
+    case PairLanes::avx2: return __builtin_cpu_supports("x86-64-v3") != 0;
+    case PairLanes::avx512: return __builtin_cpu_supports("x86-64-v4") != 0;
+  }
+  return false;
+}
+
+PairLanes widest_pair_lanes() {
+  for (PairLanes l : {PairLanes::avx512, PairLanes::avx2})
+    if (cpu_has_pair_lanes(l)) return l;
+  return PairLanes::sse2;
+}
+
+ContactForceFn select_lane_kernel(const contact::Features& f, bool periodic, PairLanes lanes) {
+  using contact::kNormal, contact::kTangential, contact::kRolling;
+  if (periodic || lanes == PairLanes::scalar || !cpu_has_pair_lanes(lanes)) return nullptr;
+  if (f.mixed(kNormal) || f.mixed(kTangential) || f.mixed(kRolling)) return nullptr;
+  if (f.only(kNormal) != model_index<contact::LinearNormal, contact::NormalModels>()) return nullptr;
+  const std::uint8_t t = f.only(kTangential), r = f.only(kRolling);
+  const bool friction = t == model_index<contact::LinearTangential, contact::TangentialModels>();
+  const bool rolling = r == model_index<contact::ConstantRolling, contact::RollingModels>();
+  if (!friction && t != model_index<contact::NoTangential, contact::TangentialModels>()) return nullptr;
+  if (!rolling && r != model_index<contact::NoRolling, contact::RollingModels>()) return nullptr;
+  switch (lanes) {
+    case PairLanes::sse2: return lane_kernel_of<&pair_lanes::contact_forces_sse2>(friction, rolling, f.damping);
+    case PairLanes::avx2: return lane_kernel_of<&pair_lanes::contact_forces_avx2>(friction, rolling, f.damping);
+    case PairLanes::avx512: return lane_kernel_of<&pair_lanes::contact_forces_avx512>(friction, rolling, f.damping);
+    case PairLanes::scalar: break;
+  }
+  return nullptr;
+}
+
+}  // namespace dssi

@@ -1,0 +1,47 @@
+#pragma once
+// The contact kernel with several pairs at once in SIMD lanes, for the laws most scenes run: the
+// linear spring-dashpot normal, frictionless or with the linear Coulomb spring, with or without
+// constant rolling resistance, in open (non-periodic) scenes.
+//
+// Bit-identical to the scalar kernel (engine/pair_pass.hpp): each lane does the scalar pair's
+// IEEE operations in the same order (no FMA: -ffp-contract=off), and every sum into a particle is
+// done afterwards by the same scalar loop in the same order, so only the pair arithmetic moves
+// into lanes. The touching test becomes a mask, and the Coulomb cap runs only for a group of
+// lanes where some pair slips.
+//
+// Slower than the scalar kernel today (0.7-0.75x on the benchmark bed, docs/performance.md, "SIMD
+// lanes"), so worlds start scalar and the lanes are asked for (World::use_pair_lanes, `dssi run
+// --lanes`).
+//
+// The lanes are compiled three times, for x86-64 (SSE2, 2 lanes), x86-64-v3 (AVX2, 4) and
+// x86-64-v4 (AVX-512, 8), and chosen at run time from what the CPU has; the rest of the
+// program stays at the build's baseline.
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
+#include "engine/contact/law.hpp"
+#include "engine/forces.hpp"
+
+namespace dssi {
+
+enum class PairLanes : std::uint8_t {
+  scalar,  // the scalar kernel of engine/pair_pass.hpp
+  sse2,    // 2 doubles per lane group
+  avx2,    // 4
+  avx512,  // 8
+};
+
+const char* pair_lanes_name(PairLanes lanes);
+// The lanes of that name (scalar, sse2, avx2, avx512), or none.
+std::optional<PairLanes> pair_lanes_named(std::string_view name);
+// The widest lanes this CPU runs.
+PairLanes widest_pair_lanes();
+// Whether this CPU runs `lanes` (scalar always).
+bool cpu_has_pair_lanes(PairLanes lanes);
+
+// The lane kernel for the given physics, or null where the lanes do not cover it (other models,
+// a Mixed slot, periodic cells) or the CPU lacks them; the caller then keeps the scalar kernel.
+ContactForceFn select_lane_kernel(const contact::Features& f, bool periodic, PairLanes lanes);
+
+}  // namespace dssi

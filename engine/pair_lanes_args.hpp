@@ -1,0 +1,40 @@
+#pragma once
+// What the lane kernels (engine/pair_lanes_body.hpp) are handed: raw arrays only. Those
+// translation units are compiled for other instruction sets than the rest of the program, so
+// they include no engine header with inline functions: an inline function compiled there with
+// AVX could be the copy the linker keeps for the whole program, and fault on a CPU without it.
+// Internal to the engine.
+#include <cstddef>
+#include <cstdint>
+
+namespace dssi::pair_lanes {
+
+struct LaneArgs {
+  std::size_t n = 0;      // particles
+  std::size_t block = 0;  // particles per block of the force pass (ContactList::block_bits)
+  const double *x, *y, *vx, *vy, *w, *r;
+  const std::uint16_t* mat;
+  const std::uint32_t *offset, *split, *slot_base, *partner;
+  double *fj_x, *fj_y, *tj;     // remote pairs' shares
+  double *fx, *fy, *torque;     // particles' accumulators
+  double* xi;                   // tangential history (friction only)
+  // per pair of materials a, b at a * materials + b: the linear models' parameters
+  std::size_t materials = 0;
+  const double *k_n, *c_n, *k_t, *c_t, *mu_t, *mu_r;
+  double dt = 0;
+  int threads = 1;
+  bool parallel = false;  // spread the blocks over `threads`
+};
+
+// Which law: friction (linear Coulomb spring), rolling (constant), damping (dashpots), uniform
+// (every pair has the same parameters: broadcast, not gathered).
+struct LaneLaw {
+  bool friction, rolling, damping, uniform;
+};
+
+// One entry per instruction set, each in its own translation unit.
+void contact_forces_sse2(const LaneArgs& a, LaneLaw law);
+void contact_forces_avx2(const LaneArgs& a, LaneLaw law);
+void contact_forces_avx512(const LaneArgs& a, LaneLaw law);
+
+}  // namespace dssi::pair_lanes

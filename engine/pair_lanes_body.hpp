@@ -1,0 +1,283 @@
+// The lane kernel's body, compiled once per instruction set by pair_lanes_{sse2,avx2,avx512}.cpp
+// with DSSI_LANES_ENTRY naming the entry. Everything here has internal linkage (see
+// pair_lanes_args.hpp for why), and each pair's arithmetic repeats the scalar kernel's,
+// operation for operation: LinearNormal::force, coulomb_spring, ConstantRolling::moment and
+// PairKernel::operator() (engine/contact/, engine/pair_pass.hpp). A change to one of those must be
+// made here too; tests/test_pair_lanes.cpp compares the two bit for bit on every variant.
+// GCC 12's AVX-512 sqrt intrinsic passes an unset vector as its unused pass-through operand and
+// warns about it at every inlined sqrt (libstdc++'s header, not this code)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <experimental/simd>
+
+#include "engine/pair_lanes_args.hpp"
+
+#if !defined(DSSI_LANES_ENTRY) || !defined(DSSI_LANES_WIDTH)
+#error "define DSSI_LANES_ENTRY and DSSI_LANES_WIDTH before including pair_lanes_body.hpp"
+#endif
+
+namespace dssi::pair_lanes {
+namespace {
+
+namespace stdx = std::experimental;
+// the width is fixed by the file, not by the build's -march, so that a build for a newer baseline
+// still has its 2- and 4-lane kernels
+using V = stdx::simd<double, stdx::simd_abi::deduce_t<double, DSSI_LANES_WIDTH>>;
+using Mask = V::mask_type;
+constexpr std::size_t kLanes = V::size();
+static_assert(kLanes == DSSI_LANES_WIDTH);
+// Pairs per pass of the lanes: their results wait in L1-sized scratch for the scalar sums.
+constexpr std::size_t kWindow = 256;
+static_assert(kWindow % kLanes == 0);
+
+struct Window {
+  alignas(64) std::uint32_t owner[kWindow];
+  alignas(64) std::uint32_t partner[kWindow];
+  alignas(64) double xi[kWindow];
+  alignas(64) double fx[kWindow];
+  alignas(64) double fy[kWindow];
+  alignas(64) double ti[kWindow];
+  alignas(64) double tj[kWindow];
+  alignas(64) std::uint32_t starts[kWindow + 1];  // particles whose pairs start at each pair
+};
+
+// v[l] = base[idx[l]], a load per lane: the CPU's own gather instruction (vgatherdpd, through
+// intrinsics) made the force pass 1.1-1.4x slower on Zen 4 (docs/performance.md, "SIMD lanes").
+[[gnu::always_inline]] inline V gather(const double* base, const std::uint32_t* idx) {
+  return V([&](auto l) { return base[idx[l]]; });
+}
+
+// The loads of pairs [k, k + m) of the window (m <= kWindow, a multiple of kLanes, the tail
+// padded with copies of a real pair), into the window's scratch.
+template <bool kFriction, bool kRolling, bool kDamping, bool kUniform>
+void lane_loads(const LaneArgs& a, Window& w, std::size_t m) {
+  const V zero(0.0);
+  const V dt(a.dt);
+  for (std::size_t k = 0; k < m; k += kLanes) {
+    const std::uint32_t* io = w.owner + k;
+    const std::uint32_t* jo = w.partner + k;
+    const V xi_ = gather(a.x, io);
+    const V yi = gather(a.y, io);
+    const V ri = gather(a.r, io);
+    const V xj = gather(a.x, jo);
+    const V yj = gather(a.y, jo);
+    const V rj = gather(a.r, jo);
+    const V dx = xj - xi_;
+    const V dy = yj - yi;
+    const V reach = ri + rj;
+    const V d2 = dx * dx + dy * dy;
+    // the scalar kernel's `d2 >= reach * reach` means apart, so a NaN distance counts as touching
+    const Mask touching = !(d2 >= reach * reach);
+    if (stdx::none_of(touching)) {
+      if constexpr (kFriction) zero.copy_to(w.xi + k, stdx::vector_aligned);
+      for (double* out : {w.fx, w.fy, w.ti, w.tj}) zero.copy_to(out + k, stdx::vector_aligned);
+      continue;
+    }
+    const V d = stdx::sqrt(d2);
+    const V dvx = gather(a.vx, jo) - gather(a.vx, io);
+    const V dvy = gather(a.vy, jo) - gather(a.vy, io);
+    const V wi = gather(a.w, io);
+    const V wj = gather(a.w, jo);
+    // contact::kinematics
+    const V nx = dx / d;
+    const V ny = dy / d;
+    const V v_n = dvx * nx + dvy * ny;
+    const V v_t = -dvx * ny + dvy * nx - (wi * ri + wj * rj);
+    const V overlap = reach - d;
+
+    // the pair's parameters: broadcast, or gathered by its materials
+    V k_n = zero, c_n = zero, k_t = zero, c_t = zero, mu_t = zero, mu_r = zero;
+    if constexpr (kUniform) {
+      k_n = a.k_n[0], c_n = a.c_n[0], k_t = a.k_t[0], c_t = a.c_t[0], mu_t = a.mu_t[0], mu_r = a.mu_r[0];
+    } else {
+      alignas(64) std::uint32_t pair[kLanes];
+      for (std::size_t l = 0; l < kLanes; ++l) pair[l] = a.mat[io[l]] * static_cast<std::uint32_t>(a.materials) + a.mat[jo[l]];
+      k_n = gather(a.k_n, pair);
+      if constexpr (kDamping) c_n = gather(a.c_n, pair);
+      if constexpr (kFriction) {
+        k_t = gather(a.k_t, pair);
+        if constexpr (kDamping) c_t = gather(a.c_t, pair);
+        mu_t = gather(a.mu_t, pair);
+      }
+      if constexpr (kRolling) mu_r = gather(a.mu_r, pair);
+    }
+
+    // LinearNormal::force: max(0, k_n du - c_n v_n), std::max(0.0, f) being (0 < f) ? f : 0
+    V f = k_n * overlap;
+    if constexpr (kDamping) f = f - c_n * v_n;
+    V f_n = zero;
+    stdx::where(zero < f, f_n) = f;
+
+    // coulomb_spring
+    V f_t = zero;
+    if constexpr (kFriction) {
+      V xi = V(w.xi + k, stdx::vector_aligned);
+      xi = xi + v_t * dt;
+      f_t = -k_t * xi;
+      if constexpr (kDamping) f_t = f_t - c_t * v_t;
+      const V limit = mu_t * stdx::abs(f_n);
+      const Mask slip = touching && (stdx::abs(f_t) > limit);
+      if (stdx::any_of(slip)) {  // the cap's division only where some lane slips
+        stdx::where(slip, f_t) = stdx::copysign(limit, f_t);
+        V spring = zero;
+        stdx::where(k_t > zero, spring) = -f_t / k_t;
+        stdx::where(slip, xi) = spring;
+      }
+      stdx::where(!touching, xi) = zero;  // a contact's history ends with it
+      xi.copy_to(w.xi + k, stdx::vector_aligned);
+    }
+
+    // ConstantRolling::moment: 0 where omega_rel == 0, else -copysign(mu_r R* |F_n|, omega_rel)
+    V m_roll = zero;
+    if constexpr (kRolling) {
+      const V omega_rel = wi - wj;
+      const V r_eff = ri * rj / (ri + rj);
+      const V moment = -stdx::copysign(mu_r * r_eff * stdx::abs(f_n), omega_rel);
+      stdx::where(omega_rel != zero, m_roll) = moment;
+    }
+
+    // PairKernel::operator(): force on j = f_n n + f_t t, t = (-n_y, n_x); +0 where apart (see
+    // block_pass: adding it changes no sum)
+    V out_fx = f_n * nx - f_t * ny, out_fy = f_n * ny + f_t * nx, out_ti = -ri * f_t + m_roll, out_tj = -rj * f_t - m_roll;
+    for (V* out : {&out_fx, &out_fy, &out_ti, &out_tj}) stdx::where(!touching, *out) = zero;
+    out_fx.copy_to(w.fx + k, stdx::vector_aligned);
+    out_fy.copy_to(w.fy + k, stdx::vector_aligned);
+    out_ti.copy_to(w.ti + k, stdx::vector_aligned);
+    out_tj.copy_to(w.tj + k, stdx::vector_aligned);
+  }
+}
+
+// The window's pairs [c0, c0 + m) of particles [first, last) (or, for a particle with more pairs
+// than a window, a part of its own): owners, partners and histories in, loads in lanes,
+// histories out.
+template <bool kFriction, bool kRolling, bool kDamping, bool kUniform>
+void fill_and_compute(const LaneArgs& a, Window& w, std::size_t first, std::size_t last, std::size_t c0, std::size_t m) {
+  // owner[k] = first + (particles after `first` whose pairs start at or before k): a running
+  // sum, without a branch per pair
+  for (std::size_t k = 0; k <= m; ++k) w.starts[k] = 0;
+  for (std::size_t p = first + 1; p < last; ++p) ++w.starts[a.offset[p] - c0];
+  std::uint32_t owner = static_cast<std::uint32_t>(first);
+  for (std::size_t k = 0; k < m; ++k) {
+    owner += w.starts[k];
+    w.owner[k] = owner;
+    w.partner[k] = a.partner[c0 + k];
+  }
+  if constexpr (kFriction)
+    for (std::size_t k = 0; k < m; ++k) w.xi[k] = a.xi[c0 + k];
+  const std::size_t padded = (m + kLanes - 1) / kLanes * kLanes;
+  for (std::size_t k = m; k < padded; ++k) {  // copies of a real pair, never summed
+    w.owner[k] = w.owner[0];
+    w.partner[k] = w.partner[0];
+    if constexpr (kFriction) w.xi[k] = 0.0;
+  }
+  lane_loads<kFriction, kRolling, kDamping, kUniform>(a, w, padded);
+  if constexpr (kFriction)
+    for (std::size_t k = 0; k < m; ++k) a.xi[c0 + k] = w.xi[k];
+}
+
+// One block of particles [begin, end): the pairs' loads in lanes, a window of whole particles at
+// a time, then the sums as BlockPass does them (engine/pair_pass.hpp), pair by pair in list
+// order. A pair apart has loads +0 here where BlockPass skips it: the same bits, since no
+// accumulator is ever -0 (each starts at +0, and x + y is -0 only for x = y = -0) and x + 0 = x
+// for every other x, and x - 0 = x for all.
+template <bool kFriction, bool kRolling, bool kDamping, bool kUniform>
+void block_pass(const LaneArgs& a, std::size_t begin, std::size_t end) {
+  const std::uint32_t* __restrict off = a.offset;
+  const std::uint32_t* __restrict split = a.split;
+  const std::uint32_t* __restrict slot_base = a.slot_base;
+  double* __restrict fjx = a.fj_x;
+  double* __restrict fjy = a.fj_y;
+  double* __restrict tjs = a.tj;
+  double* __restrict fx = a.fx;
+  double* __restrict fy = a.fy;
+  double* __restrict torque = a.torque;
+  for (std::size_t i = begin; i < end; ++i) fx[i] = fy[i] = torque[i] = 0.0;
+
+  Window w;
+  // the sums of particle i's pairs [c, c_end), window pairs from k0 on, onto i's running share
+  auto sum_pairs = [&](std::size_t i, std::size_t c, std::size_t c_end, std::size_t k, double& fxi, double& fyi,
+                       double& ti) {
+    const std::size_t local_end = split[i] < c_end ? (split[i] > c ? split[i] : c) : c_end;
+    for (; c < local_end; ++c, ++k) {  // local: j is in this block
+      const std::uint32_t j = w.partner[k];
+      fx[j] += w.fx[k];
+      fy[j] += w.fy[k];
+      torque[j] += w.tj[k];
+      fxi -= w.fx[k];
+      fyi -= w.fy[k];
+      ti += w.ti[k];
+    }
+    for (; c < c_end; ++c, ++k) {  // remote: j's share waits in the pair's slot
+      const std::uint32_t s = slot_base[i] + static_cast<std::uint32_t>(c - split[i]);
+      fjx[s] = w.fx[k];
+      fjy[s] = w.fy[k];
+      tjs[s] = w.tj[k];
+      fxi -= w.fx[k];
+      fyi -= w.fy[k];
+      ti += w.ti[k];
+    }
+  };
+  std::size_t i = begin;
+  while (i < end) {
+    if (off[i + 1] - off[i] > kWindow) {  // more pairs than a window: this particle alone, in parts
+      double fxi = 0, fyi = 0, ti = 0;
+      for (std::size_t c0 = off[i]; c0 < off[i + 1]; c0 += kWindow) {
+        const std::size_t m = off[i + 1] - c0 < kWindow ? off[i + 1] - c0 : kWindow;
+        fill_and_compute<kFriction, kRolling, kDamping, kUniform>(a, w, i, i + 1, c0, m);
+        sum_pairs(i, c0, c0 + m, 0, fxi, fyi, ti);
+      }
+      fx[i] += fxi;
+      fy[i] += fyi;
+      torque[i] += ti;
+      ++i;
+      continue;
+    }
+    std::size_t last = i + 1;  // whole particles, as many as fit
+    while (last < end && off[last + 1] - off[i] <= kWindow) ++last;
+    const std::size_t c0 = off[i];
+    fill_and_compute<kFriction, kRolling, kDamping, kUniform>(a, w, i, last, c0, off[last] - c0);
+    for (; i < last; ++i) {
+      double fxi = 0, fyi = 0, ti = 0;
+      sum_pairs(i, off[i], off[i + 1], off[i] - c0, fxi, fyi, ti);
+      fx[i] += fxi;
+      fy[i] += fyi;
+      torque[i] += ti;
+    }
+  }
+}
+
+template <bool kFriction, bool kRolling, bool kDamping, bool kUniform>
+void contact_forces(const LaneArgs& a) {
+  const auto blocks = static_cast<std::int64_t>((a.n + a.block - 1) / a.block);
+#pragma omp parallel for schedule(static) if (a.parallel) num_threads(a.threads)
+  for (std::int64_t b = 0; b < blocks; ++b) {
+    const std::size_t begin = static_cast<std::size_t>(b) * a.block;
+    const std::size_t end = a.n < begin + a.block ? a.n : begin + a.block;
+    block_pass<kFriction, kRolling, kDamping, kUniform>(a, begin, end);
+  }
+}
+
+template <bool kFriction, bool kRolling, bool kDamping>
+void with_uniform(const LaneArgs& a, bool uniform) {
+  if (uniform) contact_forces<kFriction, kRolling, kDamping, true>(a);
+  else contact_forces<kFriction, kRolling, kDamping, false>(a);
+}
+
+template <bool kFriction, bool kRolling>
+void with_damping(const LaneArgs& a, LaneLaw law) {
+  if (law.damping) with_uniform<kFriction, kRolling, true>(a, law.uniform);
+  else with_uniform<kFriction, kRolling, false>(a, law.uniform);
+}
+
+}  // namespace
+
+void DSSI_LANES_ENTRY(const LaneArgs& a, LaneLaw law) {
+  if (law.friction) {
+    if (law.rolling) with_damping<true, true>(a, law);
+    else with_damping<true, false>(a, law);
+  } else {
+    if (law.rolling) with_damping<false, true>(a, law);
+    else with_damping<false, false>(a, law);
+  }
+}
+
+}  // namespace dssi::pair_lanes

@@ -1,0 +1,130 @@
+// The SIMD lane kernels (engine/pair_lanes.hpp) against the scalar kernel: the same trajectory,
+// bit for bit, for every law the lanes cover and every lane width the CPU runs.
+#include <doctest/doctest.h>
+
+#include <cstring>
+#include <random>
+#include <string>
+
+#include "scene_builder.hpp"
+
+using namespace dssi;
+
+namespace {
+
+std::uint64_t state_hash(const World& w) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the raw bits
+  auto mix = [&](const std::vector<double>& v) {
+    for (double d : v) {
+      std::uint64_t b;
+      std::memcpy(&b, &d, sizeof b);
+      h = (h ^ b) * 1099511628211ull;
+    }
+  };
+  const Particles& p = w.particles();
+  for (const auto* v : {&p.x, &p.y, &p.theta, &p.vx, &p.vy, &p.omega, &p.fx, &p.fy, &p.torque}) mix(*v);
+  mix(w.contacts().tangential);
+  return h;
+}
+
+struct LawCase {
+  bool friction, rolling, damping, uniform;
+  [[nodiscard]] std::string name() const {
+    std::string n = friction ? "friction" : "frictionless";
+    if (rolling) n += " + constant rolling";
+    n += damping ? ", damped" : ", undamped";
+    n += uniform ? ", one material" : ", two materials";
+    return n;
+  }
+};
+
+// Polydisperse soil thrown about at 0.5 m/s in a box of fixed disks: impacts, sliding, spin from
+// rest (omega_rel exactly 0 at first touch), list rebuilds, pairs across the force pass's blocks.
+Scene lane_bed(const LawCase& c) {
+  test::MaterialSpec soil;
+  soil.k_n = 1e6;
+  soil.c_n = c.damping ? 40 : 0;
+  soil.k_t = c.friction ? 2.5e5 : 0;
+  soil.c_t = c.friction && c.damping ? 10 : 0;
+  soil.mu_t = c.friction ? 0.3 : 0;
+  soil.mu_r = c.rolling ? 0.1 : 0;
+  soil.rolling = c.rolling ? test::RollingModel::constant : test::RollingModel::none;
+  test::MaterialSpec wall = soil;
+  if (!c.uniform) {  // other parameters on the wall, so that the pairs' parameters are gathered
+    wall.k_n = 3e6;
+    if (c.friction) wall.mu_t = 0.5;
+    if (c.rolling) wall.mu_r = 0.05;
+  }
+  Scene s = test::empty_scene(2e-5, {test::material(soil, "soil"), test::material(wall, "wall")});
+  s.groups = {"soil", "wall"};
+  s.gravity = {0, -9.81};
+  s.skin = 0.001;
+  const double r = 0.005;
+  const int columns = 30, rows = 24;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const double width = 2 * r * columns + 4 * r;
+  for (double x = 0; x <= width; x += 2 * r) s.particles.add(test::disk(s, x, 0, r, 1, true));
+  for (double y = 2 * r; y <= 2 * r * rows * 1.5; y += 2 * r) {
+    s.particles.add(test::disk(s, 0, y, r, 1, true));
+    s.particles.add(test::disk(s, width, y, r, 1, true));
+  }
+  for (int row = 0; row < rows; ++row)
+    for (int col = 0; col < columns; ++col) {
+      auto d = test::disk(s, 2.05 * r * (col + 1) + 0.2 * r * u(rng), 2.05 * r * (row + 1.5), r * (0.8 + 0.15 * u(rng)));
+      d.vx = 0.5 * u(rng);
+      d.vy = 0.5 * u(rng);
+      s.particles.add(d);
+    }
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("the lane kernels run every covered law to the scalar kernel's bits, at every lane width") {
+  const PairLanes widths[] = {PairLanes::sse2, PairLanes::avx2, PairLanes::avx512};
+  const int steps = 1200;
+  int compared = 0;
+  for (int bits = 0; bits < 16; ++bits) {
+    const LawCase c{(bits & 1) != 0, (bits & 2) != 0, (bits & 4) != 0, (bits & 8) != 0};
+    CAPTURE(c.name());
+    const Scene s = lane_bed(c);
+    REQUIRE(s.particles.size() >= kMinParallelItems);  // the parallel loop, several blocks
+    World scalar(s, 2);
+    scalar.use_pair_lanes(PairLanes::scalar);
+    REQUIRE(scalar.pair_lanes() == PairLanes::scalar);
+    scalar.run(steps);
+    REQUIRE(scalar.contacts().builds > 1);
+    const std::uint64_t expected = state_hash(scalar);
+    for (PairLanes lanes : widths) {
+      if (!cpu_has_pair_lanes(lanes)) continue;
+      const std::string width = pair_lanes_name(lanes);
+      CAPTURE(width);
+      World w(s, 2);
+      w.use_pair_lanes(lanes);
+      REQUIRE(w.pair_lanes() == lanes);  // the lanes cover this law
+      w.run(steps);
+      CHECK(state_hash(w) == expected);
+      ++compared;
+    }
+  }
+  CHECK(compared >= 16);  // at least the SSE2 lanes, which every x86-64 CPU has
+}
+
+TEST_CASE("a world starts scalar, and laws the lanes do not cover stay scalar when lanes are asked for") {
+  Scene s = lane_bed({true, true, true, false});
+  CHECK(World(s, 1).pair_lanes() == PairLanes::scalar);
+  {
+    World w(s, 1);
+    w.use_pair_lanes(PairLanes::sse2);
+    CHECK(w.pair_lanes() == PairLanes::sse2);
+  }
+  // EPSD rolling is not in the lanes
+  s.materials[0].model[contact::kRolling] = *contact::model_index(contact::kRolling, "epsd");
+  s.materials[1].model[contact::kRolling] = *contact::model_index(contact::kRolling, "epsd");
+  World epsd(s, 1);
+  epsd.use_pair_lanes(PairLanes::sse2);
+  CHECK(epsd.pair_lanes() == PairLanes::scalar);
+  const bool periodic_covered = select_lane_kernel(contact::Features{}, true, PairLanes::sse2) != nullptr;
+  CHECK_FALSE(periodic_covered);  // nor periodic cells
+}
