@@ -46,12 +46,17 @@ void bin_particles(const Particles& p, double cell, CellGrid& grid, int threads,
   const std::size_t n = p.size();
   double xmin = std::numeric_limits<double>::max(), ymin = xmin;
   double xmax = std::numeric_limits<double>::lowest(), ymax = xmax;
-#pragma omp parallel for schedule(static) reduction(min : xmin, ymin) reduction(max : xmax, ymax) if (worth_parallel(n)) num_threads(thread_count(threads))
-  for (std::size_t i = 0; i < n; ++i) {
-    xmin = std::min(xmin, p.x[i]);
-    xmax = std::max(xmax, p.x[i]);
-    ymin = std::min(ymin, p.y[i]);
-    ymax = std::max(ymax, p.y[i]);
+  auto extend = [&p](std::size_t i, double& x0, double& x1, double& y0, double& y1) {
+    x0 = std::min(x0, p.x[i]);
+    x1 = std::max(x1, p.x[i]);
+    y0 = std::min(y0, p.y[i]);
+    y1 = std::max(y1, p.y[i]);
+  };
+  if (run_parallel(n, threads)) {
+#pragma omp parallel for schedule(static) reduction(min : xmin, ymin) reduction(max : xmax, ymax) num_threads(thread_count(threads))
+    for (std::size_t i = 0; i < n; ++i) extend(i, xmin, xmax, ymin, ymax);
+  } else {
+    for (std::size_t i = 0; i < n; ++i) extend(i, xmin, xmax, ymin, ymax);
   }
   if (n == 0) xmin = xmax = ymin = ymax = 0;
   grid.x0 = xmin;

@@ -61,26 +61,24 @@ void rebuild_contact_list(const Particles& p, const ContactListOptions& opt,
 
   // Pass 1: count each particle's pairs; pass 2: fill them, sorted by j.
   std::vector<std::uint32_t> offset(n + 1, 0);
-#pragma omp parallel for schedule(static) if (worth_parallel(n)) num_threads(thread_count(opt.threads))
-  for (std::size_t i = 0; i < n; ++i) {
+  parallel_for(n, opt.threads, [&](std::size_t i) {
     std::uint32_t count = 0;
     for_each_neighbour(p, grid, opt.wrap, opt.skin, bonds, static_cast<std::uint32_t>(i),
                        [&](std::uint32_t, int, int) { ++count; });
     offset[i + 1] = count;
-  }
+  });
   for (std::size_t i = 0; i < n; ++i) offset[i + 1] += offset[i];
   const std::size_t m = offset[n];
   std::vector<std::uint32_t> partner(m);
   std::vector<std::int8_t> image_x(periodic ? m : 0), image_y(periodic ? m : 0);
-#pragma omp parallel for schedule(static) if (worth_parallel(n)) num_threads(thread_count(opt.threads))
-  for (std::size_t i = 0; i < n; ++i) {
+  parallel_for(n, opt.threads, [&](std::size_t i) {
     std::uint32_t* out = partner.data() + offset[i];
     std::uint32_t k = 0;
     if (!periodic) {
       for_each_neighbour(p, grid, opt.wrap, opt.skin, bonds, static_cast<std::uint32_t>(i),
                          [&](std::uint32_t j, int, int) { out[k++] = j; });
       std::sort(out, out + k);
-      continue;
+      return;
     }
     std::vector<Neighbour> near;
     for_each_neighbour(p, grid, opt.wrap, opt.skin, bonds, static_cast<std::uint32_t>(i), [&](std::uint32_t j, int sx, int sy) {
@@ -93,15 +91,14 @@ void rebuild_contact_list(const Particles& p, const ContactListOptions& opt,
       image_y[offset[i] + k] = e.sy;
       ++k;
     }
-  }
+  });
 
   // Carry history over: old and new pairs of i are both sorted by j, so one merge walk per i.
   std::vector<double> tangential(opt.tangential_history ? m : 0, 0.0);
   std::vector<double> rolling(opt.rolling_history ? m : 0, 0.0);
   const bool had_list = list.offset.size() == n + 1;
   if (had_list && (opt.tangential_history || opt.rolling_history)) {
-#pragma omp parallel for schedule(static) if (worth_parallel(n)) num_threads(thread_count(opt.threads))
-    for (std::size_t i = 0; i < n; ++i) {
+    parallel_for(n, opt.threads, [&](std::size_t i) {
       std::uint32_t a = list.offset[i];
       const std::uint32_t a_end = list.offset[i + 1];
       for (std::uint32_t b = offset[i]; b < offset[i + 1] && a < a_end; ++b) {
@@ -111,7 +108,7 @@ void rebuild_contact_list(const Particles& p, const ContactListOptions& opt,
           if (opt.rolling_history && !list.rolling.empty()) rolling[b] = list.rolling[a];
         }
       }
-    }
+    });
   }
 
   list.offset = std::move(offset);

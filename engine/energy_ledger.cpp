@@ -256,25 +256,21 @@ void ledger_before_forces(EnergyLedger& ledger, const Particles& p, const PairTa
   constexpr std::size_t kSums = 1 + kContactFlowCount;
   std::vector<double> sums(kSums * blocks, 0.0);
   const bool periodic = list.periodic();
-#pragma omp parallel for schedule(static) if (worth_parallel(n)) num_threads(thread_count(threads))
-  for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(blocks); ++bb) {
-    const auto b = static_cast<std::size_t>(bb);
+  parallel_for(blocks, threads, [&](std::size_t b) {
     if (periodic) split_block<true>(ledger, p, table, list, walls, dt, b, &sums[kSums * b]);
     else split_block<false>(ledger, p, table, list, walls, dt, b, &sums[kSums * b]);
-  }
+  }, n);
   std::swap(ledger.bond_contacts, ledger.last_bond_contacts);
   ledger.bond_contacts.resize(bonds.size());
   ledger.bond_energy.resize(bonds.size());
   std::vector<double> bond_flow(kContactFlowCount * bonds.size(), 0.0);
   const bool had_last = ledger.last_bond_contacts.size() == bonds.size();
-#pragma omp parallel for schedule(static) if (worth_parallel(bonds.size())) num_threads(thread_count(threads))
-  for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(bonds.size()); ++bb) {
-    const auto b = static_cast<std::size_t>(bb);
+  parallel_for(bonds.size(), threads, [&](std::size_t b) {
     const Split split = split_bond(p, table, bonds, b, dt, cell);
     add_contact_books(p, walls, had_last ? &ledger.last_bond_contacts[b] : nullptr, &split, dt, &bond_flow[kContactFlowCount * b]);
     ledger.bond_contacts[b] = split.c;
     ledger.bond_energy[b] = split.energy;
-  }
+  });
   ledger.now.elastic_contacts = 0;
   std::array<double, kContactFlowCount> flow{};
   for (std::size_t b = 0; b < blocks; ++b) {
@@ -297,9 +293,7 @@ void ledger_after_update(EnergyLedger& ledger, const Particles& p, const WallSet
   // per block: kinetic energy, then the flows' increments
   constexpr std::size_t kSums = 1 + kFlowCount;
   std::vector<double> sums(kSums * blocks, 0.0);
-#pragma omp parallel for schedule(static) if (worth_parallel(n)) num_threads(thread_count(threads))
-  for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(blocks); ++bb) {
-    const auto b = static_cast<std::size_t>(bb);
+  parallel_for(blocks, threads, [&](std::size_t b) {
     double s[kSums] = {};  // in locals: neighbouring blocks' sums share a cache line
     double* flow = s + 1;
     for (const LedgerContact& c : ledger.blocks[b]) add_contact_flows(ledger, p, walls, c, dt, flow);
@@ -321,7 +315,7 @@ void ledger_after_update(EnergyLedger& ledger, const Particles& p, const WallSet
       if (mask & kMoveOmega) flow[kFlowMotion] += 0.5 * p.inertia[q] * (p.omega[q] * p.omega[q] - w0 * w0) - p.torque[q] * v.w * dt;
     }
     std::copy(s, s + kSums, &sums[kSums * b]);
-  }
+  }, n);
   std::array<double, kFlowCount> step{};
   for (const LedgerContact& c : ledger.bond_contacts) add_contact_flows(ledger, p, walls, c, dt, step.data());
   double kinetic = 0;

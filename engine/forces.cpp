@@ -125,10 +125,7 @@ void add_bond_cell_sums(const Particles& p, const PairTable& table, const BondLi
 void compute_bond_forces(const Particles& p, const PairTable& table, BondList& bonds, double dt, int threads,
                          const CellFrame* cell) {
   using contact::LinearBond;
-  const auto nb = static_cast<std::int64_t>(bonds.size());
-#pragma omp parallel for schedule(static) if (worth_parallel(bonds.size())) num_threads(thread_count(threads))
-  for (std::int64_t bb = 0; bb < nb; ++bb) {
-    const auto b = static_cast<std::size_t>(bb);
+  parallel_for(bonds.size(), threads, [&](std::size_t b) {
     const std::uint32_t i = bonds.i[b], j = bonds.j[b];
     const BondEvaluation e = evaluate_bond(p, table, bonds, b, dt, cell, bonds.tangential[b], bonds.rolling[b]);
     const contact::PairForce& f = e.f;
@@ -138,7 +135,7 @@ void compute_bond_forces(const Particles& p, const PairTable& table, BondList& b
     bonds.tj[b] = -p.radius[j] * f.f_t - f.m_roll;
     const auto& strength = table(p.material[i], p.material[j]).get<LinearBond>();
     if (-f.f_n > strength.tensile_strength || std::abs(f.f_t) > strength.shear_strength) bonds.broken[b] = 1;
-  }
+  });
 }
 
 }  // namespace dssi

@@ -27,8 +27,8 @@ double integrate_leapfrog(Particles& p, const ContactList& list, const BondList&
                           const StepLoads& loads, const StepMotion& motion, Gravity g, double dt, int threads) {
   const auto n = static_cast<std::int64_t>(p.size());
   double max_d2 = 0;
-#pragma omp parallel for schedule(static) reduction(max : max_d2) if (worth_parallel(p.size())) num_threads(thread_count(threads))
-  for (std::int64_t ii = 0; ii < n; ++ii) {
+  // particle i's update; returns its squared displacement since the list was built
+  auto update = [&](std::int64_t ii) -> double {
     const auto i = static_cast<std::size_t>(ii);
     double fx = p.fx[i], fy = p.fy[i], t = p.torque[i];
     for (std::uint32_t k = list.by_partner_offset[i]; k < list.by_partner_offset[i + 1]; ++k) {
@@ -83,7 +83,13 @@ double integrate_leapfrog(Particles& p, const ContactList& list, const BondList&
       if (mask & kMoveUy) p.y[i] = p.y0[i] + motion.uy[grp];
     }
     const double ex = p.x[i] - list.x_built[i], ey = p.y[i] - list.y_built[i];
-    max_d2 = std::max(max_d2, ex * ex + ey * ey);
+    return ex * ex + ey * ey;
+  };
+  if (run_parallel(p.size(), threads)) {
+#pragma omp parallel for schedule(static) reduction(max : max_d2) num_threads(thread_count(threads))
+    for (std::int64_t ii = 0; ii < n; ++ii) max_d2 = std::max(max_d2, update(ii));
+  } else {
+    for (std::int64_t ii = 0; ii < n; ++ii) max_d2 = std::max(max_d2, update(ii));
   }
   return max_d2;
 }

@@ -66,7 +66,7 @@ void lane_contact_forces(Particles& p, const PairTable& table, ContactList& list
   a.k_n = k_n, a.c_n = c_n, a.k_t = k_t, a.c_t = c_t, a.mu_t = mu_t, a.mu_r = mu_r;
   a.dt = dt;
   a.threads = thread_count(threads);
-  a.parallel = worth_parallel(n);
+  a.parallel = run_parallel(n, threads);
   kEntry(a, LaneLaw{kFriction, kRolling, kDamping, uniform});
 }
 

@@ -23,7 +23,7 @@ struct LaneArgs {
   const double *k_n, *c_n, *k_t, *c_t, *mu_t, *mu_r;
   double dt = 0;
   int threads = 1;
-  bool parallel = false;  // spread the blocks over `threads`
+  bool parallel = false;  // spread the blocks over `threads` (run_parallel, engine/parallel.hpp)
 };
 
 // Which law: friction (linear Coulomb spring), rolling (constant), damping (dashpots), uniform

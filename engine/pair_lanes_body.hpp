@@ -248,11 +248,16 @@ void block_pass(const LaneArgs& a, std::size_t begin, std::size_t end) {
 template <bool kFriction, bool kRolling, bool kDamping, bool kUniform>
 void contact_forces(const LaneArgs& a) {
   const auto blocks = static_cast<std::int64_t>((a.n + a.block - 1) / a.block);
-#pragma omp parallel for schedule(static) if (a.parallel) num_threads(a.threads)
-  for (std::int64_t b = 0; b < blocks; ++b) {
+  auto pass = [&](std::int64_t b) {
     const std::size_t begin = static_cast<std::size_t>(b) * a.block;
     const std::size_t end = a.n < begin + a.block ? a.n : begin + a.block;
     block_pass<kFriction, kRolling, kDamping, kUniform>(a, begin, end);
+  };
+  if (a.parallel) {  // no OpenMP construct otherwise (engine/parallel.hpp, run_parallel)
+#pragma omp parallel for schedule(static) num_threads(a.threads)
+    for (std::int64_t b = 0; b < blocks; ++b) pass(b);
+  } else {
+    for (std::int64_t b = 0; b < blocks; ++b) pass(b);
   }
 }
 

@@ -228,13 +228,12 @@ void contact_forces(Particles& p, const PairTable& table, ContactList& list, dou
       list.offset.data(), list.split.data(), list.slot_base.data(), list.partner.data(),
       list.fj_x.data(),   list.fj_y.data(),  list.tj.data(),        p.fx.data(),
       p.fy.data(),        p.torque.data(),   list.cell_sums.data()};
-#pragma omp parallel for schedule(static) if (worth_parallel(n)) num_threads(thread_count(threads))
-  for (std::int64_t b = 0; b < blocks; ++b) {
-    const std::size_t begin = static_cast<std::size_t>(b) * block;
+  parallel_for(static_cast<std::size_t>(blocks), threads, [&](std::size_t b) {
+    const std::size_t begin = b * block;
     const std::size_t end = std::min(n, begin + block);
-    if constexpr (contact::has_mixed_slot<L>) flattened_block(pass, begin, end, static_cast<std::size_t>(b));
-    else pass(begin, end, static_cast<std::size_t>(b));
-  }
+    if constexpr (contact::has_mixed_slot<L>) flattened_block(pass, begin, end, b);
+    else pass(begin, end, b);
+  }, n);
 }
 
 // One kernel per combination of the registry's models: normal x (tangential models + Mixed) x

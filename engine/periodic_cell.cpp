@@ -47,11 +47,10 @@ GridWrap wrap_particles(CellState& c, Particles& p, double search_cell, int thre
     wrap.length[a] = c.length[a];
   }
   const std::size_t n = p.size();
-#pragma omp parallel for schedule(static) if (worth_parallel(n)) num_threads(thread_count(threads))
-  for (std::size_t i = 0; i < n; ++i) {
+  parallel_for(n, threads, [&](std::size_t i) {
     if (wrap.axis[0]) wrap_coordinate(wrap.lower[0], wrap.length[0], p.x[i], c.image_x[i]);
     if (wrap.axis[1]) wrap_coordinate(wrap.lower[1], wrap.length[1], p.y[i], c.image_y[i]);
-  }
+  });
   return wrap;
 }
 
@@ -63,8 +62,12 @@ void wrap_crossings(CellState& c, Particles& p, ContactList& list, int threads) 
     return (wx && !(p.x[i] >= lo[0] && p.x[i] < hi[0])) || (wy && !(p.y[i] >= lo[1] && p.y[i] < hi[1]));
   };
   int crossed = 0;
-#pragma omp parallel for schedule(static) reduction(| : crossed) if (worth_parallel(n)) num_threads(thread_count(threads))
-  for (std::size_t i = 0; i < n; ++i) crossed |= outside(i) ? 1 : 0;
+  if (run_parallel(n, threads)) {
+#pragma omp parallel for schedule(static) reduction(| : crossed) num_threads(thread_count(threads))
+    for (std::size_t i = 0; i < n; ++i) crossed |= outside(i) ? 1 : 0;
+  } else {
+    for (std::size_t i = 0; i < n; ++i) crossed |= outside(i) ? 1 : 0;
+  }
   if (!crossed) return;
   // rare: a particle or two a step, done in index order
   for (std::size_t i = 0; i < n; ++i) {
@@ -138,13 +141,12 @@ void deform_cell(CellState& c, Particles& p, ContactList& list, double dt, int t
   const double cx = c.centre[0], cy = c.centre[1], sx = scale[0], sy = scale[1];
   const std::size_t n = p.size();
   // every particle moves with the cell, fixed ones too: their velocity is relative to it
-#pragma omp parallel for schedule(static) if (worth_parallel(n)) num_threads(thread_count(threads))
-  for (std::size_t i = 0; i < n; ++i) {
+  parallel_for(n, threads, [&](std::size_t i) {
     p.x[i] = cx + (p.x[i] - cx) * sx;
     p.y[i] = cy + (p.y[i] - cy) * sy;
     list.x_built[i] = cx + (list.x_built[i] - cx) * sx;
     list.y_built[i] = cy + (list.y_built[i] - cy) * sy;
-  }
+  });
   for (int a = 0; a < 2; ++a) c.length[a] *= scale[a];
 }
 

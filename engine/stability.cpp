@@ -90,10 +90,14 @@ Overlap deepest_initial_overlap(const Particles& p, const ContactList& list, std
 std::optional<std::size_t> first_non_finite(const Particles& p, int threads) {
   const std::size_t n = p.size();
   std::size_t first = n;
-#pragma omp parallel for schedule(static) reduction(min : first) if (worth_parallel(n)) num_threads(thread_count(threads))
-  for (std::size_t i = 0; i < n; ++i) {
-    const double s = p.x[i] + p.y[i] + p.vx[i] + p.vy[i] + p.omega[i] + p.theta[i];
-    if (!std::isfinite(s)) first = std::min(first, i);
+  auto finite = [&p](std::size_t i) { return std::isfinite(p.x[i] + p.y[i] + p.vx[i] + p.vy[i] + p.omega[i] + p.theta[i]); };
+  if (run_parallel(n, threads)) {
+#pragma omp parallel for schedule(static) reduction(min : first) num_threads(thread_count(threads))
+    for (std::size_t i = 0; i < n; ++i)
+      if (!finite(i)) first = std::min(first, i);
+  } else {
+    for (std::size_t i = 0; i < n && first == n; ++i)
+      if (!finite(i)) first = i;
   }
   if (first == n) return std::nullopt;
   return first;

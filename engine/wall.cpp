@@ -132,9 +132,7 @@ void wall_contact_forces(Particles& p, const PairTable& table, WallSet& set, dou
     partial[kSums * e + 3] = kNone;
     partial[kSums * e + 4] = -kNone;
   }
-#pragma omp parallel for schedule(static) if (worth_parallel(n)) num_threads(thread_count(threads))
-  for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(blocks); ++bb) {
-    const auto b = static_cast<std::size_t>(bb);
+  parallel_for(blocks, threads, [&](std::size_t b) {
     double* reaction = &partial[kSums * m * b];
     for (std::size_t i = b * kReactionBlock; i < std::min(n, (b + 1) * kReactionBlock); ++i) {
       if (p.fixed[i]) continue;
@@ -168,7 +166,7 @@ void wall_contact_forces(Particles& p, const PairTable& table, WallSet& set, dou
           });
       }
     }
-  }
+  }, n);
   for (std::size_t k = 0; k < m; ++k) {
     double fx = 0, fy = 0, stiffness = 0, lo = kNone, hi = -kNone;
     for (std::size_t b = 0; b < blocks; ++b) {
