@@ -2,28 +2,20 @@
 // bit for bit, for every law the lanes cover and every lane width the CPU runs.
 #include <doctest/doctest.h>
 
-#include <cstring>
 #include <random>
 #include <string>
 
 #include "scene_builder.hpp"
+#include "state_hash.hpp"
 
 using namespace dssi;
 
 namespace {
 
+// the particles' state and the pairs' tangential history
 std::uint64_t state_hash(const World& w) {
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the raw bits
-  auto mix = [&](const std::vector<double>& v) {
-    for (double d : v) {
-      std::uint64_t b;
-      std::memcpy(&b, &d, sizeof b);
-      h = (h ^ b) * 1099511628211ull;
-    }
-  };
-  const Particles& p = w.particles();
-  for (const auto* v : {&p.x, &p.y, &p.theta, &p.vx, &p.vy, &p.omega, &p.fx, &p.fy, &p.torque}) mix(*v);
-  mix(w.contacts().tangential);
+  std::uint64_t h = test::state_hash(w.particles());
+  test::fnv_mix(h, w.contacts().tangential);
   return h;
 }
 

@@ -3,27 +3,16 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
-#include <cstring>
 #include <random>
 
 #include "scene_builder.hpp"
+#include "state_hash.hpp"
 
 using namespace dssi;
 
 namespace {
 
-std::uint64_t state_hash(const Particles& p) {
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the raw bits
-  auto mix = [&](const std::vector<double>& v) {
-    for (double d : v) {
-      std::uint64_t b;
-      std::memcpy(&b, &d, sizeof b);
-      h = (h ^ b) * 1099511628211ull;
-    }
-  };
-  for (const auto* v : {&p.x, &p.y, &p.theta, &p.vx, &p.vy, &p.omega, &p.fx, &p.fy, &p.torque}) mix(*v);
-  return h;
-}
+using test::state_hash;
 
 std::uint64_t run_with_threads(int threads, int steps, bool spatial_order = false) {
   Scene s = test::settling_bed(60, 40);
