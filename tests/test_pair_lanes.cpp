@@ -73,7 +73,7 @@ Scene lane_bed(const LawCase& c) {
 
 }  // namespace
 
-TEST_CASE("the lane kernels run every covered law to the scalar kernel's bits, at every lane width") {
+TEST_CASE("the lane kernels run every covered law to the scalar kernel's bits at every lane width") {
   const PairLanes widths[] = {PairLanes::sse2, PairLanes::avx2, PairLanes::avx512};
   const int steps = 1200;
   int compared = 0;
@@ -103,7 +103,7 @@ TEST_CASE("the lane kernels run every covered law to the scalar kernel's bits, a
   CHECK(compared >= 16);  // at least the SSE2 lanes, which every x86-64 CPU has
 }
 
-TEST_CASE("a world starts scalar, and laws the lanes do not cover stay scalar when lanes are asked for") {
+TEST_CASE("a world starts scalar - and laws the lanes do not cover stay scalar when lanes are asked for") {
   Scene s = lane_bed({true, true, true, false});
   CHECK(World(s, 1).pair_lanes() == PairLanes::scalar);
   {
