@@ -16,8 +16,10 @@ cp experiments/bench/bed.yaml "$work/full.yaml"
 sed -e 's/mu_r: 0.1, rolling: constant/mu_r: 0/' experiments/bench/bed.yaml >"$work/friction.yaml"
 sed -e 's/mu_t: 0.4, mu_r: 0.1, rolling: constant/mu_t: 0, mu_r: 0/' experiments/bench/bed.yaml >"$work/frictionless.yaml"
 lanes="scalar"
+# a one-step run per width: refused where the CPU lacks it
+sed -e 's/^steps: .*/steps: 1/' "$work/full.yaml" >"$work/probe.yaml"
 for l in sse2 avx2 avx512; do
-  "$dssi" run "$work/full.yaml" -o "$work/probe" --lanes "$l" >/dev/null 2>&1 && lanes="$lanes $l"
+  "$dssi" run "$work/probe.yaml" -o "$work/probe" --lanes "$l" >/dev/null 2>&1 && lanes="$lanes $l"
 done
 for r in $(seq 1 "$reps"); do
   for scene in full friction frictionless; do
