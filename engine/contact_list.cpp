@@ -135,13 +135,6 @@ void rebuild_contact_list(const Particles& p, const ContactListOptions& opt,
   for (std::size_t i = 0; i < n; ++i)
     for (std::uint32_t c = split[i]; c < list.offset[i + 1]; ++c) ++t_offset[list.partner[c] + 1];
   for (std::size_t i = 0; i < n; ++i) t_offset[i + 1] += t_offset[i];
-  std::vector<std::uint32_t> reached_from((n + (std::size_t{1} << bits) - 1) >> bits);
-  for (std::size_t b = 0; b < reached_from.size(); ++b) reached_from[b] = static_cast<std::uint32_t>(b);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::uint32_t c = split[i]; c < list.offset[i + 1]; ++c) {
-      auto& from = reached_from[list.partner[c] >> bits];
-      from = std::min(from, static_cast<std::uint32_t>(i >> bits));
-    }
   std::vector<std::uint32_t> by_partner(slots);
   {
     std::vector<std::uint32_t> fill(t_offset.begin(), t_offset.end() - 1);
@@ -167,7 +160,6 @@ void rebuild_contact_list(const Particles& p, const ContactListOptions& opt,
   list.slot_base = std::move(slot_base);
   list.by_partner_offset = std::move(t_offset);
   list.by_partner = std::move(by_partner);
-  list.reached_from = std::move(reached_from);
   list.fj_x.assign(slots, 0.0);
   list.fj_y.assign(slots, 0.0);
   list.tj.assign(slots, 0.0);

@@ -53,9 +53,6 @@ struct ContactList {
   std::vector<double> fj_x, fj_y, tj;
   // transposed index: slots of the remote pairs in which particle j is the partner, ascending
   std::vector<std::uint32_t> by_partner_offset, by_partner;
-  // per block: the lowest block that owns a pair reaching into it (itself if none), so the
-  // earliest point of the force pass after which its particles may move (BlockUpdate)
-  std::vector<std::uint32_t> reached_from;
   // positions at the last build, for the skin criterion
   std::vector<double> x_built, y_built;
   std::uint64_t builds = 0;

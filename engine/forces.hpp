@@ -4,7 +4,6 @@
 // when j is in the same block (only that block's thread touches them), and otherwise into the
 // pair's slot, gathered later in a fixed order. No atomics, no critical sections, no dependence
 // on the thread count (engine/contact_list.hpp).
-#include <cstddef>
 #include <vector>
 
 #include "engine/bond_list.hpp"
@@ -16,23 +15,8 @@
 
 namespace dssi {
 
-// What the force pass may do to a block's particles as soon as every pair that reaches them is
-// done: their leapfrog update (engine/integrate.hpp), while the block is still in cache, and
-// with no second parallel region. run(context, begin, end) returns the block's largest squared
-// displacement since the list was built. A block that a pair of another thread's blocks reaches
-// (ContactList::reached_from) waits until every thread's forces are done. The pass, not the
-// update, may be fused only where nothing else adds to the forces after it (no walls, no energy
-// ledger, no periodic cell, the scalar pairs); the bonds' forces are computed before it.
-struct BlockUpdate {
-  double (*run)(const void* context, std::size_t begin, std::size_t end) = nullptr;
-  const void* context = nullptr;
-  double seconds = 0;  // out: the first thread's time in run(), this step
-};
-
-// The contact force pass; with `update` non-null, the update fused into it (open scenes and
-// scalar pairs only), returning the largest squared displacement, and 0 without.
-using ContactForceFn = double (*)(Particles& p, const PairTable& table, ContactList& list,
-                                  double dt, int threads, BlockUpdate* update);
+using ContactForceFn = void (*)(Particles& p, const PairTable& table, ContactList& list,
+                                double dt, int threads);
 
 // The contact kernel specialised on the given physics, chosen once per run; `periodic`: the
 // kernel of a periodic cell (images, streaming velocities, the cell's sums).

@@ -22,20 +22,14 @@ struct Gravity {
   double x = 0, y = 0;
 };
 
-// Particle i's update, for the whole-list pass below and for the force pass's fused blocks
-// (engine/forces.hpp, BlockUpdate): one definition, so that both give the same bits.
 template <bool kBonds, bool kMotion>
-struct LeapfrogUpdate {
-  Particles& p;
-  const ContactList& list;
-  const BondList& bonds;
-  const StepLoads& loads;
-  const StepMotion& motion;
-  Gravity g;
-  double dt;
-
-  // returns i's squared displacement since the list was built
-  [[gnu::always_inline]] double operator()(std::size_t i) const {
+double integrate_leapfrog(Particles& p, const ContactList& list, const BondList& bonds,
+                          const StepLoads& loads, const StepMotion& motion, Gravity g, double dt, int threads) {
+  const auto n = static_cast<std::int64_t>(p.size());
+  double max_d2 = 0;
+  // particle i's update; returns its squared displacement since the list was built
+  auto update = [&](std::int64_t ii) -> double {
+    const auto i = static_cast<std::size_t>(ii);
     double fx = p.fx[i], fy = p.fy[i], t = p.torque[i];
     for (std::uint32_t k = list.by_partner_offset[i]; k < list.by_partner_offset[i + 1]; ++k) {
       const std::uint32_t c = list.by_partner[k];
@@ -90,28 +84,12 @@ struct LeapfrogUpdate {
     }
     const double ex = p.x[i] - list.x_built[i], ey = p.y[i] - list.y_built[i];
     return ex * ex + ey * ey;
-  }
-
-  // the particles [begin, end) of one block: its largest squared displacement
-  static double block(const void* self, std::size_t begin, std::size_t end) {
-    const auto& u = *static_cast<const LeapfrogUpdate*>(self);
-    double max_d2 = 0;
-    for (std::size_t i = begin; i < end; ++i) max_d2 = std::max(max_d2, u(i));
-    return max_d2;
-  }
-};
-
-template <bool kBonds, bool kMotion>
-double integrate_leapfrog(Particles& p, const ContactList& list, const BondList& bonds,
-                          const StepLoads& loads, const StepMotion& motion, Gravity g, double dt, int threads) {
-  const auto n = static_cast<std::int64_t>(p.size());
-  double max_d2 = 0;
-  const LeapfrogUpdate<kBonds, kMotion> update{p, list, bonds, loads, motion, g, dt};
+  };
   if (run_parallel(p.size(), threads)) {
 #pragma omp parallel for schedule(static) reduction(max : max_d2) num_threads(thread_count(threads))
-    for (std::int64_t ii = 0; ii < n; ++ii) max_d2 = std::max(max_d2, update(static_cast<std::size_t>(ii)));
+    for (std::int64_t ii = 0; ii < n; ++ii) max_d2 = std::max(max_d2, update(ii));
   } else {
-    for (std::int64_t ii = 0; ii < n; ++ii) max_d2 = std::max(max_d2, update(static_cast<std::size_t>(ii)));
+    for (std::int64_t ii = 0; ii < n; ++ii) max_d2 = std::max(max_d2, update(ii));
   }
   return max_d2;
 }

@@ -2,7 +2,6 @@
 
 #include <bit>
 #include <cstdint>
-#include <stdexcept>
 #include <type_traits>
 
 #include "engine/pair_lanes_args.hpp"
@@ -26,13 +25,12 @@ using LaneLawOf = contact::Law<contact::LinearNormal, std::conditional_t<kFricti
                                std::conditional_t<kRolling, contact::ConstantRolling, contact::NoRolling>, kDamping>;
 
 template <EntryFn kEntry, bool kFriction, bool kRolling, bool kDamping>
-double lane_contact_forces(Particles& p, const PairTable& table, ContactList& list, double dt, int threads,
-                           BlockUpdate* update) {
-  // World fuses the update into the scalar pass only: the lanes stay a pass of their own
-  if (update) throw std::logic_error("the lane kernels do not fuse the update into the force pass");
+void lane_contact_forces(Particles& p, const PairTable& table, ContactList& list, double dt, int threads) {
   const std::size_t pairs = table.n * table.n;
-  if (table.n > kMaxLaneMaterials || (kFriction && list.tangential.size() != list.size()))
-    return pair_pass::contact_forces<LaneLawOf<kFriction, kRolling, kDamping>, false>(p, table, list, dt, threads, nullptr);
+  if (table.n > kMaxLaneMaterials || (kFriction && list.tangential.size() != list.size())) {
+    pair_pass::contact_forces<LaneLawOf<kFriction, kRolling, kDamping>, false>(p, table, list, dt, threads);
+    return;
+  }
   constexpr std::size_t kMax = kMaxLaneMaterials * kMaxLaneMaterials;
   double k_n[kMax], c_n[kMax], k_t[kMax], c_t[kMax], mu_t[kMax], mu_r[kMax];
   bool uniform = true;
@@ -70,7 +68,6 @@ double lane_contact_forces(Particles& p, const PairTable& table, ContactList& li
   a.threads = thread_count(threads);
   a.parallel = run_parallel(n, threads);
   kEntry(a, LaneLaw{kFriction, kRolling, kDamping, uniform});
-  return 0;
 }
 
 template <EntryFn kEntry>

@@ -6,7 +6,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <stdexcept>
 #include <utility>
 
 #include "engine/contact/law.hpp"
@@ -217,76 +216,8 @@ template <class L, bool kPeriodic>
   pass(begin, end, block);
 }
 
-// The force pass with each block's update fused in (BlockUpdate). The blocks are split into one
-// contiguous run per thread; a thread updates each of its blocks right after the block's pairs,
-// unless a pair owned by an earlier thread's block reaches it: such a block waits for the
-// barrier, as its particles' state is still being read and its slots written; then all threads
-// share the waiting blocks' updates. Pairs run from a
-// block into later blocks only (i < j), so within one thread the order alone keeps this safe.
-// Every particle's update sees the same sums as in separate passes: the same bits.
-template <class Pass>
-double forces_with_update(const Pass& pass, const ContactList& list, std::size_t n, std::size_t blocks,
-                          int threads, BlockUpdate& update) {
-  const std::size_t block = std::size_t{1} << list.block_bits;
-  const std::uint32_t* reached_from = list.reached_from.data();
-  // blocks [first, last) of one thread: pairs, then the updates that may run at once
-  auto run = [&](std::size_t first, std::size_t last, bool timed, double& max_d2) {
-    double spent = 0;
-    for (std::size_t b = first; b < last; ++b) {
-      const std::size_t begin = b * block, end = std::min(n, begin + block);
-      pass(begin, end, b);
-      if (reached_from[b] < first) continue;
-      const double t0 = timed ? omp_get_wtime() : 0;
-      max_d2 = std::max(max_d2, update.run(update.context, begin, end));
-      if (timed) spent += omp_get_wtime() - t0;
-    }
-    return spent;
-  };
-  // after the barrier, the particles of the blocks that waited, shared out evenly over all
-  // threads: thread t of `teams` takes its share of them in block order
-  auto run_waiting = [&](std::size_t t, std::size_t teams, double& max_d2) {
-    auto for_each_waiting = [&](auto&& fn) {
-      for (std::size_t owner = 1; owner < teams; ++owner) {
-        const std::size_t first = blocks * owner / teams, last = blocks * (owner + 1) / teams;
-        for (std::size_t b = first; b < last; ++b)
-          if (reached_from[b] < first && !fn(b * block, std::min(n, b * block + block))) return;
-      }
-    };
-    std::size_t waiting = 0;
-    for_each_waiting([&](std::size_t begin, std::size_t end) { return (waiting += end - begin), true; });
-    const std::size_t lo = waiting * t / teams, hi = waiting * (t + 1) / teams;
-    std::size_t at = 0;  // the first particle of this block among the waiting ones
-    for_each_waiting([&](std::size_t begin, std::size_t end) {
-      const std::size_t a = std::max(at, lo), z = std::min(at + (end - begin), hi);
-      if (a < z) max_d2 = std::max(max_d2, update.run(update.context, begin + (a - at), begin + (z - at)));
-      at += end - begin;
-      return at < hi;
-    });
-  };
-  double max_d2 = 0;
-  if (!run_parallel(n, threads)) {
-    update.seconds = run(0, blocks, true, max_d2);
-    return max_d2;
-  }
-  double seconds = 0;
-#pragma omp parallel num_threads(thread_count(threads)) reduction(max : max_d2)
-  {
-    const auto t = static_cast<std::size_t>(omp_get_thread_num());
-    const auto teams = static_cast<std::size_t>(omp_get_num_threads());
-    const std::size_t first = blocks * t / teams, last = blocks * (t + 1) / teams;
-    const double spent = run(first, last, t == 0, max_d2);
-#pragma omp barrier
-    const double t0 = omp_get_wtime();
-    run_waiting(t, teams, max_d2);
-    if (t == 0) seconds = spent + (omp_get_wtime() - t0);
-  }
-  update.seconds = seconds;
-  return max_d2;
-}
-
 template <class L, bool kPeriodic>
-double contact_forces(Particles& p, const PairTable& table, ContactList& list, double dt, int threads,
-                      BlockUpdate* update) {
+void contact_forces(Particles& p, const PairTable& table, ContactList& list, double dt, int threads) {
   const std::size_t n = p.size();
   const std::size_t block = std::size_t{1} << list.block_bits;
   const auto blocks = static_cast<std::int64_t>((n + block - 1) / block);
@@ -297,20 +228,12 @@ double contact_forces(Particles& p, const PairTable& table, ContactList& list, d
       list.offset.data(), list.split.data(), list.slot_base.data(), list.partner.data(),
       list.fj_x.data(),   list.fj_y.data(),  list.tj.data(),        p.fx.data(),
       p.fy.data(),        p.torque.data(),   list.cell_sums.data()};
-  auto block_pass = [&](std::size_t begin, std::size_t end, std::size_t b) {
-    if constexpr (contact::has_mixed_slot<L>) flattened_block(pass, begin, end, b);
-    else pass(begin, end, b);
-  };
-  if (update) {
-    // a periodic cell's step does more between the forces and the update (World::fuses_update)
-    if constexpr (kPeriodic) throw std::logic_error("the periodic force pass does not fuse the update");
-    else return forces_with_update(block_pass, list, n, static_cast<std::size_t>(blocks), threads, *update);
-  }
   parallel_for(static_cast<std::size_t>(blocks), threads, [&](std::size_t b) {
     const std::size_t begin = b * block;
-    block_pass(begin, std::min(n, begin + block), b);
+    const std::size_t end = std::min(n, begin + block);
+    if constexpr (contact::has_mixed_slot<L>) flattened_block(pass, begin, end, b);
+    else pass(begin, end, b);
   }, n);
-  return 0;
 }
 
 // One kernel per combination of the registry's models: normal x (tangential models + Mixed) x

@@ -333,27 +333,6 @@ void World::sync_list_cell() {
   }
 }
 
-namespace {
-
-// The contact pass with the leapfrog update fused into its blocks (engine/forces.hpp,
-// BlockUpdate); returns the largest squared displacement since the list was built.
-template <bool kBonds, bool kMotion>
-double forces_and_update(ContactForceFn kernel, Particles& p, const PairTable& table, ContactList& list,
-                         const BondList& bonds, const StepLoads& loads, const StepMotion& motion, Gravity g, double dt,
-                         int threads, double& update_seconds) {
-  const LeapfrogUpdate<kBonds, kMotion> u{p, list, bonds, loads, motion, g, dt};
-  BlockUpdate update{&LeapfrogUpdate<kBonds, kMotion>::block, &u};
-  const double max_d2 = kernel(p, table, list, dt, threads, &update);
-  update_seconds = update.seconds;
-  return max_d2;
-}
-
-}  // namespace
-
-bool World::fuses_update() const {
-  return fuse_update_ && !scene_.energy && walls_.empty() && !cell_.any() && lanes_ == PairLanes::scalar;
-}
-
 void World::step() {
   const double dt = scene_.dt;
   const double t = time();
@@ -361,40 +340,24 @@ void World::step() {
   if (rebuild_) rebuild_contacts();
   double t1 = omp_get_wtime();
   const bool periodic = cell_.any();
-  const bool bonds = !bonds_.empty();
-  // the loads and prescribed motion are functions of time alone: ready before the forces, for a
-  // fused update
+  if (scene_.energy) ledger_before_forces(ledger_, p_, table_, list_, bonds_, walls_, periodic ? &list_.cell : nullptr, dt, threads_);
+  contact_kernel_(p_, table_, list_, dt, threads_);
+  if (!bonds_.empty()) compute_bond_forces(p_, table_, bonds_, dt, threads_, periodic ? &list_.cell : nullptr);
+  // the bonds' share of the cell's stress, on the branches their forces were computed on
+  double bond_sums[kCellSums] = {};
+  if (periodic && !bonds_.empty()) add_bond_cell_sums(p_, table_, bonds_, list_.cell, bond_sums);
+  if (!walls_.empty()) wall_contact_forces(p_, table_, walls_, dt, threads_);
+  double t2 = omp_get_wtime();
+
   evaluate_loads(scene_.loads, group_sizes_, t, loads_);
   const bool motion = !scene_.motions.empty();
   if (motion) evaluate_motion(scene_.motions, group_sizes_.size(), t, dt, motion_);
-  double max_d2 = 0;
-  double t2 = 0;
-  // the bonds' share of the cell's stress, on the branches their forces were computed on
-  double bond_sums[kCellSums] = {};
-  if (fuses_update()) {
-    // the bonds read the state of t_n and write their own slots only: safe before the pairs
-    if (bonds) compute_bond_forces(p_, table_, bonds_, dt, threads_, nullptr);
-    double update_seconds = 0;
-    // the update specialised on whether bonds and prescribed motion exist: [bonds][motion]
-    static constexpr decltype(&forces_and_update<false, false>) kFused[2][2] = {
-        {&forces_and_update<false, false>, &forces_and_update<false, true>},
-        {&forces_and_update<true, false>, &forces_and_update<true, true>}};
-    max_d2 = kFused[bonds][motion](contact_kernel_, p_, table_, list_, bonds_, loads_, motion_, scene_.gravity, dt,
-                                   threads_, update_seconds);
-    // the time inside the pass's updates counts as update, as where the passes are apart
-    t2 = omp_get_wtime() - update_seconds;
-  } else {
-    if (scene_.energy) ledger_before_forces(ledger_, p_, table_, list_, bonds_, walls_, periodic ? &list_.cell : nullptr, dt, threads_);
-    contact_kernel_(p_, table_, list_, dt, threads_, nullptr);
-    if (bonds) compute_bond_forces(p_, table_, bonds_, dt, threads_, periodic ? &list_.cell : nullptr);
-    if (periodic && bonds) add_bond_cell_sums(p_, table_, bonds_, list_.cell, bond_sums);
-    if (!walls_.empty()) wall_contact_forces(p_, table_, walls_, dt, threads_);
-    t2 = omp_get_wtime();
-    using Update = decltype(&integrate_leapfrog<false, false>);
-    static constexpr Update kUpdate[2][2] = {{&integrate_leapfrog<false, false>, &integrate_leapfrog<false, true>},
-                                             {&integrate_leapfrog<true, false>, &integrate_leapfrog<true, true>}};
-    max_d2 = kUpdate[bonds][motion](p_, list_, bonds_, loads_, motion_, scene_.gravity, dt, threads_);
-  }
+  const bool bonds = !bonds_.empty();
+  // the update specialised on whether bonds and prescribed motion exist: [bonds][motion]
+  using Update = decltype(&integrate_leapfrog<false, false>);
+  static constexpr Update kUpdate[2][2] = {{&integrate_leapfrog<false, false>, &integrate_leapfrog<false, true>},
+                                           {&integrate_leapfrog<true, false>, &integrate_leapfrog<true, true>}};
+  const double max_d2 = kUpdate[bonds][motion](p_, list_, bonds_, loads_, motion_, scene_.gravity, dt, threads_);
   if (!walls_.empty()) advance_walls(walls_, t, dt, scene_.thickness);
   if (scene_.energy) ledger_after_update(ledger_, p_, walls_, loads_, motion_, motion, scene_.gravity, dt, threads_);
   if (periodic) {

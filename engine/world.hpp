@@ -101,12 +101,6 @@ class World {
   void use_pair_lanes(PairLanes lanes);
   // The lanes the kernel runs in: scalar where none cover the physics (or the generic kernel).
   [[nodiscard]] PairLanes pair_lanes() const { return lanes_; }
-  // Whether the update runs inside the force pass, block by block (engine/forces.hpp,
-  // BlockUpdate): where nothing adds to the forces after the pairs and the bonds (no walls, no
-  // energy ledger, no periodic cell, scalar pairs). Either way gives the same bits;
-  // fuse_update(false) keeps the passes apart, for tests and measurements.
-  [[nodiscard]] bool fuses_update() const;
-  void fuse_update(bool on) { fuse_update_ = on; }
   // Threads for the steps to come: any count gives the same bits, so this may change mid-run.
   void set_threads(int threads) {
     threads_ = threads;
@@ -140,7 +134,6 @@ class World {
   double max_diameter_ = 0;
   ContactForceFn contact_kernel_ = nullptr;
   PairLanes lanes_ = PairLanes::scalar;
-  bool fuse_update_ = true;
   GroupIndex groups_;
   std::vector<std::uint32_t> group_sizes_;
   StepLoads loads_;

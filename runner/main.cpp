@@ -97,9 +97,6 @@ int main(int argc, char** argv) {
                 "run at --threads throughout, even where 1 thread would be faster (benchmarks)");
   run->add_flag("--generic-kernel", opt.generic_kernel,
                 "run the contact kernel with every slot compiled in (for benchmarks)");
-  run->add_flag("--separate-update", opt.separate_update,
-                "run the update as a pass of its own, not inside the force pass's blocks (for benchmarks: the "
-                "same results)");
   run->add_option("--lanes", opt.lanes,
                   "the contact kernel's SIMD lanes: scalar (the default: faster today), auto (the widest this CPU "
                   "has), sse2, avx2 or avx512; the same results in each")

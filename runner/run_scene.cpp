@@ -260,7 +260,6 @@ std::string summary_json(const RunSpec& spec, const World* w, const RunOutcome& 
     j.field("damping", f.damping).field("bonds", f.bonds);
     j.field("generic", generic || f.mixed(contact::kNormal));  // forced, or normal models mixed
     j.field("lanes", pair_lanes_name(w->pair_lanes()));
-    j.field("fused_update", w->fuses_update());
     j.end_object();
     write_inputs(j, spec, *w);
   }
@@ -391,7 +390,6 @@ RunOutcome run(RunSpec spec, const RunOptions& opt, const Checkpoint* resume) {
       world->use_pair_lanes(*lanes);
     }
     if (opt.generic_kernel) world->use_generic_kernel();
-    if (opt.separate_update) world->fuse_update(false);
     const World& w = *world;
     for (const auto& warning : spec.warnings) log->warn("{}: {}", spec.source, warning);
     if (opt.threads > omp_get_num_procs())
