@@ -216,6 +216,15 @@ template <class L, bool kPeriodic>
   pass(begin, end, block);
 }
 
+// The other kernels' block, as a function of its own: inlined into the OpenMP loop's body (as
+// GCC 12 chose), the full-physics block ran 1.2x slower (docs/performance.md, "The block as a
+// function of its own").
+template <class L, bool kPeriodic>
+[[gnu::noinline]] void separate_block(const BlockPass<L, kPeriodic>& pass, std::size_t begin, std::size_t end,
+                                      std::size_t block) {
+  pass(begin, end, block);
+}
+
 template <class L, bool kPeriodic>
 void contact_forces(Particles& p, const PairTable& table, ContactList& list, double dt, int threads) {
   const std::size_t n = p.size();
@@ -232,7 +241,7 @@ void contact_forces(Particles& p, const PairTable& table, ContactList& list, dou
     const std::size_t begin = b * block;
     const std::size_t end = std::min(n, begin + block);
     if constexpr (contact::has_mixed_slot<L>) flattened_block(pass, begin, end, b);
-    else pass(begin, end, b);
+    else separate_block(pass, begin, end, b);
   }, n);
 }
 
