@@ -217,8 +217,8 @@ template <class L, bool kPeriodic>
 }
 
 // The other kernels' block, as a function of its own: inlined into the OpenMP loop's body (as
-// GCC 12 chose), the full-physics block ran 1.2x slower (docs/performance.md, "The block as a
-// function of its own").
+// GCC 12 chose), the full-physics block ran 1.2x slower (docs/performance.md, "One region per
+// step, and the block as a function of its own").
 template <class L, bool kPeriodic>
 [[gnu::noinline]] void separate_block(const BlockPass<L, kPeriodic>& pass, std::size_t begin, std::size_t end,
                                       std::size_t block) {
