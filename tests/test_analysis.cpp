@@ -53,11 +53,69 @@ TEST_CASE("dominant frequency under creep: min_frequency ignores the slow part")
   // above 2 Hz the oscillation is the peak: within half a bin of 8x zero padding (1 / (32768 dt))
   const FrequencyEstimate e = dominant_frequency(s, 2.0);
   CHECK(std::abs(e.fft_hz - f) <= 0.5 / (32768 * 5e-4));
-  // zero crossings of the high-passed signal (minus its local quadratic over T = 0.5 s), read
-  // from t = T/2 on: the creep's residual is about T^4 y'''' / 700 <= 5.6e-6 there (y'''' =
-  // 3e-3 / 0.4^4 e^{-0.25/0.4}), 0.056 of the amplitude. It moves a crossing by at most
-  // 0.056 / (2 pi f) = 1.1 ms, and the first and last of a 0.7 s span by that: 0.3 %
-  CHECK(e.zero_crossing_hz == doctest::Approx(f).epsilon(0.003));
+  // zero crossings of the signal minus its spline of knot spacing h = 0.2 s: the creep's
+  // residual is of order h^4 y / 384 = 1e-7 at the start (y = 3e-3 / 0.4^4), 1e-3 of the
+  // amplitude; the LS spline's ends follow a little of the oscillation too (it passes 0.9 or
+  // more at f h = 1.58). A crossing moves by at most that fraction / (2 pi f), well under 1 ms
+  // over a 1.2 s span of crossings: 0.1 %
+  CHECK(e.zero_crossing_hz == doctest::Approx(f).epsilon(1e-3));
+}
+
+TEST_CASE("spline high-pass: cubic trends out exactly - slow sinusoids out and fast ones through") {
+  // 1.2 s at 2 kHz, knots 0.1 s apart (min_frequency 4 Hz)
+  const double h = 0.1;
+  Signal cubic;
+  for (int i = 0; i <= 2400; ++i) {
+    const double t = 5e-4 * i;
+    cubic.t.push_back(t);
+    cubic.y.push_back(-3e-2 + 4e-3 * t - 2e-3 * t * t + 1e-3 * t * t * t);
+  }
+  // a cubic lies in the spline space: what is left is rounding of the normal equations
+  for (const double r : spline_high_passed(cubic, h)) CHECK(std::abs(r) < 1e-15);
+  // a sinusoid's rms left after the fit, the worst of 7 phases; the bounds come from an
+  // independent implementation (numpy: the B-spline basis orthonormalised by QR), which gave
+  // 0.030-0.033 at f h = 0.3 and 0.928-0.971 at f h = 0.8
+  auto passed = [&](double fh) {
+    double worst_low = 1, worst_high = 0;
+    for (int k = 0; k < 7; ++k) {
+      Signal s = cubic;
+      for (std::size_t i = 0; i < s.t.size(); ++i) s.y[i] = std::sin(2 * kPi * fh / h * s.t[i] + 0.5 * k);
+      const std::vector<double> r = spline_high_passed(s, h);
+      double in = 0, out = 0;
+      for (std::size_t i = 0; i < r.size(); ++i) in += s.y[i] * s.y[i], out += r[i] * r[i];
+      worst_low = std::min(worst_low, std::sqrt(out / in));
+      worst_high = std::max(worst_high, std::sqrt(out / in));
+    }
+    return std::pair{worst_low, worst_high};
+  };
+  CHECK(passed(0.3).second < 0.035);
+  CHECK(passed(0.3).first > 0.028);
+  CHECK(passed(0.8).first > 0.92);
+  CHECK(passed(0.8).second < 0.975);
+}
+
+TEST_CASE("dominant frequency through a slip: the loaded bed's sudden settlement is not the ringing") {
+  // A foundation rings at 12 Hz (0.1 mm, zeta = 0.03) on a bed that creeps and, at 0.8 s, slips
+  // 0.8 mm in 0.12 s (a raised-cosine step): the shape of the spatial-order Table 3 beds'
+  // records (docs/physics.md, natural frequency). The old high-pass, a local quadratic 1 /
+  // min_frequency wide, left the slip's leakage above the ringing at 3.7-4.9 Hz.
+  const double f = 12.0, zeta = 0.03, w = 2 * kPi * f, wd = w * std::sqrt(1 - zeta * zeta);
+  Signal s;
+  for (int i = 0; i <= 2400; ++i) {
+    const double t = 0.3 + 5e-4 * i;
+    const double u = std::clamp((t - 0.8) / 0.12, 0.0, 1.0);
+    const double slip = -8e-4 * 0.5 * (1 - std::cos(kPi * u));
+    const double creep = -1e-3 * (1 - std::exp(-(t - 0.3) / 0.5));
+    s.t.push_back(t);
+    s.y.push_back(-0.028 + creep + slip + 1e-4 * std::exp(-zeta * w * (t - 0.3)) * std::sin(wd * (t - 0.3)));
+  }
+  const FrequencyEstimate e = dominant_frequency(s, 4.0);
+  // the slip's residual (a step 2.4 h wide) leaks into the spectrum; the peak stays within a
+  // tenth of the Rayleigh resolution 1 / T = 0.83 Hz of the damped frequency
+  CHECK(std::abs(e.fft_hz - wd / (2 * kPi)) < 0.083);
+  // (the zero crossings are not asserted: after 0.5 s the ringing has decayed to a third, below
+  // what a step 1.2 knot spacings wide leaves about the spline, and crossings count it; the FFT
+  // integrates over the window and is the estimate to read on such records)
 }
 
 TEST_CASE("steady response of a sinusoid on a quadratic trend - and windowing") {
@@ -75,6 +133,29 @@ TEST_CASE("steady response of a sinusoid on a quadratic trend - and windowing") 
   CHECK(r.amplitude == doctest::Approx(2.5e-5).epsilon(1e-9));
   CHECK(r.phase_deg == doctest::Approx(-0.7 * 180 / kPi).epsilon(1e-9));
   CHECK(r.frequency == doctest::Approx(1.92).epsilon(1e-8));
+}
+
+TEST_CASE("steady response at resonance: no free vibration read off the edge of a lobe") {
+  // Forced near its natural frequency (study 6's sweep at ratio 1), the record holds the forced
+  // sinusoid and a free vibration still decaying at nearly the same frequency, both inside
+  // 2 / T: the fit cannot tell them apart and takes no free vibration. The residual's "strongest
+  // other" component must then be a peak of its own, not the falling edge of the main lobe just
+  // outside 2 / T: there a parabola through three falling bins put a free vibration 0.016 Hz
+  // from the force, and the fit of two near-equal sinusoids blew up to 1.2 m. What is left of
+  // the free vibration leaks into the forced fit, so the amplitude is asserted only to its size.
+  const double f = 12.636, fn = 12.70, zeta = 0.02, t0 = 0.4, a = 3e-4, b = 5e-5;
+  const double wn = 2 * kPi * fn;
+  Signal s;
+  for (int i = 0; i <= 4000; ++i) {
+    const double t = 1.5 + 2.5e-4 * i;
+    s.t.push_back(t);
+    s.y.push_back(-0.03 - 2e-5 * (1 - std::exp(-t / 2.0)) + a * std::sin(2 * kPi * f * (t - t0) + 0.4) +
+                  b * std::exp(-zeta * wn * (t - 1.5)) * std::sin(wn * (t - 1.5)));
+  }
+  const SteadyResponse r = steady_response(s, f, t0);
+  const double span = s.t.back() - s.t.front();
+  CHECK((r.free_frequency == 0 || std::abs(r.free_frequency - f) > 2 / span));
+  CHECK(std::abs(r.amplitude - a) <= b);
 }
 
 TEST_CASE("steady response after a transient on a creep: the forcing frequency to 0.1 percent") {

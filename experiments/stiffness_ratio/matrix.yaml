@@ -16,7 +16,7 @@ set:
   vtk: null                  # no VTK frames
   # the loaded bed keeps creeping (type A rolling resistance, see docs/results.md): its slow sinking
   # outweighs the 8 Hz ringing in the spectrum unless the search starts above it
-  analysis.natural_frequency.min_frequency: 2
+  analysis.natural_frequency.min_frequency: 4
   # settlement: the foundation's mean displacement after the load ramp, through what is left of
   # the free vibration
   analysis.mean: {quantity: group.foundation.uy, from: 0.8, to: 1.5, name: settlement}

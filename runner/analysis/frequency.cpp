@@ -1,6 +1,7 @@
 #include "runner/analysis/frequency.hpp"
 
 #include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
 #include <unsupported/Eigen/FFT>
 
 #include <cmath>
@@ -26,6 +27,9 @@ std::vector<double> detrended(const Signal& s) {
   return out;
 }
 
+// the trend's knot spacing times min_frequency (frequency.hpp: what it passes and removes)
+constexpr double kKnotsPerPeriod = 0.4;
+
 double sample_interval(const Signal& s) {
   if (s.t.size() < 8) throw std::invalid_argument("frequency analysis needs at least 8 samples");
   return (s.t.back() - s.t.front()) / static_cast<double>(s.t.size() - 1);
@@ -45,26 +49,82 @@ Signal window(const Signal& s, double t0, double t1) {
 
 namespace {
 
-// High-pass: the signal minus its local quadratic fit over `width` samples (a Savitzky-Golay
-// smoother, exact for any cubic trend). What varies slower than the window (creep under load, a
-// foundation still sinking) is taken out; an oscillation with four or more periods in the window
-// is nearly orthogonal to a quadratic there and passes almost unchanged. Ends: left as zero.
-std::vector<double> high_passed(const std::vector<double>& y, std::size_t width) {
-  const std::size_t n = y.size();
-  const auto m = static_cast<long long>(width / 2);
-  const double md = static_cast<double>(m);
-  std::vector<double> c(static_cast<std::size_t>(2 * m + 1));
-  for (long long j = -m; j <= m; ++j)
-    c[static_cast<std::size_t>(j + m)] = 3 * (3 * md * md + 3 * md - 1 - 5 * static_cast<double>(j * j)) /
-                                          ((4 * md * md - 1) * (2 * md + 3));
-  std::vector<double> out(n, 0.0);
-  for (std::size_t i = static_cast<std::size_t>(m); i + static_cast<std::size_t>(m) < n; ++i) {
-    double smooth = 0;
-    for (long long j = -m; j <= m; ++j) smooth += c[static_cast<std::size_t>(j + m)] * y[static_cast<std::size_t>(static_cast<long long>(i) + j)];
-    out[i] = y[i] - smooth;
+// The cubic B-spline basis function of uniform knots on [0, 4), at u in knot spacings from its
+// first knot.
+double cubic_bspline(double u) {
+  if (u < 0 || u >= 4) return 0;
+  if (u < 1) return u * u * u / 6;
+  if (u < 2) return (-3 * u * u * u + 12 * u * u - 12 * u + 4) / 6;
+  if (u < 3) return (3 * u * u * u - 24 * u * u + 60 * u - 44) / 6;
+  return (4 - u) * (4 - u) * (4 - u) / 6;
+}
+
+// The least-squares cubic spline of s with uniform knots `spacing` apart from s.t.front(). With
+// f_oscillation > 0 it is fitted jointly with an oscillation at that frequency whose sine and
+// cosine amplitudes are quadratic in time (a ringing that decays): the trend then does not take
+// a part of the oscillation, as a spline alone does where the oscillation is within a few knot
+// spacings of its Nyquist, 1 / (2 spacing). Normal equations, sparse: the B-spline basis is
+// well conditioned, each sample touches 4 of its functions, and a long record's thousands of
+// knots stay a band plus the oscillation's 6 columns.
+std::vector<double> spline_trend(const Signal& s, double spacing, double f_oscillation) {
+  const std::size_t n = s.t.size();
+  const double t0 = s.t.front(), mid = 0.5 * (s.t.front() + s.t.back()), half = 0.5 * (s.t.back() - s.t.front());
+  const auto intervals = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil((s.t.back() - t0) / spacing)));
+  const std::size_t k = intervals + 3;  // basis j starts at knot t0 + (j - 3) spacing
+  const std::size_t extra = f_oscillation > 0 ? 6 : 0;
+  // sample i's non-zero columns: the 4 basis functions j0 .. j0 + 3, then the oscillation's 6
+  auto row = [&](std::size_t i, std::size_t idx[10], double v[10]) {
+    const double x = (s.t[i] - t0) / spacing;
+    const std::size_t j0 = std::min(static_cast<std::size_t>(std::max(0.0, std::floor(x))), intervals - 1);
+    for (std::size_t a = 0; a < 4; ++a) idx[a] = j0 + a, v[a] = cubic_bspline(x - static_cast<double>(j0 + a) + 3);
+    if (extra == 0) return std::size_t{4};
+    const double tau = half > 0 ? (s.t[i] - mid) / half : 0.0;
+    const double ph = 2 * std::numbers::pi * f_oscillation * (s.t[i] - t0), sn = std::sin(ph), cs = std::cos(ph);
+    const double w[6] = {sn, tau * sn, tau * tau * sn, cs, tau * cs, tau * tau * cs};
+    for (std::size_t a = 0; a < 6; ++a) idx[4 + a] = k + a, v[4 + a] = w[a];
+    return std::size_t{10};
+  };
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(n * (extra ? 100 : 16));
+  Eigen::VectorXd aty = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(k + extra));
+  std::size_t idx[10];
+  double v[10];
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t m = row(i, idx, v);
+    for (std::size_t a = 0; a < m; ++a) {
+      aty(static_cast<Eigen::Index>(idx[a])) += v[a] * s.y[i];
+      for (std::size_t c = 0; c < m; ++c)
+        entries.emplace_back(static_cast<Eigen::Index>(idx[a]), static_cast<Eigen::Index>(idx[c]), v[a] * v[c]);
+    }
   }
+  Eigen::SparseMatrix<double> ata(static_cast<Eigen::Index>(k + extra), static_cast<Eigen::Index>(k + extra));
+  ata.setFromTriplets(entries.begin(), entries.end());  // duplicates are summed
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(ata);
+  if (ldlt.info() != Eigen::Success) throw std::invalid_argument("frequency analysis: the trend fit is singular");
+  const Eigen::VectorXd coef = ldlt.solve(aty);
+  std::vector<double> trend(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    row(i, idx, v);
+    double sum = 0;
+    for (std::size_t a = 0; a < 4; ++a) sum += coef(static_cast<Eigen::Index>(idx[a])) * v[a];
+    trend[i] = sum;
+  }
+  return trend;
+}
+
+}  // namespace
+
+// A spline follows what varies slower than about 1 / (2 spacing): a creep, and also the sudden
+// slips of a loaded granular bed (a smooth step over 0.1-0.15 s), which a single quadratic over
+// a window as wide as 1 / min_frequency cannot follow and whose leakage outweighed the ringing
+// in the spectrum (docs/physics.md, "Reading a natural frequency off a loaded bed").
+std::vector<double> spline_high_passed(const Signal& s, double spacing) {
+  std::vector<double> out = spline_trend(s, spacing, 0);
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = s.y[i] - out[i];
   return out;
 }
+
+namespace {
 
 // Hann-windowed spectrum of y, zero-padded to 8x the next power of two for a fine grid.
 std::vector<std::complex<double>> padded_hann_spectrum(const std::vector<double>& y) {
@@ -94,16 +154,10 @@ double refined_peak(const std::vector<std::complex<double>>& spec, std::size_t k
 
 FrequencyEstimate dominant_frequency(const Signal& s, double min_frequency) {
   const double dt = sample_interval(s);
-  std::vector<double> y = detrended(s);
-  // the crossings and the decrement read only where the high-pass window is whole (its one-sided
-  // ends follow a curved trend poorly)
-  std::size_t lo = 0, hi = y.size();
-  if (min_frequency > 0) {
-    const auto width = static_cast<std::size_t>(std::llround(1.0 / (min_frequency * dt)));
-    const std::vector<double> hp = high_passed(y, width);
-    if (2 * (width / 2) + 8 < y.size()) lo = width / 2, hi = y.size() - width / 2;
-    y = hp;
-  }
+  // content below min_frequency is taken out by a spline trend whose knots are 0.4 / min_frequency
+  // apart (frequency.hpp)
+  const double spacing = min_frequency > 0 ? kKnotsPerPeriod / min_frequency : 0;
+  std::vector<double> y = min_frequency > 0 ? spline_high_passed(s, spacing) : detrended(s);
   FrequencyEstimate out;
 
   // FFT peak above min_frequency
@@ -115,6 +169,19 @@ FrequencyEstimate dominant_frequency(const Signal& s, double min_frequency) {
     if (std::abs(spec[k]) > std::abs(spec[k_best])) k_best = k;
   const double k_peak = k_best > k_min && k_best + 1 < m / 2 ? refined_peak(spec, k_best) : static_cast<double>(k_best);
   out.fft_hz = k_peak / (static_cast<double>(m) * dt);
+
+  // The crossings and the decrement read the signal about a trend fitted jointly with a ringing
+  // at the FFT's frequency, and only from two knot spacings in from each end, where the spline
+  // has fewer samples to hold it.
+  std::size_t lo = 0, hi = y.size();
+  if (min_frequency > 0) {
+    const std::vector<double> trend = spline_trend(s, spacing, out.fft_hz);
+    for (std::size_t i = 0; i < y.size(); ++i) y[i] = s.y[i] - trend[i];
+    if (s.t.back() - s.t.front() > 6 * spacing) {
+      while (s.t[lo] < s.t.front() + 2 * spacing) ++lo;
+      while (s.t[hi - 1] > s.t.back() - 2 * spacing) --hi;
+    }
+  }
 
   // Zero crossings (upward), linearly interpolated.
   double first = -1, last = -1;
@@ -192,10 +259,14 @@ double strongest_other_frequency(const std::vector<double>& y, double dt, double
   const std::vector<std::complex<double>> spec = padded_hann_spectrum(y);
   const std::size_t m = spec.size();
   const double bin = 1 / (static_cast<double>(m) * dt);
+  // only a peak of its own: just outside 2 / T the forced peak's main lobe is still falling, and
+  // a parabola through its edge put a free vibration next to the force
   std::size_t best = 0;
   for (std::size_t k = 1; k + 1 < m / 2; ++k) {
     if (std::abs(static_cast<double>(k) * bin - f_force) <= 2 / span) continue;
-    if (best == 0 || std::abs(spec[k]) > std::abs(spec[best])) best = k;
+    const double here = std::abs(spec[k]);
+    if (here < std::abs(spec[k - 1]) || here < std::abs(spec[k + 1])) continue;
+    if (best == 0 || here > std::abs(spec[best])) best = k;
   }
   return best == 0 ? 0 : refined_peak(spec, best) * bin;
 }

@@ -20,11 +20,19 @@ struct FrequencyEstimate {
   double damping_ratio = 0;      // logarithmic decrement of successive maxima (0 if < 2 peaks)
 };
 
+// s minus its least-squares cubic spline with uniform knots knot_spacing apart from s.t.front():
+// a high-pass that keeps a cubic trend out exactly, leaves 3 % or less of a sinusoid with
+// f knot_spacing = 0.3, passes 0.9 or more of one at 0.8 (rms over a window of 10 knots and
+// more) and follows slips as short as about 2 knot spacings.
+std::vector<double> spline_high_passed(const Signal& s, double knot_spacing);
+
 // Estimates the dominant frequency of s about its mean (a linear trend is removed first, so a
 // slow settlement under the oscillation does not shift the peak).
 // With min_frequency > 0, content below it is ignored: the FFT peak is sought above it, and the
-// zero crossings and the decrement read the signal high-passed by a moving average 1 /
-// min_frequency wide (keep it at a third of the expected frequency or less).
+// FFT, zero crossings and decrement read s high-passed by a spline with knots 0.4 /
+// min_frequency apart: it takes out creep and the slips of a loaded bed, and passes 0.9 or more
+// of an oscillation at 2 min_frequency (keep min_frequency at half the expected frequency or
+// less).
 FrequencyEstimate dominant_frequency(const Signal& s, double min_frequency = 0);
 
 // The steady response of a system forced at frequency f_force, from a window after the
