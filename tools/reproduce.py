@@ -2,7 +2,7 @@
 """Runs every study chain under experiments/ from nothing and checks its headline numbers.
 
     tools/reproduce.py [--fast] [--only CHAIN ...] [--out DIR] [--dssi PATH] [--jobs J]
-                       [--record] [--write-docs FILE]
+                       [--record [--record-with DIR ...]] [--write-docs FILE]
 
 Each chain is a `dssi matrix` file whose prerequisites settle the beds first (three bed seeds
 for every granular study), then the studies that use them. The headline numbers are collected
@@ -20,7 +20,9 @@ lattice, an analytic check) has sd0 = 0 and is held to its `floor`.
 --fast runs each chain's small variant (seeds_fast.yaml and the like: smaller beds, faster
 pistons), compared with that variant's own recorded numbers. --record writes the numbers of
 this run into the expected file as the new reference (after a change that moves results on
-purpose: say so in the commit). Writes DIR/reproduction.md and DIR/reproduction.csv; exits 0
+purpose: say so in the commit). --record-with DIR adds the beds of an earlier run's output
+directory (its matrices' results.csv, read as this run's) to the reference: a reference over
+more beds, for instance those of both particle orders after a change of the default order. Writes DIR/reproduction.md and DIR/reproduction.csv; exits 0
 when every number is in its band and every run finished, 1 otherwise, 2 on bad usage.
 Matrices resume: finished jobs in DIR are not run again (delete DIR for a run from nothing).
 """
@@ -309,12 +311,21 @@ def main():
     ap.add_argument("--dssi", default=str(ROOT / "build" / "release" / "dssi"), help="the dssi binary")
     ap.add_argument("--jobs", type=int, default=0, help="jobs at once per matrix (default: dssi's, one per core)")
     ap.add_argument("--record", action="store_true", help="write this run's numbers as the reference")
+    ap.add_argument("--record-with", nargs="+", metavar="DIR", default=[],
+                    help="with --record: also the beds of these earlier output directories")
     ap.add_argument("--expected", default=str(EXPECTED), help="the recorded numbers (default %(default)s)")
     ap.add_argument("--write-docs", metavar="FILE",
                     help="replace the block between the reproduce markers in FILE by the table")
     a = ap.parse_args()
     mode = "fast" if a.fast else "full"
     names = [c.name for c in CHAINS]
+    if a.record_with and not a.record:
+        print("reproduce: --record-with needs --record", file=sys.stderr)
+        return 2
+    for d in a.record_with:
+        if not Path(d).is_dir():
+            print(f"reproduce: --record-with: no directory {d}", file=sys.stderr)
+            return 2
     if a.only:
         bad = [n for n in a.only if n not in names]
         if bad:
@@ -381,7 +392,16 @@ def main():
             for row, m in zip([r for r in table if r["chain"] == chain.name], metrics):
                 if row["mean"] is None:
                     continue
-                rec = {"mean": row["mean"], "sd": row["sd"] or 0.0, "n": row["n"], "values": row["values"]}
+                values = list(row["values"])
+                for d in a.record_with:
+                    other, other_failed = read_rows(Path(d) / chain.name)
+                    if other_failed or not other:
+                        print(f"reproduce: --record-with {d}: {chain.name}: "
+                              f"{'; '.join(other_failed) or 'no rows'}", file=sys.stderr)
+                        return 1
+                    values += [v * m.scale for v in m.read(other)]
+                mean, sd, n = stats(values)
+                rec = {"mean": mean, "sd": sd if n > 1 else 0.0, "n": n, "values": values}
                 expected[row["key"]] = rec
                 row["recorded_mean"], row["recorded_sd"] = rec["mean"], rec["sd"]
                 row["band_low"], row["band_high"] = band(rec, row["n"], m)

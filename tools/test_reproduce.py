@@ -103,6 +103,24 @@ class Command(unittest.TestCase):
         self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
         self.assertIn("no reference", r.stdout)
 
+    def test_record_with_an_earlier_run_pools_its_beds(self):
+        # an earlier run's beds (say, of the other particle order) join this run's in the reference
+        self.run_tool([1.90, 1.90, 1.90], "--record")
+        earlier = self.dir / "earlier"
+        (self.dir / "out").rename(earlier)
+        r = self.run_tool([1.92, 1.93, 1.91], "--record", "--record-with", str(earlier))
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        rec = json.loads(self.expected.read_text())["fast"]["small_excitation.steady_frequency"]
+        self.assertEqual(rec["n"], 6)
+        self.assertAlmostEqual(rec["mean"], 1.91, places=12)
+        # sd of (1.92, 1.93, 1.91, 1.90, 1.90, 1.90) about 1.91: sqrt((1 + 4 + 0 + 3) e-4 / 5)
+        self.assertAlmostEqual(rec["sd"], math.sqrt(8e-4 / 5), places=12)
+
+    def test_record_with_needs_record(self):
+        r = self.run_tool([1.92], "--record-with", str(self.dir))
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("--record-with needs --record", r.stderr)
+
     def test_unknown_chain_is_a_usage_error(self):
         cmd = [sys.executable, str(HERE / "reproduce.py"), "--only", "nonesuch", "--dssi", str(self.fake)]
         r = subprocess.run(cmd, capture_output=True, text=True)
