@@ -24,7 +24,7 @@ constexpr std::string_view kTopKeys[] = {
     "allow_initial_overlap"};
 
 // A scene's particles are kept in spatial order unless its `search: {order: input}` says not.
-constexpr bool kSpatialOrderByDefault = false;
+constexpr bool kSpatialOrderByDefault = true;
 
 // The scene-wide scalars: name, thickness, gravity, dt, search.
 void read_globals(SceneContext& cx, const Node& root) {

@@ -310,7 +310,7 @@ particles:
   // the disk starts exactly over the gap, so symmetry keeps it there
   w.run(static_cast<std::uint64_t>(1.0 / w.dt()));
   const Particles& p = w.particles();
-  const std::size_t big = p.size() - 1;
+  const std::size_t big = w.index_of(p.size() - 1);  // the scene's last disk, wherever the engine keeps it
   CHECK(p.x[big] == doctest::Approx(r).epsilon(1e-9));
   // what remains is rounding: an ulp of y (7e-18 m) is 1e-13 of delta; 1e-9 of delta leaves room
   // for its accumulation over the run and nothing else

@@ -68,6 +68,7 @@ struct Variant {
   const char* soil2;
   bool block = false;
   const char* scene = nullptr;  // a scene of its own instead of the template
+  bool input_order = false;     // `search.order: input`: the particles kept as listed
 };
 
 // A periodic cell squeezed by its servo (the periodic kernels, images, wraps, the cell's sums
@@ -142,6 +143,13 @@ const Variant kVariants[] = {
      "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1, rolling: epsd", true},
     {"periodic", "T D epsd", "", "", false, kPeriodic},
     {"flat_walls", "T D epsd", "", "", false, kFlatWalls},
+    // the input order, the default until spatial order became it: these three kept the hashes
+    // they had then (plain, epsd_all, bonds)
+    {"plain_input_order", "- - none", "k_t: 0", "k_t: 0", false, nullptr, true},
+    {"epsd_all_input_order", "T D epsd", "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1, rolling: epsd, rolling_damping_ratio: 0.2",
+     "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1, rolling: epsd, rolling_damping_ratio: 0.2", false, nullptr, true},
+    {"bonds_input_order", "T D mixed", "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1",
+     "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1, rolling: epsd", true, nullptr, true},
 };
 
 std::string scene_text(const Variant& v) {
@@ -161,6 +169,7 @@ std::string scene_text(const Variant& v) {
     extra = kBlock;
   }
   put("@extra", extra);
+  if (v.input_order) put("search: {skin: 0.0005}", "search: {skin: 0.0005, order: input}");
   return s;
 }
 

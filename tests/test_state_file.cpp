@@ -1,5 +1,11 @@
 // State files: a settled packing saved and reused resumes bit for bit; the random packing and
 // the settle criterion behave as documented.
+//
+// The round trips run in input order. In spatial order (the default) a scene that loads a state
+// sorts its particles by their positions then, where the straight run sorted them at its start:
+// the sums' order differs, and so do the last bits after (docs/physics.md, contact search).
+// Bit-for-bit continuation in either order is what a checkpoint gives (`dssi run --resume`,
+// tests/test_output_safety.cpp), since it carries the engine's order.
 #include <doctest/doctest.h>
 #include <unistd.h>
 
@@ -28,7 +34,7 @@ const std::string kMaterials = R"(materials:
 
 std::string settle_scene(int steps, bool save) {
   return "gravity: [0, -9.81]\ndt: 2.0e-5\nsteps: " + std::to_string(steps) +
-         "\nsearch: {skin: 0.0005}\n" + (save ? "save_state: true\n" : "") + kMaterials + R"(particles:
+         "\nsearch: {skin: 0.0005, order: input}\n" + (save ? "save_state: true\n" : "") + kMaterials + R"(particles:
   - box: {material: wall, lower: [0, 0], upper: [0.2, 0.3], radius: 0.002}
   - random: {material: sand, lower: [0.002, 0.002], upper: [0.198, 0.15], count: 300, diameter: [0.006, 0.009], seed: 4}
   - lattice: {material: block, kind: rectangular, origin: [0.07, 0.2], columns: 6, rows: 2, radius: 0.004, spacing: 0.008}
@@ -59,7 +65,7 @@ TEST_CASE("a state file round-trips: save at step 8000 and run 2000 more = run 1
   const fs::path dir = dssi::test::fresh_dir("roundtrip");
   REQUIRE(run_text(dir, "first", settle_scene(8000, true)).ok);
   REQUIRE(run_text(dir, "straight", settle_scene(10000, true)).ok);
-  const std::string resumed = "gravity: [0, -9.81]\ndt: 2.0e-5\nsteps: 2000\nsearch: {skin: 0.0005}\nsave_state: true\n" +
+  const std::string resumed = "gravity: [0, -9.81]\ndt: 2.0e-5\nsteps: 2000\nsearch: {skin: 0.0005, order: input}\nsave_state: true\n" +
                               kMaterials + "particles:\n  - state: {file: first/state.csv}\n";
   REQUIRE(run_text(dir, "resumed", resumed).ok);
   const std::string a = body(dir / "straight" / "state.csv"), b = body(dir / "resumed" / "state.csv");
@@ -77,7 +83,7 @@ TEST_CASE("a state file carries flat walls' history: resumed = straight - bit fo
   // the same settling grains in a box of flat walls (friction and EPSD rolling against them):
   // the wall contacts' springs must survive the save
   auto scene = [](const std::string& steps, const std::string& particles) {
-    return "gravity: [0, -9.81]\ndt: 2.0e-5\nsteps: " + steps + "\nsearch: {skin: 0.0005}\nsave_state: true\n" +
+    return "gravity: [0, -9.81]\ndt: 2.0e-5\nsteps: " + steps + "\nsearch: {skin: 0.0005, order: input}\nsave_state: true\n" +
            kMaterials + "particles:\n" + particles + R"(walls:
   - {name: floor, material: wall, plane: {point: [0, 0], normal: [0, 1]}}
   - {name: left, material: wall, segment: {from: [0, 0], to: [0, 0.3]}}
@@ -105,7 +111,7 @@ TEST_CASE("a state file carries a periodic cell: resumed = straight - bit for bi
   // lengths, strain rates and servo gains from the state
   auto scene = [](const std::string& steps, const std::string& particles, bool bounds) {
     const std::string from_to_x = bounds ? "from: 0, to: 0.1, " : "", from_to_y = bounds ? "from: 0, to: 0.08, " : "";
-    return "dt: 2.0e-5\nsteps: " + steps + "\nsearch: {skin: 0.0005}\nsave_state: true\n" + kMaterials + "particles:\n" +
+    return "dt: 2.0e-5\nsteps: " + steps + "\nsearch: {skin: 0.0005, order: input}\nsave_state: true\n" + kMaterials + "particles:\n" +
            particles + "periodic:\n  x: {" + from_to_x + "stress: 2.0e4, max_strain_rate: 2}\n  y: {" + from_to_y +
            "stress: 1.0e4, max_strain_rate: 2}\nrecord: {every: 1.0e-3, quantities: [cell.lx, cell.sxx, cell.syy]}\n";
   };
