@@ -22,8 +22,15 @@ pistons), compared with that variant's own recorded numbers. --record writes the
 this run into the expected file as the new reference (after a change that moves results on
 purpose: say so in the commit). --record-with DIR adds the beds of an earlier run's output
 directory (its matrices' results.csv, read as this run's) to the reference: a reference over
-more beds, for instance those of both particle orders after a change of the default order. Writes DIR/reproduction.md and DIR/reproduction.csv; exits 0
-when every number is in its band and every run finished, 1 otherwise, 2 on bad usage.
+more beds, for instance those of both particle orders after a change of the default order.
+
+--write-docs FILE replaces FILE's reproduction table, and from a full run also its per-seed and
+matrix tables: `<!-- seeds CHAIN [AXIS=VALUE ...] COLUMN[*SCALE][:UNIT][@AXIS=VALUE] ... -->`
+blocks (a row per results.csv column, a column per seed) and `<!-- matrix CHAIN TABLE -->` blocks (the
+matrix's own summary table), each closed by `<!-- /seeds -->` or `<!-- /matrix -->`.
+
+Writes DIR/reproduction.md and DIR/reproduction.csv; exits 0 when every number is in its band
+and every run finished, 1 otherwise, 2 on bad usage.
 Matrices resume: finished jobs in DIR are not run again (delete DIR for a run from nothing).
 """
 import argparse
@@ -425,7 +432,7 @@ def main():
         tmp.replace(expected_path)
         print(f"reproduce: recorded {len(expected)} numbers as the {mode} reference in {expected_path}")
     if a.write_docs:
-        write_docs(Path(a.write_docs), mode, md)
+        write_docs(Path(a.write_docs), mode, md, out_root)
     print(f"reproduce: {out_root / 'reproduction.md'} ({elapsed / 60:.1f} min)")
     bad = sum(1 for r in table if r["verdict"] != "ok")
     if not a.record:
@@ -455,14 +462,99 @@ def render_markdown(table, mode, job_total, a):
     return "\n".join(out) + "\n"
 
 
-def write_docs(path, mode, md):
+def seeds_block(out_root, spec):
+    """A per-seed table from CHAIN/results.csv, for a `<!-- seeds SPEC -->` block:
+    SPEC = CHAIN [AXIS=VALUE ...] COLUMN[*SCALE][:UNIT][@AXIS=VALUE[,AXIS=VALUE]] ...; a row per
+    COLUMN, of the rows that match every AXIS=VALUE (and the row's own after @), a column per
+    seed in the matrix's order, then mean +- sd."""
+    def matches(r, where):
+        return all(float(r[k]) == float(v) for k, v in where.items())
+
+    def parse(where):
+        return dict(w.split("=", 1) for w in where.split(",") if w)
+
+    words = spec.split()
+    chain, filters, columns = words[0], {}, []
+    for w in words[1:]:
+        if "=" in w and "@" not in w:
+            filters.update(parse(w))
+        else:
+            columns.append(w)
+    rows, failed = read_rows(Path(out_root) / chain)
+    if failed or not rows:
+        raise ValueError(f"seeds block {spec!r}: {'; '.join(failed) or 'no results'}")
+    rows = [r for r in rows if matches(r, filters)]
+    lines, seeds = [], None
+    for c in columns:
+        c, where = (c.split("@", 1) + [""])[:2]
+        name, unit = (c.split(":", 1) + [""])[:2]
+        name, scale = (name.split("*", 1) + ["1"])[:2]
+        mine = [r for r in rows if matches(r, parse(where))]
+        if not mine:
+            raise ValueError(f"seeds block {spec!r}: no row matches {filters} {where}")
+        these = [r.get("seed", str(i + 1)) for i, r in enumerate(mine)]
+        if seeds is None:
+            seeds = these
+        elif these != seeds:
+            raise ValueError(f"seeds block {spec!r}: rows of other seeds ({these} against {seeds})")
+        values = [float(r[name]) * float(scale) for r in mine]
+        mean, sd, n = stats(values)
+        u = f" {unit}" if unit else ""
+        label = name + (f" ({unit})" if unit else "") + (f", {where.replace(',', ', ').replace('=', ' = ')}" if where else "")
+        lines.append(f"| {label} | " + " | ".join(f"{v:.5g}" for v in values) +
+                     f" | {mean:.5g}{f' +- {sd:.2g}' if n > 1 else ''}{u} |")
+    head = ["| quantity | " + " | ".join(f"seed {sd}" for sd in seeds) + " | mean +- sd |",
+            "|---" * (len(seeds) + 2) + "|"]
+    return "\n".join(head + lines) + "\n"
+
+
+def matrix_block(out_root, spec):
+    """The table TABLE of CHAIN's own summary (CHAIN/tables.md), for a `<!-- matrix CHAIN TABLE -->`
+    block: its lines after the `### TABLE` heading, up to the next heading."""
+    chain, table = spec.split()
+    path = Path(out_root) / chain / "tables.md"
+    if not path.exists():
+        raise ValueError(f"matrix block {spec!r}: no {path}")
+    lines, inside = [], False
+    for line in path.read_text().splitlines():
+        if line.startswith("### "):
+            inside = line[4:].strip() == table
+            continue
+        if inside:
+            lines.append(line)
+    if not lines:
+        raise ValueError(f"matrix block {spec!r}: no table {table} in {path}")
+    return "\n".join(lines).strip() + "\n"
+
+
+def fill_blocks(text, out_root):
+    """Replaces each `<!-- seeds SPEC -->...<!-- /seeds -->` and `<!-- matrix SPEC -->...<!-- /matrix -->`
+    block's contents by what the reproduction in out_root gives."""
+    import re
+    for kind, render in (("seeds", seeds_block), ("matrix", matrix_block)):
+        pattern = re.compile(r"(<!-- " + kind + r" ([^>]*?) -->\n)(.*?)(<!-- /" + kind + r" -->)", re.S)
+        text = pattern.sub(lambda m: m.group(1) + render(out_root, m.group(2)) + m.group(4), text)
+    return text
+
+
+def write_docs(path, mode, md, out_root):
     begin, end = f"<!-- reproduce:{mode}:begin -->", f"<!-- reproduce:{mode}:end -->"
     text = path.read_text()
     if begin not in text or end not in text:
         print(f"reproduce: {path} has no {begin} ... {end} block", file=sys.stderr)
         return
     i, j = text.index(begin) + len(begin), text.index(end)
-    path.write_text(text[:i] + "\n" + md + text[j:])
+    text = text[:i] + "\n" + md + text[j:]
+    if mode == "full":
+        # the studies' own tables come from the full run
+        try:
+            text = fill_blocks(text, out_root)
+        except (ValueError, KeyError) as e:
+            print(f"reproduce: {path}: {e}", file=sys.stderr)
+            return
+    tmp = path.with_suffix(f".{os.getpid()}.partial")
+    tmp.write_text(text)
+    tmp.replace(path)
     print(f"reproduce: wrote the table into {path}")
 
 

@@ -55,6 +55,44 @@ class Statistics(unittest.TestCase):
         self.assertAlmostEqual(reproduce.peak_ratio(rows), 1.1, places=12)
 
 
+class DocBlocks(unittest.TestCase):
+    """--write-docs fills per-seed and matrix blocks from a run's directory."""
+    def setUp(self):
+        self.dir = Path(tempfile.mkdtemp(prefix="dssi_blocks_"))
+        (self.dir / "chain").mkdir()
+        (self.dir / "chain" / "results.csv").write_text(
+            "job_id,load,seed,status,x,y\n"
+            "a,825,1,ok,1.0,2e-6\nb,825,2,ok,3.0,4e-6\nc,1650,1,ok,9.0,9e-6\nd,1650,2,ok,9.0,9e-6\n")
+        (self.dir / "chain" / "tables.md").write_text(
+            "# m: summary tables\n\n### first\n\n| a | b |\n|---|---|\n| 1 | 2 |\n\n### second\n\n| c |\n")
+
+    def test_seeds_block_filters_scales_and_averages(self):
+        text = "before\n<!-- seeds chain load=825 x y*1e6:um -->\nstale\n<!-- /seeds -->\nafter\n"
+        out = reproduce.fill_blocks(text, self.dir)
+        self.assertIn("| quantity | seed 1 | seed 2 | mean +- sd |", out)
+        self.assertIn("| x | 1 | 3 | 2 +- 1.4 |", out)      # mean 2, sd sqrt(2)
+        self.assertIn("| y (um) | 2 | 4 | 3 +- 1.4 um |", out)
+        self.assertNotIn("stale", out)
+        self.assertTrue(out.startswith("before\n") and out.endswith("<!-- /seeds -->\nafter\n"))
+
+    def test_seeds_block_rows_of_their_own_filter(self):
+        out = reproduce.fill_blocks("<!-- seeds chain x@load=825 x@load=1650 -->\n<!-- /seeds -->\n", self.dir)
+        self.assertIn("| x, load = 825 | 1 | 3 | 2 +- 1.4 |", out)
+        self.assertIn("| x, load = 1650 | 9 | 9 | 9 +- 0 |", out)
+
+    def test_matrix_block_takes_one_table(self):
+        text = "<!-- matrix chain first -->\nold\n<!-- /matrix -->\n"
+        out = reproduce.fill_blocks(text, self.dir)
+        self.assertIn("| a | b |\n|---|---|\n| 1 | 2 |\n<!-- /matrix -->", out)
+        self.assertNotIn("| c |", out)
+
+    def test_a_missing_column_or_table_is_an_error(self):
+        with self.assertRaises(KeyError):
+            reproduce.fill_blocks("<!-- seeds chain nonesuch -->\n<!-- /seeds -->\n", self.dir)
+        with self.assertRaises(ValueError):
+            reproduce.fill_blocks("<!-- matrix chain third -->\n<!-- /matrix -->\n", self.dir)
+
+
 class Command(unittest.TestCase):
     def setUp(self):
         self.dir = Path(tempfile.mkdtemp(prefix="dssi_reproduce_"))
