@@ -27,7 +27,8 @@ for d in sorted((root / "jobs").iterdir()):
     count = int(job["params"]["count"]); seed = job["params"]["seed"]
     state = pathlib.Path(job["derived"]["particles[0].state.file"])
     cell = state.read_text().split("\ncell\n")[1].splitlines()[1:]
-    L = {l.split(",")[0]: float(l.split(",")[2]) for l in cell}
+    # the axis rows, up to the state's closing `end` line (state version 2) or the file's end
+    L = {l.split(",")[0]: float(l.split(",")[2]) for l in cell if l.count(",") >= 2}
     V = L["x"] * L["y"]
     s = list(csv.DictReader(open(d / "series.csv")))
     t = [float(r["time"]) for r in s]

@@ -30,8 +30,9 @@ record:
   quantities: [kinetic_energy, group.foundation.uy, group.foundation.vy, contacts.foundation.soil]
 analysis:
   # the window opens after the foundation has punched into the soft bed (about 0.25 s)
-  # min_frequency: the loaded bed creeps (type A rolling resistance), a slow sinking that can
-  # outweigh the ringing in the spectrum (docs/results.md, stiffness ratio)
+  # min_frequency: the loaded bed creeps and slips (type A rolling resistance), which can
+  # outweigh the ringing in the spectrum; below 4 Hz a spline trend takes it out
+  # (docs/physics.md, "Reading a natural frequency off a loaded bed")
   natural_frequency: {quantity: group.foundation.uy, from: 0.3, to: 1.5, min_frequency: 4, paper: 9.6}
   # fig. 11: the top layer under the rigid foundation, against the flexible-strip solution of the
   # same load (1650 N + the foundation's 279.6 N). E_2D = 6.9e5 Pa: the Table 3 soil's own
