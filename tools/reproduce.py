@@ -38,6 +38,7 @@ import csv
 import json
 import math
 import os
+import re
 import subprocess
 import sys
 import time
@@ -503,7 +504,7 @@ def seeds_block(out_root, spec):
         label = name + (f" ({unit})" if unit else "") + (f", {where.replace(',', ', ').replace('=', ' = ')}" if where else "")
         lines.append(f"| {label} | " + " | ".join(f"{v:.5g}" for v in values) +
                      f" | {mean:.5g}{f' +- {sd:.2g}' if n > 1 else ''}{u} |")
-    head = ["| quantity | " + " | ".join(f"seed {sd}" for sd in seeds) + " | mean +- sd |",
+    head = ["| quantity | " + " | ".join(f"seed {k}" for k in seeds) + " | mean +- sd |",
             "|---" * (len(seeds) + 2) + "|"]
     return "\n".join(head + lines) + "\n"
 
@@ -530,7 +531,6 @@ def matrix_block(out_root, spec):
 def fill_blocks(text, out_root):
     """Replaces each `<!-- seeds SPEC -->...<!-- /seeds -->` and `<!-- matrix SPEC -->...<!-- /matrix -->`
     block's contents by what the reproduction in out_root gives."""
-    import re
     for kind, render in (("seeds", seeds_block), ("matrix", matrix_block)):
         pattern = re.compile(r"(<!-- " + kind + r" ([^>]*?) -->\n)(.*?)(<!-- /" + kind + r" -->)", re.S)
         text = pattern.sub(lambda m: m.group(1) + render(out_root, m.group(2)) + m.group(4), text)
