@@ -27,8 +27,8 @@ std::vector<double> detrended(const Signal& s) {
   return out;
 }
 
-// the trend's knot spacing times min_frequency (frequency.hpp: what it passes and removes)
-constexpr double kKnotsPerPeriod = 0.4;
+// the trend's knot spacing in periods of min_frequency (frequency.hpp: what it passes and removes)
+constexpr double kKnotSpacingInMinPeriods = 0.4;
 
 double sample_interval(const Signal& s) {
   if (s.t.size() < 8) throw std::invalid_argument("frequency analysis needs at least 8 samples");
@@ -59,6 +59,14 @@ double cubic_bspline(double u) {
   return (4 - u) * (4 - u) * (4 - u) / 6;
 }
 
+// A ringing whose sine and cosine amplitudes are quadratic in time, as least-squares columns: its
+// 6 basis functions at time t, phase 2 pi f (t - t0), tau = t's place in the window on [-1, 1].
+void quadratic_amplitude_ringing(double f, double t, double t0, double tau, double out[6]) {
+  const double ph = 2 * std::numbers::pi * f * (t - t0), sn = std::sin(ph), cs = std::cos(ph);
+  out[0] = sn, out[1] = tau * sn, out[2] = tau * tau * sn;
+  out[3] = cs, out[4] = tau * cs, out[5] = tau * tau * cs;
+}
+
 // The least-squares cubic spline of s with uniform knots `spacing` apart from s.t.front(). With
 // f_oscillation > 0 it is fitted jointly with an oscillation at that frequency whose sine and
 // cosine amplitudes are quadratic in time (a ringing that decays): the trend then does not take
@@ -79,9 +87,8 @@ std::vector<double> spline_trend(const Signal& s, double spacing, double f_oscil
     for (std::size_t a = 0; a < 4; ++a) idx[a] = j0 + a, v[a] = cubic_bspline(x - static_cast<double>(j0 + a) + 3);
     if (extra == 0) return std::size_t{4};
     const double tau = half > 0 ? (s.t[i] - mid) / half : 0.0;
-    const double ph = 2 * std::numbers::pi * f_oscillation * (s.t[i] - t0), sn = std::sin(ph), cs = std::cos(ph);
-    const double w[6] = {sn, tau * sn, tau * tau * sn, cs, tau * cs, tau * tau * cs};
-    for (std::size_t a = 0; a < 6; ++a) idx[4 + a] = k + a, v[4 + a] = w[a];
+    quadratic_amplitude_ringing(f_oscillation, s.t[i], t0, tau, v + 4);
+    for (std::size_t a = 0; a < 6; ++a) idx[4 + a] = k + a;
     return std::size_t{10};
   };
   std::vector<Eigen::Triplet<double>> entries;
@@ -156,7 +163,7 @@ FrequencyEstimate dominant_frequency(const Signal& s, double min_frequency) {
   const double dt = sample_interval(s);
   // content below min_frequency is taken out by a spline trend whose knots are 0.4 / min_frequency
   // apart (frequency.hpp)
-  const double spacing = min_frequency > 0 ? kKnotsPerPeriod / min_frequency : 0;
+  const double spacing = min_frequency > 0 ? kKnotSpacingInMinPeriods / min_frequency : 0;
   std::vector<double> y = min_frequency > 0 ? spline_high_passed(s, spacing) : detrended(s);
   FrequencyEstimate out;
 
@@ -241,10 +248,9 @@ SineFit fit_response(const Signal& s, double f, double t0, double f_free) {
     a(i, 3) = std::sin(ph);
     a(i, 4) = std::cos(ph);
     if (f_free > 0) {
-      const double q = 2 * std::numbers::pi * f_free * (s.t[i] - t0);
-      const double sq = std::sin(q), cq = std::cos(q);
-      a(i, 5) = sq, a(i, 6) = tau * sq, a(i, 7) = tau * tau * sq;
-      a(i, 8) = cq, a(i, 9) = tau * cq, a(i, 10) = tau * tau * cq;
+      double w[6];
+      quadratic_amplitude_ringing(f_free, s.t[i], t0, tau, w);
+      for (int c = 0; c < 6; ++c) a(i, 5 + c) = w[c];
     }
     y(i) = s.y[i];
   }
