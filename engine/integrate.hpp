@@ -1,12 +1,18 @@
 #pragma once
 // Leapfrog Verlet (seed paper section 2, after Sullivan 2011), fused with the force gather.
 //
-// For each particle, in one pass: total force at t_n = what the force pass left in fx (its own
-// pairs' share and the shares of pairs within its block) + the slots of its pairs from earlier
-// blocks in ascending slot order + its bonds + gravity + group loads;
-// then the kick v_{n+1/2} = v_{n-1/2} + a_n dt, the prescribed velocities, and the drift
+// For each particle: total force at t_n = what the force pass left in fx (its own pairs' share
+// and the shares of pairs within its block) + the slots of its pairs from earlier blocks in
+// ascending slot order + its bonds + gravity + group loads; then the kick
+// v_{n+1/2} = v_{n-1/2} + a_n dt, the prescribed velocities, and the drift
 // x_{n+1} = x_n + v_{n+1/2} dt. Returns the largest squared displacement since the contact list
 // was built, for the skin criterion (a max reduction, exact in any order).
+//
+// It runs over the force pass's blocks, each in two loops: the remote shares (an inner loop per
+// particle), then the kick and drift, which has no inner loop and, without prescribed motion, no
+// branch, so GCC runs it two particles to a vector. Every particle sees the same operations in
+// the same order as in one loop: the same bits. Measured in docs/performance.md ("The update in
+// SIMD lanes").
 #include <algorithm>
 #include <cstdint>
 
@@ -22,74 +28,131 @@ struct Gravity {
   double x = 0, y = 0;
 };
 
-template <bool kBonds, bool kMotion>
-double integrate_leapfrog(Particles& p, const ContactList& list, const BondList& bonds,
-                          const StepLoads& loads, const StepMotion& motion, Gravity g, double dt, int threads) {
-  const auto n = static_cast<std::int64_t>(p.size());
-  double max_d2 = 0;
-  // particle i's update; returns its squared displacement since the list was built
-  auto update = [&](std::int64_t ii) -> double {
-    const auto i = static_cast<std::size_t>(ii);
-    double fx = p.fx[i], fy = p.fy[i], t = p.torque[i];
-    for (std::uint32_t k = list.by_partner_offset[i]; k < list.by_partner_offset[i + 1]; ++k) {
-      const std::uint32_t c = list.by_partner[k];
-      fx += list.fj_x[c];
-      fy += list.fj_y[c];
-      t += list.tj[c];
-    }
-    if constexpr (kBonds) {
-      for (std::uint32_t k = bonds.p_offset[i]; k < bonds.p_offset[i + 1]; ++k) {
-        const std::uint32_t e = bonds.p_entry[k], b = e >> 1;
-        if (e & 1u) {  // i is the bond's j
-          fx += bonds.fj_x[b];
-          fy += bonds.fj_y[b];
-          t += bonds.tj[b];
-        } else {
-          fx -= bonds.fj_x[b];
-          fy -= bonds.fj_y[b];
-          t += bonds.ti[b];
-        }
+// Adds the shares of particle i's pairs with earlier blocks (in ascending slot order), then of
+// its bonds, to what the force pass left in its fx, fy and torque.
+template <bool kBonds>
+inline void gather_remote_shares(Particles& p, const ContactList& list, const BondList& bonds, std::size_t i) {
+  const std::uint32_t k0 = list.by_partner_offset[i], k1 = list.by_partner_offset[i + 1];
+  if (!kBonds && k0 == k1) return;
+  double fx = p.fx[i], fy = p.fy[i], t = p.torque[i];
+  for (std::uint32_t k = k0; k < k1; ++k) {
+    const std::uint32_t c = list.by_partner[k];
+    fx += list.fj_x[c];
+    fy += list.fj_y[c];
+    t += list.tj[c];
+  }
+  if constexpr (kBonds) {
+    for (std::uint32_t k = bonds.p_offset[i]; k < bonds.p_offset[i + 1]; ++k) {
+      const std::uint32_t e = bonds.p_entry[k], b = e >> 1;
+      if (e & 1u) {  // i is the bond's j
+        fx += bonds.fj_x[b];
+        fy += bonds.fj_y[b];
+        t += bonds.tj[b];
+      } else {
+        fx -= bonds.fj_x[b];
+        fy -= bonds.fj_y[b];
+        t += bonds.ti[b];
       }
     }
-    const auto grp = p.group[i];
-    fx += p.mass[i] * g.x + loads.fx[grp];
-    fy += p.mass[i] * g.y + loads.fy[grp];
-    t += loads.torque[grp];
-    p.fx[i] = fx;
-    p.fy[i] = fy;
-    p.torque[i] = t;
+  }
+  p.fx[i] = fx;
+  p.fy[i] = fy;
+  p.torque[i] = t;
+}
 
-    double vx = p.vx[i] + fx * p.inv_mass[i] * dt;
-    double vy = p.vy[i] + fy * p.inv_mass[i] * dt;
-    double w = p.omega[i] + t * p.inv_inertia[i] * dt;
-    std::uint8_t mask = 0;
+// The largest block of the force pass (pair_block_bits), the unit of the update.
+inline constexpr std::size_t kMaxLeapfrogRange = std::size_t{1} << 12;
+
+// Particles [begin, end), at most kMaxLeapfrogRange: their largest squared displacement since the
+// list was built. kUniformLoads: every group's loads are group 0's (StepLoads::uniform), read once.
+template <bool kBonds, bool kMotion, bool kUniformLoads>
+double leapfrog_range(Particles& p, const ContactList& list, const BondList& bonds, const StepLoads& loads,
+                      const StepMotion& motion, Gravity g, double dt, std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) gather_remote_shares<kBonds>(p, list, bonds, i);
+  double* fx = p.fx.data();
+  double* fy = p.fy.data();
+  double* torque = p.torque.data();
+  double* vx = p.vx.data();
+  double* vy = p.vy.data();
+  double* omega = p.omega.data();
+  double* x = p.x.data();
+  double* y = p.y.data();
+  double* theta = p.theta.data();
+  const double* mass = p.mass.data();
+  const double* inv_mass = p.inv_mass.data();
+  const double* inv_inertia = p.inv_inertia.data();
+  const double* x_built = list.x_built.data();
+  const double* y_built = list.y_built.data();
+  const std::uint16_t* group = p.group.data();
+  const double* load_x = loads.fx.data();
+  const double* load_y = loads.fy.data();
+  const double* load_t = loads.torque.data();
+  const bool any_group = !loads.fx.empty();
+  const double lx = any_group ? load_x[0] : 0.0, ly = any_group ? load_y[0] : 0.0, lt = any_group ? load_t[0] : 0.0;
+  const double gx = g.x, gy = g.y;
+  // the squared displacements, reduced after the loop: a max inside it keeps the loop scalar
+  // (IEEE's max is no reduction GCC vectorises without -ffinite-math-only)
+  double d2[kMaxLeapfrogRange];
+  // the arrays are distinct: GCC cannot prove it, and gave up on the 81 run-time alias checks
+#pragma GCC ivdep
+  for (std::size_t i = begin; i < end; ++i) {
+    const auto grp = group[i];
+    const double fxi = fx[i] + (mass[i] * gx + (kUniformLoads ? lx : load_x[grp]));
+    const double fyi = fy[i] + (mass[i] * gy + (kUniformLoads ? ly : load_y[grp]));
+    const double ti = torque[i] + (kUniformLoads ? lt : load_t[grp]);
+    fx[i] = fxi;
+    fy[i] = fyi;
+    torque[i] = ti;
+    double vxi = vx[i] + fxi * inv_mass[i] * dt;
+    double vyi = vy[i] + fyi * inv_mass[i] * dt;
+    double wi = omega[i] + ti * inv_inertia[i] * dt;
+    [[maybe_unused]] std::uint8_t mask = 0;
     if constexpr (kMotion) {
       mask = p.fixed[i] ? 0 : motion.mask[grp];
-      if (mask & kMoveVx) vx = motion.vx[grp];
-      if (mask & kMoveVy) vy = motion.vy[grp];
-      if (mask & kMoveOmega) w = motion.omega[grp];
-      if (mask & kMoveUx) vx = (p.x0[i] + motion.ux[grp] - p.x[i]) / dt;
-      if (mask & kMoveUy) vy = (p.y0[i] + motion.uy[grp] - p.y[i]) / dt;
+      if (mask & kMoveVx) vxi = motion.vx[grp];
+      if (mask & kMoveVy) vyi = motion.vy[grp];
+      if (mask & kMoveOmega) wi = motion.omega[grp];
+      if (mask & kMoveUx) vxi = (p.x0[i] + motion.ux[grp] - x[i]) / dt;
+      if (mask & kMoveUy) vyi = (p.y0[i] + motion.uy[grp] - y[i]) / dt;
     }
-    p.vx[i] = vx;
-    p.vy[i] = vy;
-    p.omega[i] = w;
-    p.x[i] += vx * dt;
-    p.y[i] += vy * dt;
-    p.theta[i] += w * dt;
+    vx[i] = vxi;
+    vy[i] = vyi;
+    omega[i] = wi;
+    double xi = x[i] + vxi * dt, yi = y[i] + vyi * dt;
+    theta[i] += wi * dt;
     if constexpr (kMotion) {
       // a prescribed displacement is met exactly, not up to the rounding of (u - x) / dt * dt
-      if (mask & kMoveUx) p.x[i] = p.x0[i] + motion.ux[grp];
-      if (mask & kMoveUy) p.y[i] = p.y0[i] + motion.uy[grp];
+      if (mask & kMoveUx) xi = p.x0[i] + motion.ux[grp];
+      if (mask & kMoveUy) yi = p.y0[i] + motion.uy[grp];
     }
-    const double ex = p.x[i] - list.x_built[i], ey = p.y[i] - list.y_built[i];
-    return ex * ex + ey * ey;
+    x[i] = xi;
+    y[i] = yi;
+    const double ex = xi - x_built[i], ey = yi - y_built[i];
+    d2[i - begin] = ex * ex + ey * ey;
+  }
+  double max_d2 = 0;
+  for (std::size_t k = 0; k < end - begin; ++k) max_d2 = std::max(max_d2, d2[k]);
+  return max_d2;
+}
+
+template <bool kBonds, bool kMotion, bool kUniformLoads>
+double integrate_leapfrog(Particles& p, const ContactList& list, const BondList& bonds,
+                          const StepLoads& loads, const StepMotion& motion, Gravity g, double dt, int threads) {
+  const std::size_t n = p.size();
+  // the force pass's blocks: a thread updates the particles whose pairs it computed
+  const std::size_t chunk = std::min(kMaxLeapfrogRange, std::size_t{1} << list.block_bits);
+  const auto chunks = static_cast<std::int64_t>((n + chunk - 1) / chunk);
+  auto range = [&](std::int64_t c) {
+    const std::size_t begin = static_cast<std::size_t>(c) * chunk;
+    return leapfrog_range<kBonds, kMotion, kUniformLoads>(p, list, bonds, loads, motion, g, dt, begin,
+                                                          std::min(n, begin + chunk));
   };
-  if (run_parallel(p.size(), threads)) {
+  double max_d2 = 0;
+  if (run_parallel(n, threads)) {
 #pragma omp parallel for schedule(static) reduction(max : max_d2) num_threads(thread_count(threads))
-    for (std::int64_t ii = 0; ii < n; ++ii) max_d2 = std::max(max_d2, update(ii));
+    for (std::int64_t c = 0; c < chunks; ++c) max_d2 = std::max(max_d2, range(c));
   } else {
-    for (std::int64_t ii = 0; ii < n; ++ii) max_d2 = std::max(max_d2, update(ii));
+    for (std::int64_t c = 0; c < chunks; ++c) max_d2 = std::max(max_d2, range(c));
   }
   return max_d2;
 }

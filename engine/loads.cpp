@@ -1,5 +1,8 @@
 #include "engine/loads.hpp"
 
+#include <bit>
+#include <cstdint>
+
 namespace dssi {
 
 std::vector<std::uint32_t> group_sizes(const GroupIndex& groups) {
@@ -19,6 +22,11 @@ void evaluate_loads(const std::vector<GroupLoad>& loads, const std::vector<std::
     out.fy[l.group] += l.fy(t) * share;
     out.torque[l.group] += l.torque(t) * share;
   }
+  const auto same_bits = [](double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); };
+  out.uniform = true;
+  for (std::size_t g = 1; g < sizes.size(); ++g)
+    out.uniform = out.uniform && same_bits(out.fx[g], out.fx[0]) && same_bits(out.fy[g], out.fy[0]) &&
+                  same_bits(out.torque[g], out.torque[0]);
 }
 
 void evaluate_motion(const std::vector<GroupMotion>& motions, std::size_t n_groups, double t,

@@ -31,6 +31,9 @@ struct GroupMotion {
 // Per-group values for one step, looked up by the update pass.
 struct StepLoads {
   std::vector<double> fx, fy, torque;  // force on each particle of the group
+  // every group's three values are group 0's, bit for bit (no loads at all, or the same on
+  // every group): the update then reads them once instead of per particle
+  bool uniform = true;
 };
 
 struct StepMotion {

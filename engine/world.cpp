@@ -353,11 +353,16 @@ void World::step() {
   const bool motion = !scene_.motions.empty();
   if (motion) evaluate_motion(scene_.motions, group_sizes_.size(), t, dt, motion_);
   const bool bonds = !bonds_.empty();
-  // the update specialised on whether bonds and prescribed motion exist: [bonds][motion]
-  using Update = decltype(&integrate_leapfrog<false, false>);
-  static constexpr Update kUpdate[2][2] = {{&integrate_leapfrog<false, false>, &integrate_leapfrog<false, true>},
-                                           {&integrate_leapfrog<true, false>, &integrate_leapfrog<true, true>}};
-  const double max_d2 = kUpdate[bonds][motion](p_, list_, bonds_, loads_, motion_, scene_.gravity, dt, threads_);
+  // the update specialised on whether bonds and prescribed motion exist and whether every
+  // group's loads are the same: [bonds][motion][uniform loads]
+  using Update = decltype(&integrate_leapfrog<false, false, false>);
+  static constexpr Update kUpdate[2][2][2] = {
+      {{&integrate_leapfrog<false, false, false>, &integrate_leapfrog<false, false, true>},
+       {&integrate_leapfrog<false, true, false>, &integrate_leapfrog<false, true, true>}},
+      {{&integrate_leapfrog<true, false, false>, &integrate_leapfrog<true, false, true>},
+       {&integrate_leapfrog<true, true, false>, &integrate_leapfrog<true, true, true>}}};
+  const double max_d2 =
+      kUpdate[bonds][motion][loads_.uniform](p_, list_, bonds_, loads_, motion_, scene_.gravity, dt, threads_);
   if (!walls_.empty()) advance_walls(walls_, t, dt, scene_.thickness);
   if (scene_.energy) ledger_after_update(ledger_, p_, walls_, loads_, motion_, motion, scene_.gravity, dt, threads_);
   if (periodic) {

@@ -113,6 +113,31 @@ record:
   quantities: [kinetic_energy, contacts, wall.floor.fy, wall.lid.uy, wall.left.pressure]
 )";
 
+// Loads that differ between groups (a push on one soil, a torque on the other): the update's
+// per-group lookup, where the other scenes take its path for loads the same on every group.
+const char* const kGroupLoads = R"(name: golden-group-loads
+dt: 2.0e-5
+steps: 4000
+gravity: [0, -9.81]
+search: {skin: 0.0005}
+save_state: true
+materials:
+  wall: {density: 2650, k_n: 1.0e6, k_t: 2.5e5, mu_t: 0.4}
+  soil: {density: 2650, k_n: 1.0e6, k_t: 2.5e5, mu_t: 0.4}
+particles:
+  - box: {material: wall, group: walls, lower: [0, 0], upper: [0.12, 0.12], radius: 0.002}
+  - lattice: {material: soil, group: soil, kind: hexagonal, origin: [0.008, 0.008],
+              columns: 12, rows: 6, radius: 0.0035, spacing: 0.0072, radius_jitter: 0.2, seed: 3}
+  - lattice: {material: soil, group: top, kind: hexagonal, origin: [0.008, 0.05],
+              columns: 12, rows: 4, radius: 0.0035, spacing: 0.0072, radius_jitter: 0.2, seed: 4}
+loads:
+  - {group: soil, fx: {ramp: {t0: 0, t1: 0.04, to: 0.5}}}
+  - {group: top, fy: -2, torque: 1.0e-4}
+record:
+  every: 1.0e-3
+  quantities: [kinetic_energy, contacts, group.soil.ux, group.top.omega]
+)";
+
 // The kernels of the linear normal law: tangential slot {off, on} x damping {off, on} x
 // rolling {none, constant, epsd, mixed}; Hertz with linear and Mindlin
 // tangential laws; then bonds.
@@ -143,6 +168,7 @@ const Variant kVariants[] = {
      "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1, rolling: epsd", true},
     {"periodic", "T D epsd", "", "", false, kPeriodic},
     {"flat_walls", "T D epsd", "", "", false, kFlatWalls},
+    {"group_loads", "T - none", "", "", false, kGroupLoads},
     // the input order, the default until spatial order became it: these three kept the hashes
     // they had then (plain, epsd_all, bonds)
     {"plain_input_order", "- - none", "k_t: 0", "k_t: 0", false, nullptr, true},
