@@ -32,7 +32,7 @@ derive:
   particles[0].state.file: bed.state
   loads[0].fy[1].sine.frequency: {expr: "ratio * fn.natural_frequency_fft", name: frequency}
   analysis.steady_response.frequency: "scene.loads[0].fy[1].sine.frequency"
-  analysis.steady_response.to: "1.5 + max(1, 4 / scene.loads[0].fy[1].sine.frequency)"
-  duration: "1.51 + max(1, 4 / scene.loads[0].fy[1].sine.frequency)"
+  analysis.steady_response.to: "1.5 + max(2, 4 / scene.loads[0].fy[1].sine.frequency)"
+  duration: "1.51 + max(2, 4 / scene.loads[0].fy[1].sine.frequency)"
 tables:
   - {name: response, x: ratio, y: [frequency, steady_amplitude, steady_frequency], peak: steady_amplitude}
