@@ -69,6 +69,7 @@ struct Variant {
   bool block = false;
   const char* scene = nullptr;  // a scene of its own instead of the template
   bool input_order = false;     // `search.order: input`: the particles kept as listed
+  const char* extra = nullptr;  // scene lines added to the template
 };
 
 // A periodic cell squeezed by its servo (the periodic kernels, images, wraps, the cell's sums
@@ -113,29 +114,11 @@ record:
   quantities: [kinetic_energy, contacts, wall.floor.fy, wall.lid.uy, wall.left.pressure]
 )";
 
-// Loads that differ between groups (a push on one soil, a torque on the other): the update's
-// per-group lookup, where the other scenes take its path for loads the same on every group.
-const char* const kGroupLoads = R"(name: golden-group-loads
-dt: 2.0e-5
-steps: 4000
-gravity: [0, -9.81]
-search: {skin: 0.0005}
-save_state: true
-materials:
-  wall: {density: 2650, k_n: 1.0e6, k_t: 2.5e5, mu_t: 0.4}
-  soil: {density: 2650, k_n: 1.0e6, k_t: 2.5e5, mu_t: 0.4}
-particles:
-  - box: {material: wall, group: walls, lower: [0, 0], upper: [0.12, 0.12], radius: 0.002}
-  - lattice: {material: soil, group: soil, kind: hexagonal, origin: [0.008, 0.008],
-              columns: 12, rows: 6, radius: 0.0035, spacing: 0.0072, radius_jitter: 0.2, seed: 3}
-  - lattice: {material: soil, group: top, kind: hexagonal, origin: [0.008, 0.05],
-              columns: 12, rows: 4, radius: 0.0035, spacing: 0.0072, radius_jitter: 0.2, seed: 4}
-loads:
+// Loads that differ between groups (a push on one soil, a weight and a torque on the other): the
+// update's per-group lookup, where the other scenes take its path for loads the same on every group.
+const char* const kGroupLoads = R"(loads:
   - {group: soil, fx: {ramp: {t0: 0, t1: 0.04, to: 0.5}}}
-  - {group: top, fy: -2, torque: 1.0e-4}
-record:
-  every: 1.0e-3
-  quantities: [kinetic_energy, contacts, group.soil.ux, group.top.omega]
+  - {group: soil2, fy: -2, torque: 1.0e-4}
 )";
 
 // The kernels of the linear normal law: tangential slot {off, on} x damping {off, on} x
@@ -168,7 +151,7 @@ const Variant kVariants[] = {
      "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4, mu_r: 0.1, rolling: epsd", true},
     {"periodic", "T D epsd", "", "", false, kPeriodic},
     {"flat_walls", "T D epsd", "", "", false, kFlatWalls},
-    {"group_loads", "T - none", "", "", false, kGroupLoads},
+    {"group_loads", "T - none", "k_t: 2.5e5, mu_t: 0.4", "k_t: 2.5e5, mu_t: 0.4", false, nullptr, false, kGroupLoads},
     // the input order, the default until spatial order became it: these three kept the hashes
     // they had then (plain, epsd_all, bonds)
     {"plain_input_order", "- - none", "k_t: 0", "k_t: 0", false, nullptr, true},
@@ -194,6 +177,7 @@ std::string scene_text(const Variant& v) {
              "  - {materials: [block, soil2], k_n: 1.0e6, bonded: false}\n");
     extra = kBlock;
   }
+  if (v.extra) extra += v.extra;
   put("@extra", extra);
   if (v.input_order) put("search: {skin: 0.0005}", "search: {skin: 0.0005, order: input}");
   return s;
