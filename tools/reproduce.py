@@ -27,7 +27,9 @@ more beds, for instance those of both particle orders after a change of the defa
 --write-docs FILE replaces FILE's reproduction table, and from a full run also its per-seed and
 matrix tables: `<!-- seeds CHAIN [AXIS=VALUE ...] COLUMN[*SCALE][:UNIT][@AXIS=VALUE] ... -->`
 blocks (a row per results.csv column, a column per seed) and `<!-- matrix CHAIN TABLE -->` blocks (the
-matrix's own summary table), each closed by `<!-- /seeds -->` or `<!-- /matrix -->`.
+matrix's own summary table), each closed by `<!-- /seeds -->` or `<!-- /matrix -->`. With --only,
+only the rows and blocks of those chains change (after a change that moves those chains alone),
+and the table says which were refreshed.
 
 Writes DIR/reproduction.md and DIR/reproduction.csv; exits 0 when every number is in its band
 and every run finished, 1 otherwise, 2 on bad usage.
@@ -433,7 +435,7 @@ def main():
         tmp.replace(expected_path)
         print(f"reproduce: recorded {len(expected)} numbers as the {mode} reference in {expected_path}")
     if a.write_docs:
-        write_docs(Path(a.write_docs), mode, md, out_root)
+        write_docs(Path(a.write_docs), mode, md, out_root, a.only)
     print(f"reproduce: {out_root / 'reproduction.md'} ({elapsed / 60:.1f} min)")
     bad = sum(1 for r in table if r["verdict"] != "ok")
     if not a.record:
@@ -528,30 +530,64 @@ def matrix_block(out_root, spec):
     return "\n".join(lines).strip() + "\n"
 
 
-def fill_blocks(text, out_root):
+def fill_blocks(text, out_root, chains=None):
     """Replaces each `<!-- seeds SPEC -->...<!-- /seeds -->` and `<!-- matrix SPEC -->...<!-- /matrix -->`
-    block's contents by what the reproduction in out_root gives."""
+    block's contents by what the reproduction in out_root gives; with `chains`, only the blocks of
+    those chains (SPEC's first word), the others left as they are."""
+    def refill(m, render):
+        if chains is not None and m.group(2).split()[0] not in chains:
+            return m.group(0)
+        return m.group(1) + render(out_root, m.group(2)) + m.group(4)
+
     for kind, render in (("seeds", seeds_block), ("matrix", matrix_block)):
         pattern = re.compile(r"(<!-- " + kind + r" ([^>]*?) -->\n)(.*?)(<!-- /" + kind + r" -->)", re.S)
-        text = pattern.sub(lambda m: m.group(1) + render(out_root, m.group(2)) + m.group(4), text)
+        text = pattern.sub(lambda m: refill(m, render), text)
     return text
 
 
-def write_docs(path, mode, md, out_root):
+def row_key(line):
+    """A reproduction table row's study and quantity (its first two cells), or None."""
+    cells = [c.strip() for c in line.split("|")]
+    if not line.startswith("| ") or len(cells) < 4 or cells[1] in ("study", "---"):
+        return None
+    return cells[1], cells[2]
+
+
+def merge_rows(old, new, chains):
+    """The reproduction table `old` with the rows that `new` (a run of `chains` only) has put in
+    its place, and a line saying which chains were refreshed: the other rows stay as the last
+    full run left them."""
+    fresh = {row_key(l): l for l in new.splitlines() if row_key(l)}
+    lines = [fresh.get(row_key(l), l) if row_key(l) else l for l in old.splitlines()]
+    missing = [k for k in fresh if k not in {row_key(l) for l in old.splitlines()}]
+    if missing:
+        raise ValueError(f"rows not in the table, run every chain: {missing}")
+    note = f"Rows of {', '.join(chains)} refreshed by `tools/reproduce.py --only`; the others come from the full run the first line describes."
+    lines = [l for l in lines if not l.startswith("Rows of ")]
+    at = next(i for i, l in enumerate(lines) if l.startswith("| study |"))
+    lines[at:at] = [note, ""]
+    return "\n".join(lines) + "\n"
+
+
+def write_docs(path, mode, md, out_root, chains=None):
+    """Puts this run's table between FILE's reproduce markers and (full mode) refills its
+    per-seed and matrix blocks. `chains`: the run had these chains only (--only); then only their
+    rows and blocks change."""
     begin, end = f"<!-- reproduce:{mode}:begin -->", f"<!-- reproduce:{mode}:end -->"
     text = path.read_text()
     if begin not in text or end not in text:
         print(f"reproduce: {path} has no {begin} ... {end} block", file=sys.stderr)
         return
     i, j = text.index(begin) + len(begin), text.index(end)
-    text = text[:i] + "\n" + md + text[j:]
-    if mode == "full":
-        # the studies' own tables come from the full run
-        try:
-            text = fill_blocks(text, out_root)
-        except (ValueError, KeyError) as e:
-            print(f"reproduce: {path}: {e}", file=sys.stderr)
-            return
+    try:
+        table = md if chains is None else merge_rows(text[i:j].lstrip("\n"), md, chains)
+        text = text[:i] + "\n" + table + text[j:]
+        if mode == "full":
+            # the studies' own tables come from the full run
+            text = fill_blocks(text, out_root, chains)
+    except (ValueError, KeyError) as e:
+        print(f"reproduce: {path}: {e}", file=sys.stderr)
+        return
     tmp = path.with_suffix(f".{os.getpid()}.partial")
     tmp.write_text(text)
     tmp.replace(path)

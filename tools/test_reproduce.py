@@ -92,6 +92,34 @@ class DocBlocks(unittest.TestCase):
         with self.assertRaises(ValueError):
             reproduce.fill_blocks("<!-- matrix chain third -->\n<!-- /matrix -->\n", self.dir)
 
+    def test_only_the_chains_run_are_refilled(self):
+        text = ("<!-- matrix chain first -->\nold\n<!-- /matrix -->\n"
+                "<!-- matrix other first -->\nkept\n<!-- /matrix -->\n")
+        out = reproduce.fill_blocks(text, self.dir, ["chain"])
+        self.assertIn("| 1 | 2 |\n<!-- /matrix -->", out)
+        self.assertIn("<!-- matrix other first -->\nkept\n<!-- /matrix -->", out)   # no run of `other`: left alone
+
+
+class PartialTable(unittest.TestCase):
+    """--write-docs with --only: the chains run replace their own rows, the others stay."""
+    old = ("Reproduction (full): ... took 148 min.\n\n| study | quantity | dssi | n |\n|---|---|---|---|\n"
+           "| 1: repose | angle | 19.0 | 5 |\n| sweep | resonance | 0.99 | 3 |\n")
+
+    def test_rows_replaced_in_place_and_the_refresh_said(self):
+        new = "Reproduction (full): ... took 9 min.\n\n| study | quantity | dssi | n |\n|---|---|---|---|\n| sweep | resonance | 0.98 | 3 |\n"
+        out = reproduce.merge_rows(self.old, new, ["frequency_sweep"])
+        self.assertTrue(out.startswith("Reproduction (full): ... took 148 min.\n"))
+        self.assertIn("| 1: repose | angle | 19.0 | 5 |\n| sweep | resonance | 0.98 | 3 |\n", out)
+        self.assertNotIn("0.99", out)
+        self.assertEqual(out.count("Rows of frequency_sweep refreshed"), 1)
+        # a second refresh replaces the line instead of adding one
+        self.assertEqual(reproduce.merge_rows(out, new, ["frequency_sweep"]).count("refreshed"), 1)
+
+    def test_a_row_the_table_lacks_is_an_error(self):
+        new = "| study | quantity | dssi | n |\n|---|---|---|---|\n| new | thing | 1 | 1 |\n"
+        with self.assertRaises(ValueError):
+            reproduce.merge_rows(self.old, new, ["new"])
+
 
 class Command(unittest.TestCase):
     def setUp(self):
