@@ -555,17 +555,25 @@ def row_key(line):
 
 def merge_rows(old, new, chains):
     """The reproduction table `old` with the rows that `new` (a run of `chains` only) has put in
-    its place, and a line saying which chains were refreshed: the other rows stay as the last
-    full run left them."""
+    its place, and a line naming every chain refreshed so since the full run (an earlier line's
+    chains kept): the other rows stay as that run left them."""
+    prefix, suffix = "Rows of ", " refreshed by `tools/reproduce.py --only`"
     fresh = {row_key(l): l for l in new.splitlines() if row_key(l)}
-    lines = [fresh.get(row_key(l), l) if row_key(l) else l for l in old.splitlines()]
-    missing = [k for k in fresh if k not in {row_key(l) for l in old.splitlines()}]
+    old_lines = old.splitlines()
+    missing = [k for k in fresh if k not in {row_key(l) for l in old_lines}]
     if missing:
         raise ValueError(f"rows not in the table, run every chain: {missing}")
-    note = f"Rows of {', '.join(chains)} refreshed by `tools/reproduce.py --only`; the others come from the full run the first line describes."
-    lines = [l for l in lines if not l.startswith("Rows of ")]
+    refreshed = []
+    for l in old_lines:
+        if l.startswith(prefix) and suffix in l:
+            refreshed = l[len(prefix):l.index(suffix)].split(", ")
+    refreshed += [c for c in chains if c not in refreshed]
+    # the earlier line goes with the blank line after it
+    kept = [l for k, l in enumerate(old_lines)
+            if not l.startswith(prefix) and not (l == "" and k > 0 and old_lines[k - 1].startswith(prefix))]
+    lines = [fresh.get(row_key(l), l) for l in kept]
     at = next(i for i, l in enumerate(lines) if l.startswith("| study |"))
-    lines[at:at] = [note, ""]
+    lines[at:at] = [f"{prefix}{', '.join(refreshed)}{suffix}; the others come from the full run the first line describes.", ""]
     return "\n".join(lines) + "\n"
 
 

@@ -112,8 +112,11 @@ class PartialTable(unittest.TestCase):
         self.assertIn("| 1: repose | angle | 19.0 | 5 |\n| sweep | resonance | 0.98 | 3 |\n", out)
         self.assertNotIn("0.99", out)
         self.assertEqual(out.count("Rows of frequency_sweep refreshed"), 1)
-        # a second refresh replaces the line instead of adding one
-        self.assertEqual(reproduce.merge_rows(out, new, ["frequency_sweep"]).count("refreshed"), 1)
+        # a second refresh replaces the line instead of adding one, and keeps the chains named
+        again = reproduce.merge_rows(out, new.replace("sweep", "1: repose").replace("resonance", "angle"), ["barrier"])
+        self.assertEqual(again.count("refreshed"), 1)
+        self.assertIn("Rows of frequency_sweep, barrier refreshed", again)
+        self.assertEqual(reproduce.merge_rows(again, new, ["frequency_sweep"]), again)   # a rerun changes nothing
 
     def test_a_row_the_table_lacks_is_an_error(self):
         new = "| study | quantity | dssi | n |\n|---|---|---|---|\n| new | thing | 1 | 1 |\n"
