@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdint>
 #include <utility>
-#include <vector>
 
 #include "engine/contact/law.hpp"
 #include "engine/contact_list.hpp"
@@ -51,10 +50,10 @@ struct PairKernel {
   double length_x = 0, length_y = 0, rate_x = 0, rate_y = 0;
   bool servo = false;  // the cell's servo needs K and C this step
 
-  // Whether pair c (i, j) touches now; dx, dy: the branch from i to (the image of) j. The one
-  // test of touching, for the block's screening pass and for touching_state.
-  [[gnu::always_inline]] bool touches(std::size_t i, std::uint32_t j, std::uint32_t c, double& dx, double& dy,
-                                      double& d2) const {
+  // The state of pair c (i, j) now: false when the disks do not touch. dx, dy: the branch from i
+  // to (the image of) j.
+  [[gnu::always_inline]] bool touching_state(std::size_t i, std::uint32_t j, std::uint32_t c, contact::ContactState& s,
+                                             double& dx, double& dy) const {
     dx = x[j] - x[i];
     dy = y[j] - y[i];
     if constexpr (kPeriodic) {
@@ -62,16 +61,8 @@ struct PairKernel {
       dy += image_y[c] * length_y;
     }
     const double reach = r[i] + r[j];
-    d2 = dx * dx + dy * dy;
-    return d2 < reach * reach;
-  }
-
-  // The state of pair c (i, j) now: false when the disks do not touch.
-  [[gnu::always_inline]] bool touching_state(std::size_t i, std::uint32_t j, std::uint32_t c, contact::ContactState& s,
-                                             double& dx, double& dy) const {
-    double d2;
-    if (!touches(i, j, c, dx, dy, d2)) return false;
-    const double reach = r[i] + r[j];
+    const double d2 = dx * dx + dy * dy;
+    if (d2 >= reach * reach) return false;
     const double d = std::sqrt(d2);
     double dvx = vx[j] - vx[i], dvy = vy[j] - vy[i];
     if constexpr (kPeriodic) {
@@ -177,53 +168,30 @@ struct BlockPass {
     std::fill(fy + begin, fy + end, 0.0);
     std::fill(torque + begin, torque + end, 0.0);
     double sums[kCellSums] = {};
-    // Screening: the touching pairs of the block, in order, without a branch. Listed pairs touch
-    // about half the time, at random, so a branch on it mispredicts on every other pair. A pair
-    // that does not touch ends its history here, and a remote one leaves a zero share.
-    const std::uint32_t first = off[begin], last = off[end];
-    thread_local std::vector<std::uint32_t> hits;
-    if (hits.size() < last - first) hits.resize(last - first);
-    std::uint32_t* __restrict hit = hits.data();
-    std::uint32_t n_hits = 0;
-    for (std::size_t i = begin; i < end; ++i) {
-      for (std::uint32_t c = off[i]; c < off[i + 1]; ++c) {
-        double dx, dy, d2;
-        const bool touch = pair.touches(i, partner[c], c, dx, dy, d2);
-        hit[n_hits] = c;
-        n_hits += touch ? 1u : 0u;
-        if constexpr (L::tangential_history)
-          if (!contact::is_mixed<typename L::Tangential> || pair.xi_hist) {
-            const double h = pair.xi_hist[c];
-            pair.xi_hist[c] = touch ? h : 0.0;
-          }
-        if constexpr (L::rolling_history)
-          if (!contact::is_mixed<typename L::Rolling> || pair.rot_hist) {
-            const double h = pair.rot_hist[c];
-            pair.rot_hist[c] = touch ? h : 0.0;
-          }
-      }
-      for (std::uint32_t c = split[i], sl = slot_base[i]; c < off[i + 1]; ++c, ++sl) fjx[sl] = fjy[sl] = tj[sl] = 0;
-    }
-    // The touching pairs, particle by particle in the order of the list: the same sums as one pass
-    std::uint32_t h = 0;
     for (std::size_t i = begin; i < end; ++i) {
       double fxi = 0, fyi = 0, ti = 0;
       PairLoads l;
-      for (; h < n_hits && hit[h] < off[i + 1]; ++h) {
-        const std::uint32_t c = hit[h], j = partner[c];
-        pair(i, j, c, l, sums);
-        if (c < split[i]) {
-          // local pair: j is in this block, so this thread adds j's share now
-          fx[j] += l.fx;
-          fy[j] += l.fy;
-          torque[j] += l.t_j;
-        } else {
-          // remote pair: j's share waits in the pair's slot for the gather
-          const std::uint32_t sl = slot_base[i] + (c - split[i]);
-          fjx[sl] = l.fx;
-          fjy[sl] = l.fy;
-          tj[sl] = l.t_j;
+      // local pairs: j is in this block, so this thread adds j's share now
+      for (std::uint32_t c = off[i]; c < split[i]; ++c) {
+        const std::uint32_t j = partner[c];
+        if (!pair(i, j, c, l, sums)) continue;
+        fx[j] += l.fx;
+        fy[j] += l.fy;
+        torque[j] += l.t_j;
+        fxi -= l.fx;
+        fyi -= l.fy;
+        ti += l.t_i;
+      }
+      // remote pairs: j's share waits in the pair's slot for the gather
+      for (std::uint32_t c = split[i]; c < off[i + 1]; ++c) {
+        const std::uint32_t s = slot_base[i] + (c - split[i]);
+        if (!pair(i, partner[c], c, l, sums)) {
+          fjx[s] = fjy[s] = tj[s] = 0;
+          continue;
         }
+        fjx[s] = l.fx;
+        fjy[s] = l.fy;
+        tj[s] = l.t_j;
         fxi -= l.fx;
         fyi -= l.fy;
         ti += l.t_i;
