@@ -9,6 +9,8 @@
 # (verification note 5): nu_2D = (k_n - k_t) / (3 k_n + k_t) = 0.2308,
 # E_2D = 2 sqrt(3) k_n (k_n + k_t) / (3 k_n + k_t) / t = 1.3323e6 Pa.
 name: elastic-hexagonal-48
+# A lattice barely moves, so one contact list serves the run: the skin is 0.2 r.
+search: {skin: 0.001}
 dt: 5.0e-5
 duration: 3.0
 materials:

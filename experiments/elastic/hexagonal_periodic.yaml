@@ -6,6 +6,8 @@
 # so E and nu must be the lattice's (verification note 5) at any size: nu_2D = 0.2308,
 # E_2D = 1.3323e6 Pa.
 name: elastic-hexagonal-periodic
+# A lattice barely moves, so one contact list serves the run: the skin is 0.2 r.
+search: {skin: 0.001}
 dt: 5.0e-5
 duration: 0.15
 materials:

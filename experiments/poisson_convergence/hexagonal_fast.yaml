@@ -17,6 +17,7 @@ derive:
   particles[2].lattice.radius: "0.12 / n"
   particles[2].lattice.spacing: "0.24 / n"
   particles[2].lattice.origin[1]: "(n - 1) * 0.24 / n * sqrt(3) / 2"
+  search.skin: "0.024 / n"   # 0.2 r, as in the base scene
   dt: "0.9 * 5.0e-5 * (24 / n) * (sqrt(1 + (0.3385 * n / 24)^2) - 0.3385 * n / 24) / (sqrt(1 + 0.3385^2) - 0.3385)"
 tables:
   - name: convergence

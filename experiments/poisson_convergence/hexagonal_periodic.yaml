@@ -15,6 +15,7 @@ derive:
   particles[0].lattice.spacing: "0.24 / n"
   particles[0].lattice.origin[0]: "0.06 / n"
   particles[0].lattice.origin[1]: "0.12 / n * sqrt(3) / 2"
+  search.skin: "0.024 / n"   # 0.2 r, as in the base scene
   dt: "0.9 * 5.0e-5 * (24 / n) * (sqrt(1 + (0.3385 * n / 24)^2) - 0.3385 * n / 24) / (sqrt(1 + 0.3385^2) - 0.3385)"
 tables:
   - name: convergence
