@@ -22,6 +22,9 @@ target_compile_options(dssi_flags INTERFACE
   # Bit-identical results across builds and thread counts: the compiler must not fuse a*b+c
   # into an FMA in some places and not others (it would change the last bit of a force).
   -ffp-contract=off
+  # No errno from sqrt: it changes no result, and drops the check and library call GCC keeps
+  # beside every square root of the contact kernel (a branch per pair).
+  -fno-math-errno
   $<$<BOOL:${DSSI_WERROR}>:-Werror>)
 
 add_subdirectory(engine)
