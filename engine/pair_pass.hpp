@@ -50,54 +50,81 @@ struct PairKernel {
   double length_x = 0, length_y = 0, rate_x = 0, rate_y = 0;
   bool servo = false;  // the cell's servo needs K and C this step
 
+  // Disk i's values and its row of the pair table, read once for all of its pairs: the pair's
+  // stores into the force arrays keep GCC from holding them in registers across pairs, so
+  // without this every pair reloaded them (and recomputed the row) from memory.
+  struct Owner {
+    std::size_t i;
+    double x, y, vx, vy, w, r, inv_m, inv_i;
+    const ContactParams* row;  // table(mat[i], .)
+  };
+  [[gnu::always_inline]] Owner owner(std::size_t i) const {
+    return {i, x[i], y[i], vx[i], vy[i], w[i], r[i], inv_m[i], inv_i[i], &table.params[mat[i] * table.n]};
+  }
+
   // The state of pair c (i, j) now: false when the disks do not touch. dx, dy: the branch from i
   // to (the image of) j.
-  [[gnu::always_inline]] bool touching_state(std::size_t i, std::uint32_t j, std::uint32_t c, contact::ContactState& s,
+  [[gnu::always_inline]] bool touching_state(const Owner& o, std::uint32_t j, std::uint32_t c, contact::ContactState& s,
                                              double& dx, double& dy) const {
-    dx = x[j] - x[i];
-    dy = y[j] - y[i];
+    dx = x[j] - o.x;
+    dy = y[j] - o.y;
     if constexpr (kPeriodic) {
       dx += image_x[c] * length_x;
       dy += image_y[c] * length_y;
     }
-    const double reach = r[i] + r[j];
+    const double reach = o.r + r[j];
     const double d2 = dx * dx + dy * dy;
     if (d2 >= reach * reach) return false;
     const double d = std::sqrt(d2);
-    double dvx = vx[j] - vx[i], dvy = vy[j] - vy[i];
+    double dvx = vx[j] - o.vx, dvy = vy[j] - o.vy;
     if constexpr (kPeriodic) {
       dvx += rate_x * dx;
       dvy += rate_y * dy;
     }
-    s.k = contact::kinematics(dx, dy, d, dvx, dvy, w[i], w[j], r[i], r[j]);
+    s.k = contact::kinematics(dx, dy, d, dvx, dvy, o.w, w[j], o.r, r[j]);
     s.overlap = reach - d;
     s.dt = dt;
-    if constexpr (L::needs_mass) s.m_eff = 1.0 / (inv_m[i] + inv_m[j]);
-    if constexpr (L::needs_inertia) s.inertia_eff = 1.0 / (inv_i[i] + inv_i[j]);
+    if constexpr (L::needs_mass) s.m_eff = 1.0 / (o.inv_m + inv_m[j]);
+    if constexpr (L::needs_inertia) s.inertia_eff = 1.0 / (o.inv_i + inv_i[j]);
     return true;
+  }
+  [[gnu::always_inline]] bool touching_state(std::size_t i, std::uint32_t j, std::uint32_t c, contact::ContactState& s,
+                                             double& dx, double& dy) const {
+    return touching_state(owner(i), j, c, s, dx, dy);
   }
 
   // Returns false (and clears the history) when i and j do not touch. `sums`: the block's cell
   // sums (kPeriodic only).
-  bool operator()(std::size_t i, std::uint32_t j, std::uint32_t c, PairLoads& out, double* sums = nullptr) const {
+  bool operator()(const Owner& o, std::uint32_t j, std::uint32_t c, PairLoads& out, double* sums = nullptr) const {
     contact::ContactState s;
     double dx, dy;
-    if (!touching_state(i, j, c, s, dx, dy)) {
+    if (!touching_state(o, j, c, s, dx, dy)) {
       // (a Mixed slot may run where no pair keeps history: its pointer is then null)
       if constexpr (L::tangential_history) if (!contact::is_mixed<typename L::Tangential> || xi_hist) xi_hist[c] = 0;
       if constexpr (L::rolling_history) if (!contact::is_mixed<typename L::Rolling> || rot_hist) rot_hist[c] = 0;
       return false;
     }
-    const PairForce f = contact::touching_contact<L>(table(mat[i], mat[j]), s,
+    const ContactParams& params = o.row[mat[j]];
+    const PairForce f = contact::touching_contact<L>(params, s,
                                                      L::tangential_history && xi_hist ? &xi_hist[c] : nullptr,
                                                      L::rolling_history && rot_hist ? &rot_hist[c] : nullptr);
     // force on j = f_n n + f_t t, with t = (-n_y, n_x)
-    out.fx = f.f_n * s.k.nx - f.f_t * s.k.ny;
-    out.fy = f.f_n * s.k.ny + f.f_t * s.k.nx;
-    out.t_i = -r[i] * f.f_t + f.m_roll;
-    out.t_j = -r[j] * f.f_t - f.m_roll;
-    if constexpr (kPeriodic) add_cell_sums(table(mat[i], mat[j]), s, dx, dy, out, sums);
+    if constexpr (L::tangential_force) {
+      out.fx = f.f_n * s.k.nx - f.f_t * s.k.ny;
+      out.fy = f.f_n * s.k.ny + f.f_t * s.k.nx;
+    } else {
+      out.fx = f.f_n * s.k.nx;
+      out.fy = f.f_n * s.k.ny;
+    }
+    if constexpr (L::torques) {
+      out.t_i = -o.r * f.f_t + f.m_roll;
+      out.t_j = -r[j] * f.f_t - f.m_roll;
+    }
+    if constexpr (kPeriodic) add_cell_sums(params, s, dx, dy, out, sums);
     return true;
+  }
+  bool operator()(std::size_t i, std::uint32_t j, std::uint32_t c, PairLoads& out, double* sums = nullptr) const {
+    return (*this)(owner(i), j, c, out, sums);
   }
 
   // Love-Weber numerators f (x) b, and (for a servo) the affine response of this contact's
@@ -171,35 +198,42 @@ struct BlockPass {
     for (std::size_t i = begin; i < end; ++i) {
       double fxi = 0, fyi = 0, ti = 0;
       PairLoads l;
+      const auto o = pair.owner(i);
       // local pairs: j is in this block, so this thread adds j's share now
       for (std::uint32_t c = off[i]; c < split[i]; ++c) {
         const std::uint32_t j = partner[c];
-        if (!pair(i, j, c, l, sums)) continue;
+        if (!pair(o, j, c, l, sums)) continue;
         fx[j] += l.fx;
         fy[j] += l.fy;
-        torque[j] += l.t_j;
         fxi -= l.fx;
         fyi -= l.fy;
-        ti += l.t_i;
+        if constexpr (L::torques) {
+          torque[j] += l.t_j;
+          ti += l.t_i;
+        }
       }
       // remote pairs: j's share waits in the pair's slot for the gather
       for (std::uint32_t c = split[i]; c < off[i + 1]; ++c) {
         const std::uint32_t s = slot_base[i] + (c - split[i]);
-        if (!pair(i, partner[c], c, l, sums)) {
-          fjx[s] = fjy[s] = tj[s] = 0;
+        // (where no pair turns a disk, tj keeps the zeros of the list's build)
+        if (!pair(o, partner[c], c, l, sums)) {
+          fjx[s] = fjy[s] = 0;
+          if constexpr (L::torques) tj[s] = 0;
           continue;
         }
         fjx[s] = l.fx;
         fjy[s] = l.fy;
-        tj[s] = l.t_j;
         fxi -= l.fx;
         fyi -= l.fy;
-        ti += l.t_i;
+        if constexpr (L::torques) {
+          tj[s] = l.t_j;
+          ti += l.t_i;
+        }
       }
       // i's local partner shares (from earlier particles of the block) are already in
       fx[i] += fxi;
       fy[i] += fyi;
-      torque[i] += ti;
+      if constexpr (L::torques) torque[i] += ti;
     }
     if constexpr (kPeriodic) std::copy(sums, sums + kCellSums, cell_sums_ + kCellSums * block);
   }
