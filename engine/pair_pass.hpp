@@ -4,7 +4,6 @@
 // kernels compile side by side. Internal to the engine: include forces.hpp instead.
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <utility>
@@ -63,13 +62,6 @@ struct PairKernel {
     return {i, x[i], y[i], vx[i], vy[i], w[i], r[i], inv_m[i], inv_i[i], &table.params[mat[i] * table.n]};
   }
 
-  // Where a pair transmits only a normal force and keeps no history, every listed pair runs the
-  // whole law and the disks apart get a force of +-0: no branch on touching, which goes
-  // either way at random (30-54 % of the bench bed's listed pairs are apart), and zeros change
-  // no sum. The normal model must give a finite force for disks apart (`force_apart`).
-  static constexpr bool kBranchFree = !L::torques && !L::tangential_history && !L::rolling_history && !kPeriodic &&
-                                      contact::computes_apart<typename L::Normal>;
-
   // The state of pair c (i, j) now: false when the disks do not touch. dx, dy: the branch from i
   // to (the image of) j.
   [[gnu::always_inline]] bool touching_state(const Owner& o, std::uint32_t j, std::uint32_t c, contact::ContactState& s,
@@ -83,11 +75,6 @@ struct PairKernel {
     const double reach = o.r + r[j];
     const double d2 = dx * dx + dy * dy;
     if (d2 >= reach * reach) return false;
-    fill_state(o, j, dx, dy, d2, reach, s);
-    return true;
-  }
-  [[gnu::always_inline]] void fill_state(const Owner& o, std::uint32_t j, double dx, double dy, double d2,
-                                         double reach, contact::ContactState& s) const {
     const double d = std::sqrt(d2);
     double dvx = vx[j] - o.vx, dvy = vy[j] - o.vy;
     if constexpr (kPeriodic) {
@@ -99,30 +86,8 @@ struct PairKernel {
     s.dt = dt;
     if constexpr (L::needs_mass) s.m_eff = 1.0 / (o.inv_m + inv_m[j]);
     if constexpr (L::needs_inertia) s.inertia_eff = 1.0 / (o.inv_i + inv_i[j]);
+    return true;
   }
-
-  // kBranchFree: the force on j of listed pair (i, j), +0 where the disks are apart.
-  [[gnu::always_inline]] void normal_loads(const Owner& o, std::uint32_t j, PairLoads& out) const
-    requires kBranchFree
-  {
-    const double dx = x[j] - o.x, dy = y[j] - o.y;
-    const double reach = o.r + r[j];
-    const double d2 = dx * dx + dy * dy;
-    const bool touching = d2 < reach * reach;
-    contact::ContactState s;
-    fill_state(o, j, dx, dy, d2, reach, s);
-    double f_n = contact::touching_contact<L>(o.row[mat[j]], s, nullptr, nullptr).f_n;
-    // GCC turns `touching ? f_n : 0`, and then the law's max(0, f), back into branches that go
-    // either way at random. An integer mask and an empty asm (f_n must exist as a value, so its
-    // max cannot become control flow) keep them out. f_n >= +0 (the law is compression-only), so
-    // f is f_n or +0, and f n is +-0 for disks apart.
-    asm("" : "+x"(f_n));
-    const std::uint64_t keep = std::uint64_t{0} - static_cast<std::uint64_t>(touching);
-    const double f = std::bit_cast<double>(std::bit_cast<std::uint64_t>(f_n) & keep);
-    out.fx = f * s.k.nx;
-    out.fy = f * s.k.ny;
-  }
-
   [[gnu::always_inline]] bool touching_state(std::size_t i, std::uint32_t j, std::uint32_t c, contact::ContactState& s,
                                              double& dx, double& dy) const {
     return touching_state(owner(i), j, c, s, dx, dy);
@@ -234,27 +199,6 @@ struct BlockPass {
       double fxi = 0, fyi = 0, ti = 0;
       PairLoads l;
       const auto o = pair.owner(i);
-      if constexpr (PairKernel<L, kPeriodic>::kBranchFree) {
-        for (std::uint32_t c = off[i]; c < split[i]; ++c) {
-          const std::uint32_t j = partner[c];
-          pair.normal_loads(o, j, l);
-          fx[j] += l.fx;
-          fy[j] += l.fy;
-          fxi -= l.fx;
-          fyi -= l.fy;
-        }
-        for (std::uint32_t c = split[i]; c < off[i + 1]; ++c) {
-          const std::uint32_t s = slot_base[i] + (c - split[i]);
-          pair.normal_loads(o, partner[c], l);
-          fjx[s] = l.fx;
-          fjy[s] = l.fy;
-          fxi -= l.fx;
-          fyi -= l.fy;
-        }
-        fx[i] += fxi;
-        fy[i] += fyi;
-        continue;
-      }
       // local pairs: j is in this block, so this thread adds j's share now
       for (std::uint32_t c = off[i]; c < split[i]; ++c) {
         const std::uint32_t j = partner[c];

@@ -44,11 +44,6 @@ inline constexpr bool is_mixed = false;
 template <class List>
 inline constexpr bool is_mixed<Mixed<List>> = true;
 
-// A normal model whose force() is finite for disks apart (overlap < 0), so that a kernel may
-// compute it for every listed pair and keep it only where they touch (`force_apart = true`).
-template <class N>
-inline constexpr bool computes_apart = requires { requires N::force_apart; };
-
 // A law: a model, or Mixed, per slot, the dashpots compiled in or out. Every pair runs the
 // slot's model, those for which it is inactive with parameters that make it transmit nothing.
 template <class N, class T, class R, bool kDamping>

@@ -29,7 +29,6 @@ struct LinearNormal {
     return {pair("k_n"), pair("c_n")};
   }
   static constexpr bool needs_mass = false;
-  static constexpr bool force_apart = true;  // a product and a max: finite for any overlap
   static bool active(const Params&) { return true; }
   static bool damped(const Params& p) { return p.c_n > 0; }
 
