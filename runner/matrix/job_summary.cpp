@@ -42,8 +42,8 @@ std::optional<JobSummary> read_job_summary(const std::filesystem::path& dir) {
   auto number = [](const YAML::Node& n) {
     return n.IsScalar() ? parse_number(n.Scalar()).value_or(NAN) : NAN;
   };
-  if (const auto r = root["results"]; r && r.IsMap())
-    for (const auto& kv : r) {
+  if (const auto results = root["results"]; results && results.IsMap())
+    for (const auto& kv : results) {
       const auto name = kv.first.as<std::string>();
       s.results[name] = number(kv.second["value"]);
       if (kv.second["analytic"]) s.results[name + "_analytic"] = number(kv.second["analytic"]);
