@@ -506,6 +506,12 @@ RunOutcome run(RunSpec spec, const RunOptions& opt, const Checkpoint* resume) {
     log->info("{}: done, {} steps in {:.2f} s after {:.2f} s of setup ({:.3g} M particle-steps/s of stepping); results in {}",
               spec.name, out.steps, out.wall_seconds, out.setup_seconds, stepping_rate(*world, out.steps_run) / 1e6,
               opt.out.string());
+  // A scene without a skin rebuilds its list every step (the lattices did, unnoticed, at 64 % of
+  // their stepping): say what the search took, and what a skin would save.
+  if (world && out.ok && world->scene().skin == 0 && out.steps_run >= 1000)
+    log->info("{}: search.skin is 0, so the contact list was rebuilt every step: {:.2f} of {:.2f} s of stepping. A skin "
+              "of a fraction of the smallest radius lets one list serve many steps (docs/physics.md, \"Contact search\")",
+              spec.name, world->phase_times().search, world->phase_times().stepping());
   if (out.thread_steps.size() > 1) {
     std::string spread;
     for (const auto& [t, n] : out.thread_steps) spread += fmt::format("{}{} steps on {} thread{}", spread.empty() ? "" : ", ", n, t, t == 1 ? "" : "s");

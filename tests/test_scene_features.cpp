@@ -306,3 +306,34 @@ stop: {kinetic_energy_below: 1.0e-3, without_rattlers: true}
   CHECK(run_scene(load_scene_file(dssi::test::write_file(dir, "c.yaml", counted).string()), opt).steps == 2000);
   fs::remove_all(dir);
 }
+
+TEST_CASE("a run without a skin says in run.log that it searched every step - one with a skin does not") {
+  const auto dir = test::fresh_dir("skin_hint");
+  const std::string scene = R"(name: drop
+dt: 1.0e-4
+steps: 1000
+gravity: [0, -9.81]
+materials:
+  sand: {density: 2500, k_n: 1.0e6, c_n: 30}
+particles:
+  - row: {material: sand, start: [0, 0], count: 20, radius: 0.005}
+)";
+  auto log_of = [&](const std::string& yaml, const std::string& name) {
+    RunOptions opt;
+    opt.out = dir / name;
+    opt.progress_seconds = 1e9;
+    REQUIRE(run_scene(spec_from(dir, yaml), opt).ok);
+    std::ifstream in(opt.out / "run.log");
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  const std::string hint = "search.skin is 0, so the contact list was rebuilt every step";
+  CHECK(log_of(scene, "no_skin").find(hint) != std::string::npos);
+  std::string with_skin = scene;
+  with_skin.replace(with_skin.find("steps: 1000"), 11, "steps: 1000\nsearch: {skin: 0.001}");
+  CHECK(log_of(with_skin, "skin").find(hint) == std::string::npos);
+  // too short a run to matter: no hint
+  std::string short_run = scene;
+  short_run.replace(short_run.find("steps: 1000"), 11, "steps: 999");
+  CHECK(log_of(short_run, "short").find(hint) == std::string::npos);
+  fs::remove_all(dir);
+}
