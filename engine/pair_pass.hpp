@@ -54,12 +54,11 @@ struct PairKernel {
   // stores into the force arrays keep GCC from holding them in registers across pairs, so
   // without this every pair reloaded them (and recomputed the row) from memory.
   struct Owner {
-    std::size_t i;
     double x, y, vx, vy, w, r, inv_m, inv_i;
     const ContactParams* row;  // table(mat[i], .)
   };
   [[gnu::always_inline]] Owner owner(std::size_t i) const {
-    return {i, x[i], y[i], vx[i], vy[i], w[i], r[i], inv_m[i], inv_i[i], &table.params[mat[i] * table.n]};
+    return {x[i], y[i], vx[i], vy[i], w[i], r[i], inv_m[i], inv_i[i], &table.params[mat[i] * table.n]};
   }
 
   // The state of pair c (i, j) now: false when the disks do not touch. dx, dy: the branch from i
