@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/block_shares.hpp"
 #include "engine/cell_grid.hpp"
 #include "engine/particles.hpp"
 
@@ -66,6 +67,9 @@ struct ContactList {
   CellFrame cell;
   bool cell_servo = false;  // the force pass sums the servo's response too
   std::vector<double> cell_sums;
+  // Which thread runs which block in the force pass and the update: scheduling only, never a
+  // result, so it may change in a pass that reads the list as const (engine/block_shares.hpp).
+  mutable BlockShares shares;
 
   [[nodiscard]] std::size_t size() const { return partner.size(); }
   [[nodiscard]] bool periodic() const { return !image_x.empty(); }

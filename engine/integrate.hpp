@@ -15,6 +15,7 @@
 // SIMD lanes").
 #include <algorithm>
 #include <cstdint>
+#include <vector>
 
 #include "engine/parallel.hpp"
 #include "engine/bond_list.hpp"
@@ -139,7 +140,8 @@ template <bool kBonds, bool kMotion, bool kUniformLoads>
 double integrate_leapfrog(Particles& p, const ContactList& list, const BondList& bonds,
                           const StepLoads& loads, const StepMotion& motion, Gravity g, double dt, int threads) {
   const std::size_t n = p.size();
-  // the force pass's blocks: a thread updates the particles whose pairs it computed
+  // the force pass's blocks, on the threads that ran them there (list.shares): a thread
+  // updates the particles whose pairs it computed
   const std::size_t chunk = std::min(kMaxLeapfrogRange, std::size_t{1} << list.block_bits);
   const auto chunks = static_cast<std::int64_t>((n + chunk - 1) / chunk);
   auto range = [&](std::int64_t c) {
@@ -149,8 +151,11 @@ double integrate_leapfrog(Particles& p, const ContactList& list, const BondList&
   };
   double max_d2 = 0;
   if (run_parallel(n, threads)) {
-#pragma omp parallel for schedule(static) reduction(max : max_d2) num_threads(thread_count(threads))
-    for (std::int64_t c = 0; c < chunks; ++c) max_d2 = std::max(max_d2, range(c));
+    // max is exact and order-free, so each block's max may land in any thread's slot
+    std::vector<double> block_max(static_cast<std::size_t>(chunks), 0.0);
+    list.shares.run(static_cast<std::size_t>(chunks), threads, /*follow=*/false,
+                    [&](std::size_t c) { block_max[c] = range(static_cast<std::int64_t>(c)); });
+    for (double m : block_max) max_d2 = std::max(max_d2, m);
   } else {
     for (std::int64_t c = 0; c < chunks; ++c) max_d2 = std::max(max_d2, range(c));
   }

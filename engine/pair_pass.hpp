@@ -270,12 +270,18 @@ void contact_forces(Particles& p, const PairTable& table, ContactList& list, dou
       list.offset.data(), list.split.data(), list.slot_base.data(), list.partner.data(),
       list.fj_x.data(),   list.fj_y.data(),  list.tj.data(),        p.fx.data(),
       p.fy.data(),        p.torque.data(),   list.cell_sums.data()};
-  parallel_for(static_cast<std::size_t>(blocks), threads, [&](std::size_t b) {
+  const auto run_block = [&](std::size_t b) {
     const std::size_t begin = b * block;
     const std::size_t end = std::min(n, begin + block);
     if constexpr (contact::has_mixed_slot<L>) flattened_block(pass, begin, end, b);
     else separate_block(pass, begin, end, b);
-  }, n);
+  };
+  if (!run_parallel(n, threads)) {
+    for (std::int64_t b = 0; b < blocks; ++b) run_block(static_cast<std::size_t>(b));
+    return;
+  }
+  // the update follows these shares (engine/integrate.hpp)
+  list.shares.run(static_cast<std::size_t>(blocks), threads, /*follow=*/true, run_block);
 }
 
 // One kernel per combination of the registry's models: normal x (tangential models + Mixed) x

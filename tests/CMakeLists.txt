@@ -38,7 +38,7 @@ add_dependencies(dssi_tests dssi)  # the matrix tests run the command itself
 doctest_discover_tests(dssi_tests PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 
 # Thread-count determinism: its own executable so the ThreadSanitizer preset can run just it.
-add_executable(dssi_thread_tests main.cpp test_threads.cpp)
+add_executable(dssi_thread_tests main.cpp test_threads.cpp test_block_shares.cpp)
 target_link_libraries(dssi_thread_tests PRIVATE dssi_engine dssi_flags doctest::doctest)
 # RUN_SERIAL: each runs up to 3 OpenMP threads, which crawl when they share the cores with
 # another test (spinning waits on an oversubscribed machine)
