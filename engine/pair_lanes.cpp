@@ -105,11 +105,23 @@ std::optional<PairLanes> pair_lanes_named(std::string_view name) {
 
 bool cpu_has_pair_lanes(PairLanes lanes) {
   __builtin_cpu_init();
+#ifdef __clang__
+  // clang 14 (the ThreadSanitizer preset's compiler) knows no level names: the levels' features
+  // it can ask for (F16C, LZCNT and MOVBE come with AVX2 on every CPU that has it)
+  const bool v3 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi") &&
+                  __builtin_cpu_supports("bmi2");
+  const bool v4 = v3 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+                  __builtin_cpu_supports("avx512cd") && __builtin_cpu_supports("avx512dq") &&
+                  __builtin_cpu_supports("avx512vl");
+#else
+  const bool v3 = __builtin_cpu_supports("x86-64-v3") != 0;
+  const bool v4 = __builtin_cpu_supports("x86-64-v4") != 0;
+#endif
   switch (lanes) {
     case PairLanes::scalar:
     case PairLanes::sse2: return true;
-    case PairLanes::avx2: return __builtin_cpu_supports("x86-64-v3") != 0;
-    case PairLanes::avx512: return __builtin_cpu_supports("x86-64-v4") != 0;
+    case PairLanes::avx2: return v3;
+    case PairLanes::avx512: return v4;
   }
   return false;
 }
