@@ -6,7 +6,9 @@
 # arrays modulo 4 KB. Prints, per padding, the medians of REPS runs (paddings interleaved within
 # each repetition), then the spread over paddings:
 #   tools/stack_sweep.sh build/release/dssi /tmp/scenes/10k_frictionless.yaml 3
-# A build without hot stack arrays shows a spread near the run-to-run noise.
+# KEEP=FILE keeps each run's line (padding, forces and update in us per step): compare the spread
+# over paddings with the spread of one padding's repeats. At 11dd07f they were the same size, so
+# the stack's position did not show (docs/performance.md, "Retracted").
 set -euo pipefail
 if [ $# -ne 3 ]; then
   echo "usage: $0 EXE SCENE REPS" >&2
