@@ -141,7 +141,10 @@ class Pool {
     double next_progress = 0, waited_since = -1;
     while (!todo.empty() || !running_.empty()) {
       if (g_signal != 0) break;
-      bool progressed = reap();
+      // A freed slot is filled before the ended job's summary is read and logged, and the next
+      // job's directory was made ready while the slots were busy: a 100-disk job's slot stood
+      // idle about 7 ms after each job for that (docs/performance.md, "Small jobs").
+      bool progressed = reap_exits();
       // launch what is ready, in plan order
       std::size_t ready = 0;
       for (auto i : todo) ready += deps_state(i) == Deps::ready;
@@ -155,7 +158,7 @@ class Pool {
           it = todo.erase(it);
           progressed = true;
         } else if (d == Deps::ready) {
-          launch(*it, ready);
+          start(*it, ready);
           ready = ready > 0 ? ready - 1 : 0;
           it = todo.erase(it);
           progressed = true;
@@ -163,6 +166,7 @@ class Pool {
           ++it;
         }
       }
+      collect_ended();
       if (running_.empty() && !todo.empty() && !progressed) {
         // every job left waits for another shard's prerequisite
         if (waited_since < 0) {
@@ -180,7 +184,10 @@ class Pool {
         progress(now(), todo.size());
         next_progress = now() + (tty_ ? 1.0 : opt_.progress_seconds);
       }
-      if (!progressed) wait_for_a_job(std::chrono::milliseconds(100));
+      if (!progressed) {
+        prepare_ahead(todo);
+        wait_for_a_job(std::chrono::milliseconds(100));
+      }
     }
     if (g_signal != 0) {
       report_.interrupted = true;
@@ -228,7 +235,7 @@ class Pool {
     const auto until = std::chrono::steady_clock::now() + most;
     while (std::chrono::steady_clock::now() < until && g_signal == 0) {
       siginfo_t info{};
-      // WNOWAIT: only look; reap() collects it
+      // WNOWAIT: only look; reap_exits() collects it
       if (!running_.empty() && waitid(P_ALL, 0, &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid != 0) return;
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
@@ -282,20 +289,22 @@ class Pool {
     return n;
   }
 
-  void launch(std::size_t i, std::size_t ready) {
+  // Makes job i's directory ready to run (scene.yaml, job.json; or its checkpoint to resume
+  // from); false if that failed, and the job is then recorded as failed.
+  bool prepare(std::size_t i) {
     Job& job = plan_.jobs[i];
     const fs::path d = dir(i);
     // a job stopped by a signal with a checkpoint goes on from it rather than from the start
     const bool resume = job_interrupted(d) && fs::exists(d / "checkpoint.csv");
-    // The job's run takes its directory's lock. Held here first, while the directory is made
-    // ready: a job of a runner killed a moment ago may still be ending its interrupted step
-    // there, and is waited for rather than clashed with.
+    // Held while the directory is made ready: a job of a runner killed a moment ago may still be
+    // ending its interrupted step there, and is waited for rather than clashed with. The run
+    // takes the lock over.
     std::optional<OutputLock> ready_lock;
     try {
       ready_lock.emplace(d, OutputLock::Mode::exclusive, "dssi matrix run, preparing job " + job.id, ".dssi.lock", 30.0);
     } catch (const DirectoryInUse& e) {
       finish_failed(i, e.what());
-      return;
+      return false;
     }
     finished_.erase(job.id);
     if (!resume) {
@@ -305,12 +314,35 @@ class Pool {
         text = resolve_scene_text(job, opt_.out);
       } catch (const std::exception& e) {
         finish_failed(i, e.what());
-        return;
+        return false;
       }
       write_file_atomically(d / "scene.yaml", text);
       write_job_json(d, job);
     }
-    ready_lock.reset();  // the run takes it over
+    prepared_[i] = resume;
+    return true;
+  }
+
+  // While every slot is busy, the next ready job's directory is made ready, so that a slot that
+  // frees only has to fork. At most one job ahead per slot.
+  void prepare_ahead(std::vector<std::size_t>& todo) {
+    for (auto it = todo.begin(); it != todo.end() && prepared_.size() < static_cast<std::size_t>(jobs_);) {
+      if (prepared_.count(*it) || deps_state(*it) != Deps::ready) {
+        ++it;
+      } else if (prepare(*it)) {
+        return;  // one per wait: a job that ends meanwhile is not kept waiting
+      } else {
+        it = todo.erase(it);
+      }
+    }
+  }
+
+  void start(std::size_t i, std::size_t ready) {
+    if (!prepared_.count(i) && !prepare(i)) return;
+    const bool resume = prepared_[i];
+    prepared_.erase(i);
+    Job& job = plan_.jobs[i];
+    const fs::path d = dir(i);
     int threads = threads_;
     if (threads <= 0) {
       const int free_cores = std::max(1, cores_ - busy_threads());
@@ -357,7 +389,8 @@ class Pool {
     return s;
   }
 
-  bool reap() {
+  // Collects the jobs that ended, freeing their slots; collect_ended() reads what they left.
+  bool reap_exits() {
     bool any = false;
     for (;;) {
       int status = 0;
@@ -365,12 +398,19 @@ class Pool {
       if (pid <= 0) break;
       const auto it = running_.find(pid);
       if (it == running_.end()) continue;
-      const Running r = it->second;
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count() -
+                          it->second.started;
+      ended_.push_back({it->second.job, status, wall});
       running_.erase(it);
       any = true;
-      const Job& job = plan_.jobs[r.job];
-      const fs::path d = dir(r.job);
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count() - r.started;
+    }
+    return any;
+  }
+
+  void collect_ended() {
+    for (const Ended& e : ended_) {
+      const Job& job = plan_.jobs[e.job];
+      const fs::path d = dir(e.job);
       if (g_signal != 0) continue;  // this runner was interrupted: the job is left for the next run
       const auto s = read_job_summary(d);
       if (!s && job_interrupted(d)) {
@@ -380,22 +420,22 @@ class Pool {
         continue;
       }
       if (!s) {
-        const std::string why = WIFSIGNALED(status)
-                                    ? fmt::format("killed by signal {}", WTERMSIG(status))
-                                    : fmt::format("exit code {}: {}", WEXITSTATUS(status), tail_of(d / "output.log", 600));
-        finish_failed(r.job, why);
+        const std::string why = WIFSIGNALED(e.status)
+                                    ? fmt::format("killed by signal {}", WTERMSIG(e.status))
+                                    : fmt::format("exit code {}: {}", WEXITSTATUS(e.status), tail_of(d / "output.log", 600));
+        finish_failed(e.job, why);
         continue;
       }
       ++report_.ran;
-      walls_.push_back(wall);
+      walls_.push_back(e.wall);
       if (s->status == "ok") {
-        log_->info("job {} done in {}", job.id, format_duration(wall));
+        log_->info("job {} done in {}", job.id, format_duration(e.wall));
       } else {
         ++report_.failed;
         log_->error("job {} failed: {}", job.id, s->error);
       }
     }
-    return any;
+    ended_.clear();
   }
 
   void progress(double t, std::size_t waiting) {
@@ -423,6 +463,13 @@ class Pool {
   bool tty_ = false;
   std::shared_ptr<spdlog::logger> log_;
   std::map<pid_t, Running> running_;
+  struct Ended {
+    std::size_t job;
+    int status;
+    double wall;
+  };
+  std::vector<Ended> ended_;             // reaped, their summaries not read yet
+  std::map<std::size_t, bool> prepared_;  // directories made ready ahead: job -> resumes from a checkpoint
   std::map<std::string, std::size_t> index_;
   std::map<std::string, JobSummary> finished_;
   std::vector<double> walls_;
