@@ -7,10 +7,10 @@
 // Every block runs exactly once, and which thread runs it never changes a result: each block's
 // sums are its own (ContactList), so only the time moves.
 //
-// Why not a static split: the two vCPUs of this machine run at speeds 1.0 and up to 1.23, and
-// a static split into halves waits at every barrier for the slower (docs/performance.md, "the
-// two vCPUs are not equal"); beside a competing process one thread may be descheduled for a
-// whole pass. Why not schedule(dynamic): blocks dealt out one by one land on alternating
+// Why not a static split: a split into halves waits at every barrier for the slower thread,
+// and this machine's two vCPUs ran 1.23x apart on one day and alike on another
+// (docs/performance.md, "the two vCPUs are not equal"); beside a competing process one thread
+// may be descheduled for a whole pass. Why not schedule(dynamic): blocks dealt out one by one land on alternating
 // threads, and the update then reads forces written on the other core (0.72-0.83x measured).
 // Here most blocks stay on the thread that ran them last time: the force pass `follow`s, so the
 // next pass's shares are as many blocks as each thread ran, and in a steady state little is
