@@ -30,18 +30,6 @@ namespace dssi {
 
 class BlockShares {
  public:
-  BlockShares() = default;
-  // A copy starts with even shares: the shares are a record of which thread ran what, and
-  // another copy of the blocks has no such record.
-  BlockShares(const BlockShares& /*other*/) {}
-  BlockShares& operator=(const BlockShares& other) {
-    if (this != &other) *this = BlockShares{};
-    return *this;
-  }
-  BlockShares(BlockShares&&) noexcept = default;
-  BlockShares& operator=(BlockShares&&) noexcept = default;
-  ~BlockShares() = default;
-
   // Runs body(b) for every b in [0, count) on `threads` threads (at least 2: callers take the
   // serial path themselves, engine/parallel.hpp). With `follow`, the shares are then remade from
   // the blocks each thread ran.
@@ -50,7 +38,6 @@ class BlockShares {
 
   // Thread t's share of the blocks, [first(t), first(t + 1)), for tests and diagnostics.
   [[nodiscard]] std::size_t first(int t) const { return first_[static_cast<std::size_t>(t)]; }
-  [[nodiscard]] int threads() const { return threads_; }
   // Blocks the thread ran in the last pass, its own and taken from others.
   [[nodiscard]] std::size_t ran(int t) const { return slots_[static_cast<std::size_t>(t)].ran; }
 

@@ -14,8 +14,8 @@
 // the same order as in one loop: the same bits. Measured in docs/performance.md ("The update in
 // SIMD lanes").
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
-#include <vector>
 
 #include "engine/parallel.hpp"
 #include "engine/bond_list.hpp"
@@ -151,11 +151,16 @@ double integrate_leapfrog(Particles& p, const ContactList& list, const BondList&
   };
   double max_d2 = 0;
   if (run_parallel(n, threads)) {
-    // max is exact and order-free, so each block's max may land in any thread's slot
-    std::vector<double> block_max(static_cast<std::size_t>(chunks), 0.0);
-    list.shares.run(static_cast<std::size_t>(chunks), threads, /*follow=*/false,
-                    [&](std::size_t c) { block_max[c] = range(static_cast<std::int64_t>(c)); });
-    for (double m : block_max) max_d2 = std::max(max_d2, m);
+    // max is exact and order-free: the blocks' maxima meet in one atomic, as std::max(seen, m)
+    // would take them (m only when seen < m, so a NaN is passed over as in the serial loop)
+    std::atomic<double> shared_max{0.0};
+    list.shares.run(static_cast<std::size_t>(chunks), threads, /*follow=*/false, [&](std::size_t c) {
+      const double m = range(static_cast<std::int64_t>(c));
+      double seen = shared_max.load(std::memory_order_relaxed);
+      while (seen < m && !shared_max.compare_exchange_weak(seen, m, std::memory_order_relaxed)) {
+      }
+    });
+    max_d2 = shared_max.load(std::memory_order_relaxed);
   } else {
     for (std::int64_t c = 0; c < chunks; ++c) max_d2 = std::max(max_d2, range(c));
   }
