@@ -35,9 +35,11 @@ TEST_CASE("a stalled thread's blocks are taken by the other and the next shares 
   const std::size_t count = 40;
   BlockShares shares;
   std::atomic<std::size_t> done{0};
+  std::atomic<int> team{0};
   std::vector<int> ran_on(count, -1);
   shares.run(count, 2, /*follow=*/true, [&](std::size_t b) {
     const int t = omp_get_thread_num();
+    team.store(omp_get_num_threads());
     if (t == 0 && omp_get_num_threads() == 2) {
       // a deadline, so that a scheduler that never takes from others fails instead of hanging
       const double give_up = omp_get_wtime() + 5.0;
@@ -47,7 +49,7 @@ TEST_CASE("a stalled thread's blocks are taken by the other and the next shares 
     ran_on[b] = t;
     done.fetch_add(1);
   });
-  if (shares.ran(0) + shares.ran(1) != count || shares.ran(1) == 0) {
+  if (team.load() < 2) {
     MESSAGE("OpenMP gave one thread: nothing to share");
     return;
   }
