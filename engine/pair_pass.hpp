@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <utility>
 
 #include "engine/contact/law.hpp"
@@ -53,12 +54,23 @@ struct PairKernel {
   // Disk i's values and its row of the pair table, read once for all of its pairs: the pair's
   // stores into the force arrays keep GCC from holding them in registers across pairs, so
   // without this every pair reloaded them (and recomputed the row) from memory.
+  // (GCC did not hoist omega_i r_i out of the pair loop itself.)
   struct Owner {
     double x, y, vx, vy, w, r, inv_m, inv_i;
+    double spin;               // omega_i r_i
     const ContactParams* row;  // table(mat[i], .)
   };
   [[gnu::always_inline]] Owner owner(std::size_t i) const {
-    return {x[i], y[i], vx[i], vy[i], w[i], r[i], inv_m[i], inv_i[i], &table.params[mat[i] * table.n]};
+    return {x[i], y[i], vx[i], vy[i], w[i], r[i], inv_m[i], inv_i[i], w[i] * r[i], &table.params[mat[i] * table.n]};
+  }
+
+  // Pair c's history in a slot of model M: null where M keeps none. A single model that keeps
+  // one always has the list's array (a Mixed slot may have none), so it is not tested per pair.
+  template <class M>
+  [[gnu::always_inline]] static double* history(double* h, std::uint32_t c) {
+    if constexpr (!M::history) return nullptr;
+    else if constexpr (contact::is_mixed<M>) return h ? &h[c] : nullptr;
+    else return &h[c];
   }
 
   // The state of pair c (i, j) now: false when the disks do not touch. dx, dy: the branch from i
@@ -80,7 +92,7 @@ struct PairKernel {
       dvx += rate_x * dx;
       dvy += rate_y * dy;
     }
-    s.k = contact::kinematics(dx, dy, d, dvx, dvy, o.w, w[j], o.r, r[j]);
+    s.k = contact::kinematics(dx, dy, d, dvx, dvy, o.w, w[j], o.r, r[j], o.spin);
     s.overlap = reach - d;
     s.dt = dt;
     if constexpr (L::needs_mass) s.m_eff = 1.0 / (o.inv_m + inv_m[j]);
@@ -104,9 +116,8 @@ struct PairKernel {
       return false;
     }
     const ContactParams& params = o.row[mat[j]];
-    const PairForce f = contact::touching_contact<L>(params, s,
-                                                     L::tangential_history && xi_hist ? &xi_hist[c] : nullptr,
-                                                     L::rolling_history && rot_hist ? &rot_hist[c] : nullptr);
+    const PairForce f = contact::touching_contact<L>(params, s, history<typename L::Tangential>(xi_hist, c),
+                                                     history<typename L::Rolling>(rot_hist, c));
     // force on j = f_n n + f_t t, with t = (-n_y, n_x)
     if constexpr (L::tangential_force) {
       out.fx = f.f_n * s.k.nx - f.f_t * s.k.ny;
@@ -115,7 +126,12 @@ struct PairKernel {
       out.fx = f.f_n * s.k.nx;
       out.fy = f.f_n * s.k.ny;
     }
-    if constexpr (L::torques) {
+    // Without a rolling model m_roll is +0, and adding it only turns a -0 into +0, which the
+    // torque sums (starting at +0, so never -0) cannot tell apart: it is left out.
+    if constexpr (L::torques && std::is_same_v<typename L::Rolling, contact::NoRolling>) {
+      out.t_i = -o.r * f.f_t;
+      out.t_j = -r[j] * f.f_t;
+    } else if constexpr (L::torques) {
       out.t_i = -o.r * f.f_t + f.m_roll;
       out.t_j = -r[j] * f.f_t - f.m_roll;
     }
