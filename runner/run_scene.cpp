@@ -438,7 +438,7 @@ RunOutcome run(RunSpec spec, const RunOptions& opt, const Checkpoint* resume) {
       series.flush();
       write_checkpoint(opt.out / "checkpoint.csv", w, progress);
     };
-    ThreadTuner tuner(threads, opt.fixed_threads, opt.tuner_window_seconds);
+    ThreadTuner tuner(threads, opt.fixed_threads, opt.tuner_window_seconds, 100, opt.tuner_window_seconds / 4);
     int running_threads = threads;
     for (std::uint64_t s = w.step_count() + 1; s <= spec.steps; ++s) {
       world->step();

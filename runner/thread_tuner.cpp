@@ -11,7 +11,7 @@ int ThreadTuner::after_step(double now) {
   }
   ++window_steps_;
   const double elapsed = now - window_start_;
-  if (elapsed < window_s_ || window_steps_ < 3) return current();
+  if (elapsed < (probed_ ? window_s_ : first_window_s_) || window_steps_ < 3) return current();
   const double rate = static_cast<double>(window_steps_) / elapsed;
   window_steps_ = 0;
   window_start_ = now;
@@ -26,6 +26,7 @@ int ThreadTuner::after_step(double now) {
       rate_chosen_ = chosen_ == 1 ? rate_one_ : rate_most_;
       phase_ = Phase::hold;
       held_ = 0;
+      probed_ = true;
       break;
     case Phase::hold:
       // measure again after a while, or now if the machine got busier since the probe (a

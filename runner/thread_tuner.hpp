@@ -16,9 +16,12 @@ class ThreadTuner {
  public:
   // `most`: the requested thread count; `fixed`: run at it throughout (benchmarks), only counting
   // the steps. A window lasts `window_s` of wall time; after a probe of both counts the faster
-  // runs for `hold` windows.
-  explicit ThreadTuner(int most, bool fixed = false, double window_s = 0.02, int hold = 100)
-      : most_(most), fixed_(fixed), window_s_(window_s), hold_(hold) {}
+  // runs for `hold` windows. The first probe's windows last `first_window_s`: it runs before
+  // anything is known, so on a busy machine its window at `most` threads is the run's one slow
+  // stretch, and a sub-second run pays it in full (docs/performance.md, "Contention").
+  explicit ThreadTuner(int most, bool fixed = false, double window_s = 0.02, int hold = 100,
+                       double first_window_s = 0.005)
+      : most_(most), fixed_(fixed), window_s_(window_s), first_window_s_(first_window_s), hold_(hold) {}
 
   // After each step, with the wall clock (s): the thread count for the next step.
   int after_step(double now);
@@ -30,8 +33,9 @@ class ThreadTuner {
   enum class Phase { most, one, hold };
   int most_;
   bool fixed_;
-  double window_s_;
+  double window_s_, first_window_s_;
   int hold_;
+  bool probed_ = false;  // the first probe is over
   Phase phase_ = Phase::most;
   int chosen_ = 0, held_ = 0;
   double window_start_ = -1, rate_most_ = 0, rate_one_ = 0, rate_chosen_ = 0;
