@@ -31,16 +31,18 @@ struct Gravity {
 
 // Adds the shares of particle i's pairs with earlier blocks (in ascending slot order), then of
 // its bonds, to what the force pass left in its fx, fy and torque.
-template <bool kBonds>
+// kTurns false: no particle can turn (World::turns), every torque share is +0 and is not read.
+template <bool kBonds, bool kTurns>
 inline void gather_remote_shares(Particles& p, const ContactList& list, const BondList& bonds, std::size_t i) {
+  static_assert(kTurns || !kBonds, "a bond turns its disks");
   const std::uint32_t k0 = list.by_partner_offset[i], k1 = list.by_partner_offset[i + 1];
   if (!kBonds && k0 == k1) return;
-  double fx = p.fx[i], fy = p.fy[i], t = p.torque[i];
+  double fx = p.fx[i], fy = p.fy[i], t = kTurns ? p.torque[i] : 0.0;
   for (std::uint32_t k = k0; k < k1; ++k) {
     const std::uint32_t c = list.by_partner[k];
     fx += list.fj_x[c];
     fy += list.fj_y[c];
-    t += list.tj[c];
+    if constexpr (kTurns) t += list.tj[c];
   }
   if constexpr (kBonds) {
     for (std::uint32_t k = bonds.p_offset[i]; k < bonds.p_offset[i + 1]; ++k) {
@@ -58,7 +60,7 @@ inline void gather_remote_shares(Particles& p, const ContactList& list, const Bo
   }
   p.fx[i] = fx;
   p.fy[i] = fy;
-  p.torque[i] = t;
+  if constexpr (kTurns) p.torque[i] = t;
 }
 
 // The largest block of the force pass (pair_block_bits), the unit of the update.
@@ -66,10 +68,14 @@ inline constexpr std::size_t kMaxLeapfrogRange = std::size_t{1} << 12;
 
 // Particles [begin, end), at most kMaxLeapfrogRange: their largest squared displacement since the
 // list was built. kUniformLoads: every group's loads are group 0's (StepLoads::uniform), read once.
-template <bool kBonds, bool kMotion, bool kUniformLoads>
+// kTurns false: no particle can turn (World::turns): torque, omega and theta are neither read nor
+// written. They would stay as they are bit for bit (omega + (+0) inv_I dt = omega, for omega and
+// theta never -0 and inv_I finite, which World checks), and at 10^6 disks, where the update is
+// bound by memory, they are 40 of its bytes a particle.
+template <bool kBonds, bool kMotion, bool kUniformLoads, bool kTurns>
 double leapfrog_range(Particles& p, const ContactList& list, const BondList& bonds, const StepLoads& loads,
                       const StepMotion& motion, Gravity g, double dt, std::size_t begin, std::size_t end) {
-  for (std::size_t i = begin; i < end; ++i) gather_remote_shares<kBonds>(p, list, bonds, i);
+  for (std::size_t i = begin; i < end; ++i) gather_remote_shares<kBonds, kTurns>(p, list, bonds, i);
   double* fx = p.fx.data();
   double* fy = p.fy.data();
   double* torque = p.torque.data();
@@ -100,27 +106,32 @@ double leapfrog_range(Particles& p, const ContactList& list, const BondList& bon
     const auto grp = group[i];
     const double fxi = fx[i] + (mass[i] * gx + (kUniformLoads ? lx : load_x[grp]));
     const double fyi = fy[i] + (mass[i] * gy + (kUniformLoads ? ly : load_y[grp]));
-    const double ti = torque[i] + (kUniformLoads ? lt : load_t[grp]);
     fx[i] = fxi;
     fy[i] = fyi;
-    torque[i] = ti;
     double vxi = vx[i] + fxi * inv_mass[i] * dt;
     double vyi = vy[i] + fyi * inv_mass[i] * dt;
-    double wi = omega[i] + ti * inv_inertia[i] * dt;
+    [[maybe_unused]] double wi = 0;
+    if constexpr (kTurns) {
+      const double ti = torque[i] + (kUniformLoads ? lt : load_t[grp]);
+      torque[i] = ti;
+      wi = omega[i] + ti * inv_inertia[i] * dt;
+    }
     [[maybe_unused]] std::uint8_t mask = 0;
     if constexpr (kMotion) {
       mask = p.fixed[i] ? 0 : motion.mask[grp];
       if (mask & kMoveVx) vxi = motion.vx[grp];
       if (mask & kMoveVy) vyi = motion.vy[grp];
-      if (mask & kMoveOmega) wi = motion.omega[grp];
+      if constexpr (kTurns) if (mask & kMoveOmega) wi = motion.omega[grp];
       if (mask & kMoveUx) vxi = (p.x0[i] + motion.ux[grp] - x[i]) / dt;
       if (mask & kMoveUy) vyi = (p.y0[i] + motion.uy[grp] - y[i]) / dt;
     }
     vx[i] = vxi;
     vy[i] = vyi;
-    omega[i] = wi;
+    if constexpr (kTurns) {
+      omega[i] = wi;
+      theta[i] += wi * dt;
+    }
     double xi = x[i] + vxi * dt, yi = y[i] + vyi * dt;
-    theta[i] += wi * dt;
     if constexpr (kMotion) {
       // a prescribed displacement is met exactly, not up to the rounding of (u - x) / dt * dt
       if (mask & kMoveUx) xi = p.x0[i] + motion.ux[grp];
@@ -136,7 +147,7 @@ double leapfrog_range(Particles& p, const ContactList& list, const BondList& bon
   return max_d2;
 }
 
-template <bool kBonds, bool kMotion, bool kUniformLoads>
+template <bool kBonds, bool kMotion, bool kUniformLoads, bool kTurns>
 double integrate_leapfrog(Particles& p, const ContactList& list, const BondList& bonds,
                           const StepLoads& loads, const StepMotion& motion, Gravity g, double dt, int threads) {
   const std::size_t n = p.size();
@@ -146,7 +157,7 @@ double integrate_leapfrog(Particles& p, const ContactList& list, const BondList&
   const auto chunks = static_cast<std::int64_t>((n + chunk - 1) / chunk);
   auto range = [&](std::int64_t c) {
     const std::size_t begin = static_cast<std::size_t>(c) * chunk;
-    return leapfrog_range<kBonds, kMotion, kUniformLoads>(p, list, bonds, loads, motion, g, dt, begin,
+    return leapfrog_range<kBonds, kMotion, kUniformLoads, kTurns>(p, list, bonds, loads, motion, g, dt, begin,
                                                           std::min(n, begin + chunk));
   };
   double max_d2 = 0;

@@ -36,6 +36,26 @@ std::vector<std::uint8_t> kinematic_particles(const Particles& p, const std::vec
   return kinematic;
 }
 
+namespace {
+// Whether a particle of this scene can ever turn: some pair runs a tangential or rolling model,
+// or there are bonds or walls (whose contacts may), a torque load, a prescribed rotation or a
+// spin to begin with. Where none can, the update leaves rotation out (integrate.hpp, kTurns):
+// every torque is then +0 and adding it changes no omega or theta, unless one is -0 (which
+// +0 would turn into +0) or an inverse inertia is not finite (0 x inf is NaN): those turn too.
+bool can_turn(const contact::Features& f, bool bonds, bool walls, const std::vector<GroupLoad>& loads,
+              const std::vector<GroupMotion>& motions, const Particles& p) {
+  if (f.models[contact::kTangential] != 0 || f.models[contact::kRolling] != 0 || bonds || walls) return true;
+  for (const auto& l : loads)
+    if (!l.torque.empty()) return true;
+  for (const auto& m : motions)
+    if (m.rotation != MotionKind::free) return true;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.omega[i] != 0 || std::signbit(p.omega[i]) || std::signbit(p.theta[i]) || !std::isfinite(p.inv_inertia[i]))
+      return true;
+  return false;
+}
+}  // namespace
+
 std::vector<std::uint32_t> coordination_numbers(const World& w) {
   const Particles& p = w.particles();
   const std::size_t n = p.size();
@@ -170,6 +190,7 @@ World::World(Scene scene, int threads) : scene_(std::move(scene)), threads_(thre
     if (l.group >= n_groups) throw SceneError("load group id out of range", "loads");
   for (const auto& m : scene_.motions)
     if (m.group >= n_groups) throw SceneError("motion group id out of range", "motion");
+  turns_ = can_turn(features_, !bonds_.empty(), !walls_.empty(), scene_.loads, scene_.motions, p_);
   rebuild_contacts();
   restore_contact_history(scene_.contact_history);
   scene_.contact_history.clear();
@@ -353,16 +374,20 @@ void World::step() {
   const bool motion = !scene_.motions.empty();
   if (motion) evaluate_motion(scene_.motions, group_sizes_.size(), t, dt, motion_);
   const bool bonds = !bonds_.empty();
-  // the update specialised on whether bonds and prescribed motion exist and whether every
-  // group's loads are the same: [bonds][motion][uniform loads]
-  using Update = decltype(&integrate_leapfrog<false, false, false>);
-  static constexpr Update kUpdate[2][2][2] = {
-      {{&integrate_leapfrog<false, false, false>, &integrate_leapfrog<false, false, true>},
-       {&integrate_leapfrog<false, true, false>, &integrate_leapfrog<false, true, true>}},
-      {{&integrate_leapfrog<true, false, false>, &integrate_leapfrog<true, false, true>},
-       {&integrate_leapfrog<true, true, false>, &integrate_leapfrog<true, true, true>}}};
-  const double max_d2 =
-      kUpdate[bonds][motion][loads_.uniform](p_, list_, bonds_, loads_, motion_, scene_.gravity, dt, threads_);
+  // the update specialised on whether bonds and prescribed motion exist, whether every group's
+  // loads are the same, and whether anything can turn: [turns][bonds][motion][uniform loads]
+  // (bonds turn their disks: the entries without turning but with bonds are never chosen)
+  using Update = decltype(&integrate_leapfrog<false, false, false, true>);
+  static constexpr Update kUpdate[2][2][2][2] = {
+      {{{&integrate_leapfrog<false, false, false, false>, &integrate_leapfrog<false, false, true, false>},
+        {&integrate_leapfrog<false, true, false, false>, &integrate_leapfrog<false, true, true, false>}},
+       {{nullptr, nullptr}, {nullptr, nullptr}}},
+      {{{&integrate_leapfrog<false, false, false, true>, &integrate_leapfrog<false, false, true, true>},
+        {&integrate_leapfrog<false, true, false, true>, &integrate_leapfrog<false, true, true, true>}},
+       {{&integrate_leapfrog<true, false, false, true>, &integrate_leapfrog<true, false, true, true>},
+        {&integrate_leapfrog<true, true, false, true>, &integrate_leapfrog<true, true, true, true>}}}};
+  const double max_d2 = kUpdate[turns_ || bonds][bonds][motion][loads_.uniform](p_, list_, bonds_, loads_, motion_,
+                                                                                  scene_.gravity, dt, threads_);
   if (!walls_.empty()) advance_walls(walls_, t, dt, scene_.thickness);
   if (scene_.energy) ledger_after_update(ledger_, p_, walls_, loads_, motion_, motion, scene_.gravity, dt, threads_);
   if (periodic) {

@@ -59,7 +59,6 @@ class World {
   void run(std::uint64_t steps);
 
   [[nodiscard]] const Particles& particles() const { return p_; }
-  [[nodiscard]] Particles& particles() { return p_; }
   [[nodiscard]] const Scene& scene() const { return scene_; }
   [[nodiscard]] const PairTable& pairs() const { return table_; }
   [[nodiscard]] const ContactList& contacts() const { return list_; }
@@ -101,6 +100,9 @@ class World {
   void use_pair_lanes(PairLanes lanes);
   // The lanes the kernel runs in: scalar where none cover the physics (or the generic kernel).
   [[nodiscard]] PairLanes pair_lanes() const { return lanes_; }
+  // Whether some particle can turn; where none can, the update leaves rotation out (the same
+  // bits: tests/test_turning.cpp).
+  [[nodiscard]] bool turns() const { return turns_; }
   // Threads for the steps to come: any count gives the same bits, so this may change mid-run.
   void set_threads(int threads) {
     threads_ = threads;
@@ -140,6 +142,7 @@ class World {
   StepMotion motion_;
   std::uint64_t step_ = 0;
   bool rebuild_ = true;
+  bool turns_ = true;  // some particle can turn (can_turn in world.cpp), fixed at construction
   std::uint64_t escaped_ = 0;
   PhaseTimes times_;
 };
