@@ -11,7 +11,12 @@ int ThreadTuner::after_step(double now) {
   }
   ++window_steps_;
   const double elapsed = now - window_start_;
-  if (elapsed < (probed_ ? window_s_ : first_window_s_) || window_steps_ < 3) return current();
+  // A window is at least 3 steps, so that one slow step (a rebuild) does not decide; in the
+  // first probe one step will do: beside a busy process a 2-thread step can take a scheduler
+  // slice (several ms, docs/performance.md), and three of them were most of what a sub-second
+  // run lost there.
+  const std::uint64_t min_steps = probed_ ? 3 : 1;
+  if (elapsed < (probed_ ? window_s_ : first_window_s_) || window_steps_ < min_steps) return current();
   const double rate = static_cast<double>(window_steps_) / elapsed;
   window_steps_ = 0;
   window_start_ = now;

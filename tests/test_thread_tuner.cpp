@@ -47,6 +47,16 @@ TEST_CASE("thread tuner: beside a busy process it settles on 1 thread after a sh
   CHECK(clock.time_at[2] < window);
 }
 
+TEST_CASE("thread tuner: where a 2-thread step takes a scheduler slice, the first probe lasts one timed step") {
+  // beside a busy process a descheduled thread holds its partner at each barrier: a step of a
+  // small scene then takes milliseconds at 2 threads, against 0.1 ms at 1
+  ThreadTuner tuner(2, false, 0.02, 100, 0.005);
+  Clock clock({{1, 1e-4}, {2, 10e-3}});
+  CHECK(run(tuner, clock, 2000) == 1);
+  // the untimed first step and one timed step: 20 ms, where a window of 3 steps would be 40
+  CHECK(clock.time_at[2] <= doctest::Approx(2 * 10e-3).epsilon(1e-9));
+}
+
 TEST_CASE("thread tuner: on an idle machine it keeps 2 threads") {
   ThreadTuner tuner(2, false, 0.02, 100, 0.005);
   Clock clock({{1, 2e-4}, {2, 1e-4}});
