@@ -47,7 +47,7 @@ TEST_CASE("thread tuner: beside a busy process it settles on 1 thread after a sh
   CHECK(clock.time_at[2] < window);
 }
 
-TEST_CASE("thread tuner: where a 2-thread step takes a scheduler slice, the first probe lasts one timed step") {
+TEST_CASE("thread tuner: where a 2-thread step takes a scheduler slice the first probe lasts one timed step") {
   // beside a busy process a descheduled thread holds its partner at each barrier: a step of a
   // small scene then takes milliseconds at 2 threads, against 0.1 ms at 1
   ThreadTuner tuner(2, false, 0.02, 100, 0.005);
@@ -68,7 +68,7 @@ TEST_CASE("thread tuner: on an idle machine it keeps 2 threads") {
   CHECK(clock.time_at[1] <= doctest::Approx(0.005 + probes * (0.02 + 2e-4)).epsilon(1e-9));
 }
 
-TEST_CASE("thread tuner: after its hold it measures again, and follows a machine that got freer") {
+TEST_CASE("thread tuner: after its hold it measures again and follows a machine that got freer") {
   ThreadTuner tuner(2, false, 0.02, 10, 0.005);
   Clock clock({{1, 1e-4}, {2, 3e-4}});
   CHECK(run(tuner, clock, 1000) == 1);  // busy: 1 thread
@@ -77,7 +77,7 @@ TEST_CASE("thread tuner: after its hold it measures again, and follows a machine
   CHECK(run(tuner, clock, 4000) == 2);
 }
 
-TEST_CASE("thread tuner: a fixed count never changes, and one thread has nothing to choose") {
+TEST_CASE("thread tuner: a fixed count never changes and one thread has nothing to choose") {
   ThreadTuner fixed(2, true, 0.02, 100, 0.005);
   Clock clock({{1, 1e-4}, {2, 3e-4}});
   CHECK(run(fixed, clock, 1000) == 2);

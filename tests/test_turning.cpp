@@ -46,7 +46,7 @@ TEST_CASE("a frictionless bed that cannot turn runs bit for bit as the full upda
   CHECK(run_hash(still, 600) == run_hash(with_zero_torque_load(still), 600));
 }
 
-TEST_CASE("a frictionless scene still turns a disk that spins, or carries a torque load") {
+TEST_CASE("a frictionless scene still turns a disk that spins or carries a torque load") {
   test::MaterialSpec spec;  // frictionless, no rolling
   const double dt = 1e-4, omega0 = 3.0, torque = 2.0;
   Scene s = test::empty_scene(dt, {test::material(spec)});
@@ -78,7 +78,7 @@ TEST_CASE("a frictionless scene still turns a disk that spins, or carries a torq
   CHECK(p.omega[1] == doctest::Approx(n * torque * dt / inertia).epsilon(1e-12));
 }
 
-TEST_CASE("a spin alone, or an angle of -0, makes a scene one that turns") {
+TEST_CASE("a spin alone or an angle of -0 makes a scene one that turns") {
   test::MaterialSpec spec;
   Scene s = test::empty_scene(1e-4, {test::material(spec)});
   s.particles.add(test::disk(s, 0, 0, 0.01));
