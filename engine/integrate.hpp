@@ -71,7 +71,7 @@ inline constexpr std::size_t kMaxLeapfrogRange = std::size_t{1} << 12;
 // kTurns false: no particle can turn (World::turns): torque, omega and theta are neither read nor
 // written. They would stay as they are bit for bit (omega + (+0) inv_I dt = omega, for omega and
 // theta never -0 and inv_I finite, which World checks), and at 10^6 disks, where the update is
-// bound by memory, they are 40 of its bytes a particle.
+// bound by memory, they are 56 of its bytes a particle (32 read, 24 written).
 template <bool kBonds, bool kMotion, bool kUniformLoads, bool kTurns>
 double leapfrog_range(Particles& p, const ContactList& list, const BondList& bonds, const StepLoads& loads,
                       const StepMotion& motion, Gravity g, double dt, std::size_t begin, std::size_t end) {
