@@ -128,7 +128,7 @@ struct PairKernel {
     }
     // Without a rolling model m_roll is +0, and adding it only turns a -0 into +0, which the
     // torque sums (starting at +0, so never -0) cannot tell apart: it is left out.
-    if constexpr (L::torques && std::is_same_v<typename L::Rolling, contact::NoRolling>) {
+    if constexpr (L::torques && !L::rolling_moment) {
       out.t_i = -o.r * f.f_t;
       out.t_j = -r[j] * f.f_t;
     } else if constexpr (L::torques) {

@@ -56,11 +56,12 @@ struct Law {
   static constexpr bool rolling_history = R::history;
   static constexpr bool needs_mass = N::needs_mass || T::needs_mass;
   static constexpr bool needs_inertia = R::needs_inertia;
-  // Whether any pair can have a tangential force, and whether any can turn a disk. Where none
-  // can, the kernel leaves out f_t's terms and every torque: they would add only zeros, which
-  // change no sum (an accumulator starts at +0 and is never -0).
+  // Whether any pair can have a tangential force or a rolling moment, and whether any can turn a
+  // disk. Where none can, the kernel leaves out f_t's terms, m_roll, or every torque: they would
+  // add only zeros, which change no sum (an accumulator starts at +0 and is never -0).
   static constexpr bool tangential_force = !std::is_same_v<T, NoTangential>;
-  static constexpr bool torques = tangential_force || !std::is_same_v<R, NoRolling>;
+  static constexpr bool rolling_moment = !std::is_same_v<R, NoRolling>;
+  static constexpr bool torques = tangential_force || rolling_moment;
 };
 
 template <class L>
