@@ -438,11 +438,17 @@ RunOutcome run(RunSpec spec, const RunOptions& opt, const Checkpoint* resume) {
       series.flush();
       write_checkpoint(opt.out / "checkpoint.csv", w, progress);
     };
-    ThreadTuner tuner(threads, opt.fixed_threads, opt.tuner_window_seconds, 100, opt.tuner_window_seconds / 4);
-    int running_threads = threads;
+    ThreadTuner tuner(threads, opt.fixed_threads, opt.tuner_window_seconds);
+    int running_threads = tuner.current();
+    world->set_threads(running_threads);
     for (std::uint64_t s = w.step_count() + 1; s <= spec.steps; ++s) {
       world->step();
-      if (const int t = tuner.after_step(elapsed()); t != running_threads) world->set_threads(running_threads = t);
+      // The tuner's clock runs only in the force and update phases. Output between steps costs the
+      // same at either count but makes the window it lands in look slow, and so does a step
+      // that rebuilds the list (the footing: 0.45 ms against 40 us): either could decide a probe.
+      const PhaseTimes& phase = w.phase_times();
+      if (const int t = tuner.after_step(phase.forces + phase.update); t != running_threads)
+        world->set_threads(running_threads = t);
       if (signals.received()) {
         out.interrupted_by = signals.received();
         break;

@@ -500,8 +500,10 @@ TEST_CASE("the thread tuner switching counts as it measures leaves the run's out
   const auto o = dssi::runner::run_scene(dssi::runner::load_scene_file((d / "s.yaml").string()), tuned);
   REQUIRE(o.ok);
   REQUIRE(o.thread_steps.size() == 2);  // it ran at both counts
-  CHECK(o.thread_steps.at(1) > 100);
-  CHECK(o.thread_steps.at(2) > 100);
+  // A probe at least every 100 * 3 + 9 steps (a hold of 100 windows and a probe of 3, each 3
+  // steps long), so 9 in 3,000 steps; each runs two windows at 1 thread and one at 2.
+  CHECK(o.thread_steps.at(1) >= 9 * 6);
+  CHECK(o.thread_steps.at(2) >= 9 * 3);
   CHECK(read_file(d / "one" / "series.csv") == read_file(d / "tuned" / "series.csv"));
   fs::remove_all(d);
 }
