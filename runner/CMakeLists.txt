@@ -15,6 +15,7 @@ add_library(dssi_runner STATIC
   atomic_file.cpp
   output_lock.cpp
   interrupt_signals.cpp
+  free_cores.cpp
   thread_tuner.cpp
   series_recorder.cpp
   run_scene.cpp

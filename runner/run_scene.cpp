@@ -13,8 +13,10 @@
 #include <fstream>
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "engine/stability.hpp"
@@ -22,6 +24,7 @@
 #include "runner/atomic_file.hpp"
 #include "runner/blow_up_watch.hpp"
 #include "runner/checkpoint_file.hpp"
+#include "runner/free_cores.hpp"
 #include "runner/interrupt_signals.hpp"
 #include "runner/json_writer.hpp"
 #include "runner/output_lock.hpp"
@@ -346,7 +349,12 @@ RunOutcome run(RunSpec spec, const RunOptions& opt, const Checkpoint* resume) {
     std::swap(scene.particles, spec.scene.particles);
     Scene rest = spec.scene;
     rest.particles = std::move(scene.particles);
-    world = std::make_unique<World>(std::move(rest), threads);
+    // Beside a CPU-bound process on a 2-core machine each of the setup's parallel loops (the
+    // first list, the spatial order) waits a scheduler slice for its second thread: the footing's
+    // setup took 30 ms at 2 threads there, 3 ms at 1. The tuner starts at 1 thread anyway.
+    const std::optional<int> free =
+        opt.fixed_threads || threads == 1 || !opt.tuner_free_cores ? std::nullopt : free_cores();
+    world = std::make_unique<World>(std::move(rest), free && *free <= 1 ? 1 : threads);
   } catch (const SceneError& e) {
     throw InputError(scene_error_message(spec, e));
   }
@@ -438,7 +446,8 @@ RunOutcome run(RunSpec spec, const RunOptions& opt, const Checkpoint* resume) {
       series.flush();
       write_checkpoint(opt.out / "checkpoint.csv", w, progress);
     };
-    ThreadTuner tuner(threads, opt.fixed_threads, opt.tuner_window_seconds);
+    ThreadTuner tuner(threads, opt.fixed_threads, opt.tuner_window_seconds, 100,
+                      opt.tuner_free_cores ? std::function<std::optional<int>()>(free_cores) : nullptr);
     int running_threads = tuner.current();
     world->set_threads(running_threads);
     for (std::uint64_t s = w.step_count() + 1; s <= spec.steps; ++s) {
@@ -477,6 +486,7 @@ RunOutcome run(RunSpec spec, const RunOptions& opt, const Checkpoint* resume) {
     }
     out.wall_seconds = elapsed();
     out.thread_steps = tuner.steps_at();
+    out.probes_skipped = tuner.probes_skipped();
     if (out.interrupted_by) {
       // what was recorded stays, whole rows only, as series.csv.partial; nothing else is written
       series.flush();
@@ -523,6 +533,9 @@ RunOutcome run(RunSpec spec, const RunOptions& opt, const Checkpoint* resume) {
     for (const auto& [t, n] : out.thread_steps) spread += fmt::format("{}{} steps on {} thread{}", spread.empty() ? "" : ", ", n, t, t == 1 ? "" : "s");
     log->info("{}: {} (the faster count as the machine's load went; --fixed-threads pins it)", spec.name, spread);
   }
+  if (out.probes_skipped > 0)
+    log->info("{}: {} time{} no core was free for a second thread (another process was busy): 1 thread, not timed at {}",
+              spec.name, out.probes_skipped, out.probes_skipped == 1 ? "" : "s", threads);
   if (!results.empty()) {
     log->info("{:<34} {:>14} {:>14} {:>14}", "result", "dssi", "paper", "analytic");
     auto num = [](const std::optional<double>& v) { return v ? fmt::format("{:.6g}", *v) : std::string("-"); };

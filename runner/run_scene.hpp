@@ -18,6 +18,9 @@ struct RunOptions {
   std::string lanes = "scalar";  // the contact kernel's SIMD lanes: scalar, auto (the widest) or a name
   bool fixed_threads = false;   // run at `threads` throughout (benchmarks); else runner/thread_tuner.hpp
   double tuner_window_seconds = 0.02;  // the tuner's measuring window (tests: 0 switches every 3 steps)
+  // whether the tuner may ask the kernel how many cores are free (runner/free_cores.hpp), and skip
+  // timing 2 threads when none is (tests that need it to switch counts turn it off)
+  bool tuner_free_cores = true;
   double checkpoint_every = 0;  // simulated seconds between checkpoints (DIR/checkpoint.csv); 0: none
   // Where setup_time_s starts: the options are made at the top of main, before the scene is read.
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
@@ -33,6 +36,7 @@ struct RunOutcome {
   std::uint64_t steps_run = 0;  // of them, the steps this process ran (fewer for a resumed run)
   int interrupted_by = 0;  // the signal that stopped the run (SIGINT, SIGTERM), else 0
   std::map<int, std::uint64_t> thread_steps;  // steps run at each thread count
+  int probes_skipped = 0;  // the tuner's probes that found no free core for a second thread
 };
 
 // Runs the scene; never throws for a failure inside the run (it is recorded in summary.json

@@ -6,9 +6,13 @@
 // (docs/performance.md, "Contention"). Since results do not depend on the thread count (tested
 // bit for bit), the runner can simply measure: it times a window of steps at 1 thread, one at the
 // requested count and one more at 1 thread, runs the faster, and measures again every so often,
-// or at once when the rate it runs at falls. The choice changes no result, only the speed.
+// or at once when the rate it runs at falls. Where the kernel says no core is free for a second
+// thread, it runs 1 without timing more. The choice changes no result, only the speed.
 #include <cstdint>
+#include <functional>
 #include <map>
+#include <optional>
+#include <utility>
 
 namespace dssi::runner {
 
@@ -19,8 +23,12 @@ class ThreadTuner {
   // runs for `hold` windows. The first probe's windows last a quarter of that: it runs before
   // anything is known, so on a busy machine its window at `most` threads is the run's one slow
   // stretch, and a sub-second run pays it in full (docs/performance.md, "Contention").
-  explicit ThreadTuner(int most, bool fixed = false, double window_s = 0.02, int hold = 100)
-      : most_(most), fixed_(fixed), window_s_(window_s), first_window_s_(window_s / 4), hold_(hold) {}
+  // `free_cores`, where given, says how many cores no other process wants (runner/free_cores.hpp;
+  // empty where it cannot tell): with at most one, the window at `most` is not run at all.
+  explicit ThreadTuner(int most, bool fixed = false, double window_s = 0.02, int hold = 100,
+                       std::function<std::optional<int>()> free_cores = {})
+      : most_(most), fixed_(fixed), window_s_(window_s), first_window_s_(window_s / 4), hold_(hold),
+        free_cores_(std::move(free_cores)) {}
 
   // After each step, with the time spent stepping so far (s): the thread count for the next step
   // (and, before the first, current() is the count to start at). Only the steps' own time may be
@@ -35,6 +43,8 @@ class ThreadTuner {
   }
   // steps run at each count
   [[nodiscard]] const std::map<int, std::uint64_t>& steps_at() const { return steps_at_; }
+  // probes that ran no window at `most`, the machine being full
+  [[nodiscard]] int probes_skipped() const { return probes_skipped_; }
 
  private:
   // 1 thread is chosen only where it is this much faster. A window's rate scatters by 5-10 %
@@ -45,16 +55,26 @@ class ThreadTuner {
   // times faster and still chosen.
   static constexpr double kMargin = 1.1;
   static constexpr double kSlowWindowS = 0.002;
+  static constexpr int kSkipHold = 5;  // windows held after a probe found the machine full
   enum class Phase { one_before, most, one_after, hold };
+  void choose(int threads, double rate, int windows);  // and hold it so many windows
+  void start_probe(double stepping_s);
+  void look(double stepping_s);  // asks free_cores
+  [[nodiscard]] double window_length() const { return probed_ ? window_s_ : first_window_s_; }
+
   int most_;
   bool fixed_;
   double window_s_, first_window_s_;
   int hold_;
+  std::function<std::optional<int>()> free_cores_;
+  int looks_ = 0, full_looks_ = 0;  // in this probe's first window: looks, and of them, full
+  double next_look_ = 0;
+  int probes_skipped_ = 0;
   bool probed_ = false;  // the first probe is over
   // The probe starts at 1 thread, with the untimed first step: beside a busy process that step
   // (the first list build) took 15 ms at 2 threads, against 0.5 ms at 1.
   Phase phase_ = Phase::one_before;
-  int chosen_ = 0, held_ = 0;
+  int chosen_ = 0, held_ = 0, hold_for_ = 0;
   double window_start_ = -1, rate_one_before_ = 0, rate_most_ = 0, rate_chosen_ = 0;
   std::uint64_t window_steps_ = 0;
   std::map<int, std::uint64_t> steps_at_;

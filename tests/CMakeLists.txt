@@ -29,6 +29,7 @@ add_executable(dssi_tests
   test_periodic.cpp
   test_output_safety.cpp
   test_thread_tuner.cpp
+  test_free_cores.cpp
   test_turning.cpp
 )
 target_link_libraries(dssi_tests PRIVATE dssi_engine dssi_runner dssi_flags doctest::doctest)

@@ -496,6 +496,7 @@ TEST_CASE("the thread tuner switching counts as it measures leaves the run's out
   tuned.threads = 2;
   tuned.fixed_threads = false;
   tuned.tuner_window_seconds = 0;  // a new window every 3 steps: the count changes all the time
+  tuned.tuner_free_cores = false;   // even where the other tests keep the cores busy
   REQUIRE(dssi::runner::run_scene(dssi::runner::load_scene_file((d / "s.yaml").string()), fixed).ok);
   const auto o = dssi::runner::run_scene(dssi::runner::load_scene_file((d / "s.yaml").string()), tuned);
   REQUIRE(o.ok);

@@ -8,8 +8,10 @@
 // that changes as the scene does.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <functional>
 #include <map>
+#include <optional>
 #include <utility>
 
 #include "runner/thread_tuner.hpp"
@@ -124,4 +126,61 @@ TEST_CASE("thread tuner: a fixed count never changes and one thread has nothing 
   int t = 1;
   for (int s = 0; s < 100; ++s) t = one.after_step(s * 1e-4);
   CHECK(t == 1);
+}
+
+TEST_CASE("thread tuner: where no core is free for a second thread it never times 2 threads") {
+  // the kernel's count (runner/free_cores.hpp) says one free core, ours, at every look
+  ThreadTuner tuner(2, false, 0.02, 10, [] { return std::optional<int>(1); });
+  Clock clock({{1, 1e-4}, {2, 3e-4}});
+  CHECK(run(tuner, clock, 20000) == 1);
+  CHECK(clock.time_at[2] == 0);
+  // A skipped probe after the first window (5 ms), then one per 6 windows (a skip holds 5, then
+  // the next probe's 1-thread window), each of them 0.02 s and at most one step more; each
+  // probe's window had 4 looks or more, one every quarter window at 0.1 ms a step.
+  const double after_first = clock.now() - (0.005 + 1e-4);
+  CHECK(tuner.probes_skipped() >= 1 + static_cast<int>(after_first / (6 * (0.02 + 1e-4))));
+}
+
+TEST_CASE("thread tuner: a machine full at some looks only or no answer from the kernel times 2 threads as usual") {
+  // processes passing through: full at every other look
+  int looks = 0;
+  ThreadTuner passing(2, false, 0.02, 100, [&looks] { return std::optional<int>(++looks % 2 == 1 ? 1 : 2); });
+  Clock idle({{1, 2e-4}, {2, 1e-4}});
+  CHECK(run(passing, idle, 5000) == 2);
+  CHECK(passing.probes_skipped() == 0);
+  // where the kernel cannot tell (not Linux, a pinned cluster job)
+  ThreadTuner unknown(2, false, 0.02, 100, [] { return std::optional<int>(); });
+  Clock busy({{1, 1e-4}, {2, 3e-4}});
+  CHECK(run(unknown, busy, 2000) == 1);
+  CHECK(busy.time_at[2] > 0);
+  CHECK(unknown.probes_skipped() == 0);
+}
+
+TEST_CASE("thread tuner: a window too short for 4 looks is timed at 2 threads even on a full machine") {
+  // 10 ms a step: the first window (5 ms) is one step, one look at its start and one after it
+  ThreadTuner tuner(2, false, 0.02, 100, [] { return std::optional<int>(1); });
+  Clock clock({{1, 10e-3}, {2, 30e-3}});
+  CHECK(run(tuner, clock, 50) == 1);
+  CHECK(clock.time_at[2] > 0);
+  CHECK(tuner.probes_skipped() == 0);
+}
+
+TEST_CASE("thread tuner: a scene that slows as it runs starts no probe where every thread has a core") {
+  // a step's cost grows by its own size every 0.05 s of stepping (a bed settling), 2 threads
+  // twice as fast throughout; 1,500 steps take 0.05 (e^3 - 1) = 0.95 s at 2 threads, within one
+  // hold (2 s), and the rate falls 20-fold
+  auto slowing = [](double t) { return 1 + t / 0.05; };
+  ThreadTuner told(2, false, 0.02, 100, [] { return std::optional<int>(2); });
+  Clock a({{1, 2e-4}, {2, 1e-4}});
+  a.cost = slowing;
+  CHECK(run(told, a, 1500) == 2);
+  // no answer from the kernel: each fall of the rate below 0.7 of the chosen one starts a probe
+  ThreadTuner blind(2, false, 0.02, 100);
+  Clock b({{1, 2e-4}, {2, 1e-4}});
+  b.cost = slowing;
+  run(blind, b, 1500);
+  // told: only the untimed first step and the first probe's two windows ran at 1 thread (each
+  // window may overrun by a step, 2e-4 * (1 + 0.015 / 0.05) = 2.6e-4 s at most by then)
+  CHECK(a.time_at[1] <= 2.6e-4 + 2 * (0.005 + 2.6e-4));
+  CHECK(b.time_at[1] > a.time_at[1] + 2 * 0.02);  // at least one more probe
 }

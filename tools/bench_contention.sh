@@ -35,7 +35,8 @@ for r in $(seq "$reps"); do
           OMP_NUM_THREADS=$threads "${exes[$e]}" run "$scene" -o "$out/run" -t "$threads" >/dev/null 2>&1
           python3 -c "
 import json; s = json.load(open('$out/run/summary.json'))
-print('$e', '$policy', '$load', $threads, s['particles'] * s['steps'] / sum(s['phase_time_s'].values()) / 1e6)" >>"$out/rates"
+work = s['particles'] * s['steps'] / 1e6
+print('$e', '$policy', '$load', $threads, work / sum(s['phase_time_s'].values()), work / s['wall_time_s'])" >>"$out/rates"
         done
       done
     done
@@ -46,11 +47,16 @@ python3 - "$out/rates" "${exes[@]}" <<'PY'
 import statistics, sys
 rates = {}
 for line in open(sys.argv[1]):
-    e, policy, load, threads, rate = line.split()
-    rates.setdefault((int(e), policy, load, int(threads)), []).append(float(rate))
-print("median M particle-steps/s (stepping time) over", len(next(iter(rates.values()))), "interleaved runs")
+    e, policy, load, threads, stepping, wall = line.split()
+    rates.setdefault((int(e), policy, load, int(threads)), []).append((float(stepping), float(wall)))
+# the stepping time leaves out what the run does between steps (output, the thread tuner's
+# looks at the machine), the wall time from the first step to the end does not
+print("median M particle-steps/s over", len(next(iter(rates.values()))), "interleaved runs: stepping time | wall time")
 for (e, policy, load, threads) in sorted(k for k in rates if k[3] == 1):
-    one = statistics.median(rates[(e, policy, load, 1)])
-    two = statistics.median(rates[(e, policy, load, 2)])
-    print(f"  {sys.argv[2 + e]}  wait {policy:11s} {load:4s}  1 thread {one:6.2f}  2 threads {two:6.2f}  2/1 = {two / one:.2f}x")
+    line = f"  {sys.argv[2 + e]}  wait {policy:11s} {load:4s}"
+    for col, name in ((0, "stepping"), (1, "wall")):
+        one = statistics.median(r[col] for r in rates[(e, policy, load, 1)])
+        two = statistics.median(r[col] for r in rates[(e, policy, load, 2)])
+        line += f"  | 1 thread {one:6.2f}  2 threads {two:6.2f}  2/1 = {two / one:.2f}x"
+    print(line)
 PY
