@@ -93,7 +93,7 @@ void BondList::sort_by_pair() {
   apply(i), apply(j), apply(rest_gap), apply(tangential), apply(rolling), apply(broken);
 }
 
-BondList make_bonds(const Particles& p, const PairTable& table, double tolerance, CellGrid& grid,
+BondList make_bonds(const Particles& p, const PairTable& table, double tolerance, CellGrid& grid, int threads,
                     const std::vector<std::uint8_t>& restored, const GridWrap& wrap) {
   BondList bonds;
   const std::size_t n = p.size();
@@ -103,7 +103,7 @@ BondList make_bonds(const Particles& p, const PairTable& table, double tolerance
   for (int a = 0; a < 2; ++a)
     if (wrap.axis[a] && wrap.length[a] < 3 * (2 * r_max + reach))
       throw SceneError("the periodic cell is shorter than 3 bond search cells (3 x (largest diameter + bond reach))", "periodic");
-  bin_particles(p, 2 * r_max + reach, grid, 0, wrap);
+  bin_particles(p, 2 * r_max + reach, grid, threads, wrap);
   for (std::uint32_t a = 0; a < n; ++a) {
     std::vector<std::pair<std::uint32_t, double>> found;  // partner, rest gap (to its nearest image)
     for_each_near_image(grid, p.x[a], p.y[a], [&](std::uint32_t b, int sx, int sy) {

@@ -42,8 +42,9 @@ class BondList {
 // `tolerance` times the smaller radius (overlapping pairs included).
 // Pairs of two `restored` particles (empty: none) are left out: they came bonded, or not, from a
 // saved state. In a periodic cell (`wrap`) pairs are found across
-// its seams, to the nearest image; the particles must lie inside it.
-BondList make_bonds(const Particles& p, const PairTable& table, double tolerance, CellGrid& grid,
+// its seams, to the nearest image; the particles must lie inside it. `threads` bins them (0:
+// OpenMP's default).
+BondList make_bonds(const Particles& p, const PairTable& table, double tolerance, CellGrid& grid, int threads,
                     const std::vector<std::uint8_t>& restored = {}, const GridWrap& wrap = {});
 
 }  // namespace dssi

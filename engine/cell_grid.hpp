@@ -97,7 +97,7 @@ struct GridWrap {
 
 // Bins all particles into square cells of side `cell`; along a wrapped axis the grid spans the
 // cell [lower, lower + length) instead of the particles' extent (they must lie inside it).
-void bin_particles(const Particles& p, double cell, CellGrid& grid, int threads = 0, const GridWrap& wrap = {});
+void bin_particles(const Particles& p, double cell, CellGrid& grid, int threads, const GridWrap& wrap = {});
 
 // Largest diameter in the scene: the paper's cell size.
 double max_diameter(const Particles& p);

@@ -165,7 +165,7 @@ World::World(Scene scene, int threads) : scene_(std::move(scene)), threads_(thre
     order_particles(spatial_order(p_, max_diameter_ + scene_.skin, tile), restored);
   }
   else order_particles({}, restored);
-  if (features_.bonds) bonds_ = make_bonds(p_, table_, scene_.bond_tolerance, grid_, restored, wrap);
+  if (features_.bonds) bonds_ = make_bonds(p_, table_, scene_.bond_tolerance, grid_, threads_, restored, wrap);
   for (const auto& b : scene_.saved_bonds) {
     if (b.i >= b.j || b.j >= scene_.restored_particles) throw SceneError("saved bond between invalid particles", "particles");
     const std::uint32_t a = index_[b.i], c = index_[b.j];

@@ -144,7 +144,7 @@ TEST_CASE("bonded pairs are made within the tolerance and left out of the contac
   for (double x : {0.0, 2 * r, 4 * r + 0.005 * r, 6 * r + 0.025 * r}) s.particles.add(test::disk(s, x, 0, r));
   PairTable table = resolve_pairs(s.materials, {});
   CellGrid grid;
-  const BondList bonds = make_bonds(s.particles, table, 0.01, grid);
+  const BondList bonds = make_bonds(s.particles, table, 0.01, grid, 1);
   REQUIRE(bonds.size() == 2);
   CHECK(bonds.bonded(0, 1));
   CHECK(bonds.bonded(1, 2));
