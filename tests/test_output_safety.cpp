@@ -502,9 +502,10 @@ TEST_CASE("the thread tuner switching counts as it measures leaves the run's out
   REQUIRE(o.ok);
   REQUIRE(o.thread_steps.size() == 2);  // it ran at both counts
   // A probe at least every 100 * 3 + 9 steps (a hold of 100 windows and a probe of 3, each 3
-  // steps long), so 9 in 3,000 steps; each runs two windows at 1 thread and one at 2.
+  // steps long), so 9 in 3,000 steps; each runs two windows at 1 thread and one at 2, which may
+  // end after 1 step where it is clearly slower (the other tests busy on the cores).
   CHECK(o.thread_steps.at(1) >= 9 * 6);
-  CHECK(o.thread_steps.at(2) >= 9 * 3);
+  CHECK(o.thread_steps.at(2) >= 9 * 1);
   CHECK(read_file(d / "one" / "series.csv") == read_file(d / "tuned" / "series.csv"));
   fs::remove_all(d);
 }
