@@ -13,10 +13,10 @@ int ThreadTuner::after_step(double stepping_s) {
   ++window_steps_;
   const double elapsed = stepping_s - window_start_;
   if (phase_ == Phase::one_before && free_cores_ && stepping_s >= next_look_) look(stepping_s);
-  // A window is at least 3 steps, so that one slow step (a rebuild) does not decide; in the
-  // first probe one step will do: beside a busy process a 2-thread step can take a scheduler
-  // slice (several ms, docs/performance.md), and three of them were most of what a sub-second
-  // run lost there.
+  // A window is at least 3 steps, so that one slow step does not decide (a rebuild cannot: the
+  // search phase is off this clock); in the first probe one step will do: beside a busy process
+  // a 2-thread step can take a scheduler slice (several ms, docs/performance.md), and three of
+  // them were most of what a sub-second run lost there.
   const std::uint64_t min_steps = probed_ ? 3 : 1;
   const bool done = elapsed >= window_length() && window_steps_ >= min_steps;
   // A window at `most` threads that has run at under half the 1-thread rate for 2 ms is over

@@ -67,12 +67,12 @@ class ThreadTuner {
   double window_s_, first_window_s_;
   int hold_;
   std::function<std::optional<int>()> free_cores_;
-  int looks_ = 0, full_looks_ = 0;  // in this probe's first window: looks, and of them, full
+  int looks_ = 0, full_looks_ = 0;  // in this probe's first 1-thread window: looks, and of them, full
   double next_look_ = 0;
   int probes_skipped_ = 0;
   bool probed_ = false;  // the first probe is over
   // The probe starts at 1 thread, with the untimed first step: beside a busy process that step
-  // (the first list build) took 15 ms at 2 threads, against 0.5 ms at 1.
+  // (the first list build) took 15 ms at 2 threads.
   Phase phase_ = Phase::one_before;
   int chosen_ = 0, held_ = 0, hold_for_ = 0;
   double window_start_ = -1, rate_one_before_ = 0, rate_most_ = 0, rate_chosen_ = 0;
