@@ -376,7 +376,8 @@ void World::step() {
   const bool bonds = !bonds_.empty();
   // the update specialised on whether bonds and prescribed motion exist, whether every group's
   // loads are the same, and whether anything can turn: [turns][bonds][motion][uniform loads]
-  // (bonds turn their disks: the entries without turning but with bonds are never chosen)
+  // (bonds turn their disks, so can_turn is true wherever there are bonds, and bonds only ever
+  // break: the entries without turning but with bonds are never chosen)
   using Update = decltype(&integrate_leapfrog<false, false, false, true>);
   static constexpr Update kUpdate[2][2][2][2] = {
       {{{&integrate_leapfrog<false, false, false, false>, &integrate_leapfrog<false, false, true, false>},
@@ -386,8 +387,8 @@ void World::step() {
         {&integrate_leapfrog<false, true, false, true>, &integrate_leapfrog<false, true, true, true>}},
        {{&integrate_leapfrog<true, false, false, true>, &integrate_leapfrog<true, false, true, true>},
         {&integrate_leapfrog<true, true, false, true>, &integrate_leapfrog<true, true, true, true>}}}};
-  const double max_d2 = kUpdate[turns_ || bonds][bonds][motion][loads_.uniform](p_, list_, bonds_, loads_, motion_,
-                                                                                  scene_.gravity, dt, threads_);
+  const double max_d2 =
+      kUpdate[turns_][bonds][motion][loads_.uniform](p_, list_, bonds_, loads_, motion_, scene_.gravity, dt, threads_);
   if (!walls_.empty()) advance_walls(walls_, t, dt, scene_.thickness);
   if (scene_.energy) ledger_after_update(ledger_, p_, walls_, loads_, motion_, motion, scene_.gravity, dt, threads_);
   if (periodic) {
