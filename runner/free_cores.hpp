@@ -15,6 +15,10 @@ namespace dssi::runner {
 // threads may be on cores this process never uses).
 std::optional<int> free_cores();
 
+// Whether that answer leaves no core for a second thread (the one this thread runs on at most):
+// where it does, a second thread would wait a scheduler slice at every barrier.
+inline bool no_core_for_second_thread(std::optional<int> free) { return free && *free <= 1; }
+
 // The parts of it that read the kernel's text:
 // the runnable threads in a /proc/loadavg line ("0.50 0.80 1.00 3/345 12345": 3)
 std::optional<int> runnable_in_loadavg(std::string_view line);

@@ -354,7 +354,7 @@ RunOutcome run(RunSpec spec, const RunOptions& opt, const Checkpoint* resume) {
     // setup took 30 ms at 2 threads there, 3 ms at 1. The tuner starts at 1 thread anyway.
     const std::optional<int> free =
         opt.fixed_threads || threads == 1 || !opt.tuner_free_cores ? std::nullopt : free_cores();
-    world = std::make_unique<World>(std::move(rest), free && *free <= 1 ? 1 : threads);
+    world = std::make_unique<World>(std::move(rest), no_core_for_second_thread(free) ? 1 : threads);
   } catch (const SceneError& e) {
     throw InputError(scene_error_message(spec, e));
   }

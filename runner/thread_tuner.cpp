@@ -1,5 +1,7 @@
 #include "runner/thread_tuner.hpp"
 
+#include "runner/free_cores.hpp"
+
 namespace dssi::runner {
 
 int ThreadTuner::after_step(double stepping_s) {
@@ -94,9 +96,8 @@ void ThreadTuner::start_probe(double stepping_s) {
 }
 
 void ThreadTuner::look(double stepping_s) {
-  const std::optional<int> free = free_cores_();
   ++looks_;
-  if (free && *free <= 1) ++full_looks_;
+  if (no_core_for_second_thread(free_cores_())) ++full_looks_;
   next_look_ = stepping_s + window_length() / 4;
 }
 
