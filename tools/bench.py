@@ -17,6 +17,7 @@ marginal cost between the two largest sizes. Results: DIR/bench.json and DIR/ben
 The machine is shared: quote the ratios, measured side by side, not the absolute rates.
 """
 import argparse
+import atexit
 import json
 import os
 import re
@@ -192,6 +193,9 @@ def main():
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     work = tempfile.mkdtemp(prefix="dssi_bench_")
+    # the scenes and LAMMPS's data files go with the run, however it ends (--scenes-only and
+    # --check returned early and left them, as did an interrupted run)
+    atexit.register(shutil.rmtree, work, ignore_errors=True)
     csv_path = os.path.join(ROOT, "experiments", "bench", "settled_10k.csv")
     if a.scenes_only:
         os.makedirs(a.scenes_only, exist_ok=True)
@@ -273,7 +277,6 @@ def main():
     with open(os.path.join(a.out, "bench.md"), "w") as f:
         f.write(text)
     print(text)
-    shutil.rmtree(work, ignore_errors=True)
 
 
 if __name__ == "__main__":

@@ -6,6 +6,7 @@ Run by ctest (tests/CMakeLists.txt) and on its own: python3 tools/test_reproduce
 import json
 import math
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -59,6 +60,7 @@ class DocBlocks(unittest.TestCase):
     """--write-docs fills per-seed and matrix blocks from a run's directory."""
     def setUp(self):
         self.dir = Path(tempfile.mkdtemp(prefix="dssi_blocks_"))
+        self.addCleanup(shutil.rmtree, self.dir, ignore_errors=True)
         (self.dir / "chain").mkdir()
         (self.dir / "chain" / "results.csv").write_text(
             "job_id,load,seed,status,x,y\n"
@@ -127,6 +129,7 @@ class PartialTable(unittest.TestCase):
 class Command(unittest.TestCase):
     def setUp(self):
         self.dir = Path(tempfile.mkdtemp(prefix="dssi_reproduce_"))
+        self.addCleanup(shutil.rmtree, self.dir, ignore_errors=True)
         self.fake = self.dir / "dssi"
         self.fake.write_text(FAKE_DSSI)
         self.fake.chmod(0o755)
