@@ -13,7 +13,7 @@
 namespace dssi::test {
 
 // The directories fresh_dir made in this process, removed when it exits (each ctest run left
-// some 50 behind in /tmp before). DSSI_TEST_KEEP=1 keeps them, to look at a failing test's files.
+// about 20 behind in /tmp before). DSSI_TEST_KEEP=1 keeps them, to look at a failing test's files.
 struct ScratchDirs {
   std::vector<std::filesystem::path> made;
   ScratchDirs() = default;
