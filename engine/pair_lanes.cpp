@@ -1,5 +1,6 @@
 #include "engine/pair_lanes.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <type_traits>
@@ -14,7 +15,7 @@ namespace {
 
 using pair_lanes::LaneArgs;
 using pair_lanes::LaneLaw;
-using EntryFn = void (*)(const LaneArgs&, LaneLaw);
+using EntryFn = void (*)(const LaneArgs&, LaneLaw, std::size_t, std::size_t);
 
 // Pairs of materials whose parameters the lanes hold on the stack; a scene with more materials
 // runs the scalar kernel (the parameters are gathered per pair from these arrays).
@@ -65,9 +66,15 @@ void lane_contact_forces(Particles& p, const PairTable& table, ContactList& list
   a.materials = table.n;
   a.k_n = k_n, a.c_n = c_n, a.k_t = k_t, a.c_t = c_t, a.mu_t = mu_t, a.mu_r = mu_r;
   a.dt = dt;
-  a.threads = thread_count(threads);
-  a.parallel = run_parallel(n, threads);
-  kEntry(a, LaneLaw{kFriction, kRolling, kDamping, uniform});
+  const LaneLaw law{kFriction, kRolling, kDamping, uniform};
+  const std::size_t blocks = (n + a.block - 1) / a.block;
+  const auto run_block = [&](std::size_t b) { kEntry(a, law, b * a.block, std::min(n, (b + 1) * a.block)); };
+  if (!run_parallel(n, threads)) {
+    for (std::size_t b = 0; b < blocks; ++b) run_block(b);
+    return;
+  }
+  // the scalar kernel's shares, which the update follows (engine/block_shares.hpp)
+  list.shares.run(blocks, threads, /*follow=*/true, run_block);
 }
 
 template <EntryFn kEntry>
@@ -126,6 +133,23 @@ bool cpu_has_pair_lanes(PairLanes lanes) {
   return false;
 }
 
+bool lanes_pay(const contact::Features& f, double touching_share) {
+  const bool friction = !f.mixed(contact::kTangential) &&
+                        f.only(contact::kTangential) == model_index<contact::LinearTangential, contact::TangentialModels>();
+  return friction && touching_share >= kLaneTouchingShare;
+}
+
+double touching_share(const Particles& p, const ContactList& list) {
+  const std::size_t m = list.size();
+  if (m == 0) return 0.0;
+  std::size_t touching = 0;
+  for_each_pair(list, [&](std::uint32_t i, std::uint32_t j, std::uint32_t) {
+    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], reach = p.radius[i] + p.radius[j];
+    touching += !(dx * dx + dy * dy >= reach * reach);  // the kernels' test (NaN touches)
+  });
+  return static_cast<double>(touching) / static_cast<double>(m);
+}
+
 PairLanes widest_pair_lanes() {
   for (PairLanes l : {PairLanes::avx512, PairLanes::avx2})
     if (cpu_has_pair_lanes(l)) return l;
@@ -143,9 +167,9 @@ ContactForceFn select_lane_kernel(const contact::Features& f, bool periodic, Pai
   if (!friction && t != model_index<contact::NoTangential, contact::TangentialModels>()) return nullptr;
   if (!rolling && r != model_index<contact::NoRolling, contact::RollingModels>()) return nullptr;
   switch (lanes) {
-    case PairLanes::sse2: return lane_kernel_of<&pair_lanes::contact_forces_sse2>(friction, rolling, f.damping);
-    case PairLanes::avx2: return lane_kernel_of<&pair_lanes::contact_forces_avx2>(friction, rolling, f.damping);
-    case PairLanes::avx512: return lane_kernel_of<&pair_lanes::contact_forces_avx512>(friction, rolling, f.damping);
+    case PairLanes::sse2: return lane_kernel_of<&pair_lanes::block_forces_sse2>(friction, rolling, f.damping);
+    case PairLanes::avx2: return lane_kernel_of<&pair_lanes::block_forces_avx2>(friction, rolling, f.damping);
+    case PairLanes::avx512: return lane_kernel_of<&pair_lanes::block_forces_avx512>(friction, rolling, f.damping);
     case PairLanes::scalar: break;
   }
   return nullptr;

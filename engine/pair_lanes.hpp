@@ -9,9 +9,12 @@
 // into lanes. The touching test becomes a mask, and the Coulomb cap runs only for a group of
 // lanes where some pair slips.
 //
-// Slower than the scalar kernel today (0.7-0.75x on the benchmark bed, docs/performance.md, "SIMD
-// lanes"), so worlds start scalar and the lanes are asked for (World::use_pair_lanes, `dssi run
-// --lanes`).
+// Where they pay depends on the bed (docs/performance.md, "SIMD lanes where they pay"): every
+// lane computes its pair's forces whether or not the pair touches, so they are faster than the
+// scalar kernel with the Coulomb spring on a list most of whose pairs touch (a settled bed:
+// 1.3x on the benchmark's), and slower where most are apart (a falling or loose bed: 0.8x).
+// Worlds start scalar; World::use_pair_lanes runs them on every step, and
+// World::use_pair_lanes_where_they_pay (`dssi run`'s default) on the lists where lanes_pay.
 //
 // The lanes are compiled three times, for x86-64 (SSE2, 2 lanes), x86-64-v3 (AVX2, 4) and
 // x86-64-v4 (AVX-512, 8), and chosen at run time from what the CPU has; the rest of the
@@ -43,5 +46,15 @@ bool cpu_has_pair_lanes(PairLanes lanes);
 // The lane kernel for the given physics, or null where the lanes do not cover it (other models,
 // a Mixed slot, periodic cells) or the CPU lacks them; the caller then keeps the scalar kernel.
 ContactForceFn select_lane_kernel(const contact::Features& f, bool periodic, PairLanes lanes);
+
+// Below this share of touching pairs in a list, the lanes are slower than the scalar kernel
+// (measured crossing between 0.29 and 0.52 with friction, docs/performance.md): 0.5 keeps the
+// lanes off where they were not measured faster.
+inline constexpr double kLaneTouchingShare = 0.5;
+// Whether the lanes pay for this physics on a list of which `touching_share` of the pairs touch:
+// only with the Coulomb spring (without it they gained at most 1.05x on the densest bed).
+bool lanes_pay(const contact::Features& f, double touching_share);
+// The share of the list's pairs whose disks touch now (open scenes: no images), 0 for no pairs.
+double touching_share(const Particles& p, const ContactList& list);
 
 }  // namespace dssi

@@ -22,8 +22,6 @@ struct LaneArgs {
   std::size_t materials = 0;
   const double *k_n, *c_n, *k_t, *c_t, *mu_t, *mu_r;
   double dt = 0;
-  int threads = 1;
-  bool parallel = false;  // spread the blocks over `threads` (run_parallel, engine/parallel.hpp)
 };
 
 // Which law: friction (linear Coulomb spring), rolling (constant), damping (dashpots), uniform
@@ -32,9 +30,12 @@ struct LaneLaw {
   bool friction, rolling, damping, uniform;
 };
 
-// One entry per instruction set, each in its own translation unit.
-void contact_forces_sse2(const LaneArgs& a, LaneLaw law);
-void contact_forces_avx2(const LaneArgs& a, LaneLaw law);
-void contact_forces_avx512(const LaneArgs& a, LaneLaw law);
+// One entry per instruction set, each in its own translation unit: the force pass's block of
+// particles [begin, end). The blocks are shared out over the threads by the caller
+// (engine/pair_lanes.cpp), as the scalar kernel's are, since BlockShares is a template that must
+// not be compiled here.
+void block_forces_sse2(const LaneArgs& a, LaneLaw law, std::size_t begin, std::size_t end);
+void block_forces_avx2(const LaneArgs& a, LaneLaw law, std::size_t begin, std::size_t end);
+void block_forces_avx512(const LaneArgs& a, LaneLaw law, std::size_t begin, std::size_t end);
 
 }  // namespace dssi::pair_lanes

@@ -37,6 +37,9 @@ struct Window {
   alignas(64) double fy[kWindow];
   alignas(64) double ti[kWindow];
   alignas(64) double tj[kWindow];
+  alignas(64) double touching[kWindow];  // 1 where the pair touches, else 0
+  std::size_t touching_count;            // of the window's lanes, padding included
+  std::size_t lanes_filled;              // the window's pairs and padding
   alignas(64) std::uint32_t starts[kWindow + 1];  // particles whose pairs start at each pair
 };
 
@@ -51,7 +54,10 @@ struct Window {
 template <bool kFriction, bool kRolling, bool kDamping, bool kUniform>
 void lane_loads(const LaneArgs& a, Window& w, std::size_t m) {
   const V zero(0.0);
+  const V one(1.0);
   const V dt(a.dt);
+  w.touching_count = 0;
+  w.lanes_filled = m;
   for (std::size_t k = 0; k < m; k += kLanes) {
     const std::uint32_t* io = w.owner + k;
     const std::uint32_t* jo = w.partner + k;
@@ -69,9 +75,13 @@ void lane_loads(const LaneArgs& a, Window& w, std::size_t m) {
     const Mask touching = !(d2 >= reach * reach);
     if (stdx::none_of(touching)) {
       if constexpr (kFriction) zero.copy_to(w.xi + k, stdx::vector_aligned);
-      for (double* out : {w.fx, w.fy, w.ti, w.tj}) zero.copy_to(out + k, stdx::vector_aligned);
+      for (double* out : {w.fx, w.fy, w.ti, w.tj, w.touching}) zero.copy_to(out + k, stdx::vector_aligned);
       continue;
     }
+    V flag = zero;
+    stdx::where(touching, flag) = one;
+    flag.copy_to(w.touching + k, stdx::vector_aligned);
+    w.touching_count += static_cast<std::size_t>(stdx::popcount(touching));
     const V d = stdx::sqrt(d2);
     const V dvx = gather(a.vx, jo) - gather(a.vx, io);
     const V dvy = gather(a.vy, jo) - gather(a.vy, io);
@@ -193,11 +203,16 @@ void block_pass(const LaneArgs& a, std::size_t begin, std::size_t end) {
   for (std::size_t i = begin; i < end; ++i) fx[i] = fy[i] = torque[i] = 0.0;
 
   Window w;
-  // the sums of particle i's pairs [c, c_end), window pairs from k0 on, onto i's running share
+  // The sums of particle i's pairs [c, c_end), window pairs from k0 on, onto i's running share.
+  // A pair apart adds only zeros, so where most of the window's pairs are apart (a loose or
+  // falling bed) the local sums skip them, as the scalar kernel does; where most touch (a settled
+  // bed), a branch per pair would be mispredicted more often than the adds it saves cost.
   auto sum_pairs = [&](std::size_t i, std::size_t c, std::size_t c_end, std::size_t k, double& fxi, double& fyi,
                        double& ti) {
     const std::size_t local_end = split[i] < c_end ? (split[i] > c ? split[i] : c) : c_end;
+    const bool sparse = 2 * w.touching_count < w.lanes_filled;
     for (; c < local_end; ++c, ++k) {  // local: j is in this block
+      if (sparse && w.touching[k] == 0) continue;
       const std::uint32_t j = w.partner[k];
       fx[j] += w.fx[k];
       fy[j] += w.fy[k];
@@ -245,43 +260,27 @@ void block_pass(const LaneArgs& a, std::size_t begin, std::size_t end) {
   }
 }
 
-template <bool kFriction, bool kRolling, bool kDamping, bool kUniform>
-void contact_forces(const LaneArgs& a) {
-  const auto blocks = static_cast<std::int64_t>((a.n + a.block - 1) / a.block);
-  auto pass = [&](std::int64_t b) {
-    const std::size_t begin = static_cast<std::size_t>(b) * a.block;
-    const std::size_t end = a.n < begin + a.block ? a.n : begin + a.block;
-    block_pass<kFriction, kRolling, kDamping, kUniform>(a, begin, end);
-  };
-  if (a.parallel) {  // no OpenMP construct otherwise (engine/parallel.hpp, run_parallel)
-#pragma omp parallel for schedule(static) num_threads(a.threads)
-    for (std::int64_t b = 0; b < blocks; ++b) pass(b);
-  } else {
-    for (std::int64_t b = 0; b < blocks; ++b) pass(b);
-  }
-}
-
 template <bool kFriction, bool kRolling, bool kDamping>
-void with_uniform(const LaneArgs& a, bool uniform) {
-  if (uniform) contact_forces<kFriction, kRolling, kDamping, true>(a);
-  else contact_forces<kFriction, kRolling, kDamping, false>(a);
+void with_uniform(const LaneArgs& a, bool uniform, std::size_t begin, std::size_t end) {
+  if (uniform) block_pass<kFriction, kRolling, kDamping, true>(a, begin, end);
+  else block_pass<kFriction, kRolling, kDamping, false>(a, begin, end);
 }
 
 template <bool kFriction, bool kRolling>
-void with_damping(const LaneArgs& a, LaneLaw law) {
-  if (law.damping) with_uniform<kFriction, kRolling, true>(a, law.uniform);
-  else with_uniform<kFriction, kRolling, false>(a, law.uniform);
+void with_damping(const LaneArgs& a, LaneLaw law, std::size_t begin, std::size_t end) {
+  if (law.damping) with_uniform<kFriction, kRolling, true>(a, law.uniform, begin, end);
+  else with_uniform<kFriction, kRolling, false>(a, law.uniform, begin, end);
 }
 
 }  // namespace
 
-void DSSI_LANES_ENTRY(const LaneArgs& a, LaneLaw law) {
+void DSSI_LANES_ENTRY(const LaneArgs& a, LaneLaw law, std::size_t begin, std::size_t end) {
   if (law.friction) {
-    if (law.rolling) with_damping<true, true>(a, law);
-    else with_damping<true, false>(a, law);
+    if (law.rolling) with_damping<true, true>(a, law, begin, end);
+    else with_damping<true, false>(a, law, begin, end);
   } else {
-    if (law.rolling) with_damping<false, true>(a, law);
-    else with_damping<false, false>(a, law);
+    if (law.rolling) with_damping<false, true>(a, law, begin, end);
+    else with_damping<false, false>(a, law, begin, end);
   }
 }
 

@@ -311,11 +311,30 @@ void World::use_pair_lanes(PairLanes lanes) {
   const ContactForceFn lane_kernel = select_lane_kernel(features_, cell_.any(), lanes);
   contact_kernel_ = lane_kernel ? lane_kernel : select_contact_kernel(features_, cell_.any());
   lanes_ = lane_kernel ? lanes : PairLanes::scalar;
+  lane_kernel_ = nullptr;
+  in_lanes_ = lane_kernel != nullptr;
+}
+
+void World::use_pair_lanes_where_they_pay(PairLanes lanes) {
+  // (physics whose lanes pay on no list stays scalar)
+  lane_kernel_ = lanes_pay(features_, 1.0) ? select_lane_kernel(features_, cell_.any(), lanes) : nullptr;
+  lanes_ = lane_kernel_ ? lanes : PairLanes::scalar;
+  choose_lanes();
+}
+
+// At each list's build: the kernel is a pure function of the state, so the choice can change
+// mid-run without changing a bit.
+void World::choose_lanes() {
+  if (!lane_kernel_) return;
+  in_lanes_ = lanes_pay(features_, touching_share(p_, list_));
+  contact_kernel_ = in_lanes_ ? lane_kernel_ : select_contact_kernel(features_, cell_.any());
 }
 
 void World::use_generic_kernel() {
   contact_kernel_ = generic_contact_kernel(cell_.any());
   lanes_ = PairLanes::scalar;
+  lane_kernel_ = nullptr;
+  in_lanes_ = false;
   list_options_.tangential_history = list_options_.rolling_history = true;
   rebuild_contacts();
 }
@@ -342,6 +361,7 @@ void World::rebuild_contacts() {
   }
   rebuild_contact_list(p_, list_options_, bonds_.empty() ? nullptr : &bonds_, grid_, list_);
   sync_list_cell();
+  choose_lanes();
   rebuild_ = false;
 }
 
@@ -363,6 +383,7 @@ void World::step() {
   const bool periodic = cell_.any();
   if (scene_.energy) ledger_before_forces(ledger_, p_, table_, list_, bonds_, walls_, periodic ? &list_.cell : nullptr, dt, threads_);
   contact_kernel_(p_, table_, list_, dt, threads_);
+  lane_steps_ += in_lanes_ ? 1 : 0;
   if (!bonds_.empty()) compute_bond_forces(p_, table_, bonds_, dt, threads_, periodic ? &list_.cell : nullptr);
   // the bonds' share of the cell's stress, on the branches their forces were computed on
   double bond_sums[kCellSums] = {};

@@ -94,12 +94,18 @@ class World {
   // For benchmarks and tests: run the kernel with every slot compiled in (same physics), with
   // the history storage it needs.
   void use_generic_kernel();
-  // Runs the contact kernel in these SIMD lanes where they cover the scene's physics, else the
-  // scalar kernel (engine/pair_lanes.hpp): the same bits either way. A world starts scalar: the
-  // lanes are slower today (docs/performance.md, "SIMD lanes").
+  // Runs the contact kernel in these SIMD lanes at every step where they cover the scene's
+  // physics, else the scalar kernel (engine/pair_lanes.hpp): the same bits either way. A world
+  // starts scalar.
   void use_pair_lanes(PairLanes lanes);
-  // The lanes the kernel runs in: scalar where none cover the physics (or the generic kernel).
+  // The same, but only on the contact lists where they pay (lanes_pay, decided at each list's
+  // build from the share of its pairs that touch); the scalar kernel on the others.
+  void use_pair_lanes_where_they_pay(PairLanes lanes);
+  // The lanes the kernel runs in (where they pay, if so asked): scalar where none cover the
+  // physics (or the generic kernel).
   [[nodiscard]] PairLanes pair_lanes() const { return lanes_; }
+  // Steps whose contact kernel ran in lanes.
+  [[nodiscard]] std::uint64_t lane_steps() const { return lane_steps_; }
   // Whether some particle can turn; where none can, the update leaves rotation out (the same
   // bits: tests/test_turning.cpp).
   [[nodiscard]] bool turns() const { return turns_; }
@@ -113,6 +119,7 @@ class World {
 
  private:
   void rebuild_contacts();
+  void choose_lanes();
   void sync_list_cell();
   void freeze_escaped();
   void restore_contact_history(const std::vector<SavedContact>& saved);
@@ -136,6 +143,9 @@ class World {
   double max_diameter_ = 0;
   ContactForceFn contact_kernel_ = nullptr;
   PairLanes lanes_ = PairLanes::scalar;
+  ContactForceFn lane_kernel_ = nullptr;  // where use_pair_lanes_where_they_pay found one
+  bool in_lanes_ = false;                 // contact_kernel_ is a lane kernel
+  std::uint64_t lane_steps_ = 0;
   GroupIndex groups_;
   std::vector<std::uint32_t> group_sizes_;
   StepLoads loads_;

@@ -98,8 +98,8 @@ int main(int argc, char** argv) {
   run->add_flag("--generic-kernel", opt.generic_kernel,
                 "run the contact kernel with every slot compiled in (for benchmarks)");
   run->add_option("--lanes", opt.lanes,
-                  "the contact kernel's SIMD lanes: scalar (the default: faster today), auto (the widest this CPU "
-                  "has), sse2, avx2 or avx512; the same results in each")
+                  "the contact kernel's SIMD lanes: auto (the default: the widest this CPU has, from AVX2 up, on the "
+                  "contact lists where they pay), scalar, or sse2, avx2 or avx512 on every step; the same results in each")
       ->check(CLI::IsMember({"auto", "scalar", "sse2", "avx2", "avx512"}));
 
   auto* models = app.add_subcommand("models", "list the contact models and the scene keys of each (Markdown)");

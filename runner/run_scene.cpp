@@ -263,6 +263,7 @@ std::string summary_json(const RunSpec& spec, const World* w, const RunOutcome& 
     j.field("damping", f.damping).field("bonds", f.bonds);
     j.field("generic", generic || f.mixed(contact::kNormal));  // forced, or normal models mixed
     j.field("lanes", pair_lanes_name(w->pair_lanes()));
+    j.field("lane_steps", w->lane_steps());  // of the steps this process ran, those whose kernel ran in lanes
     j.end_object();
     write_inputs(j, spec, *w);
   }
@@ -391,8 +392,13 @@ RunOutcome run(RunSpec spec, const RunOptions& opt, const Checkpoint* resume) {
   out.setup_seconds = std::chrono::duration<double>(t0 - opt.started).count();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   try {
-    if (opt.lanes != "scalar") {
-      const std::optional<PairLanes> lanes = opt.lanes == "auto" ? widest_pair_lanes() : pair_lanes_named(opt.lanes);
+    // auto: the widest lanes, on the lists where they pay, and only from AVX2 up (SSE2's two
+    // lanes were not measured where the choice is made); a width named: those lanes on every step
+    const bool lanes_where_they_pay = opt.lanes == "auto";
+    if (lanes_where_they_pay) {
+      if (cpu_has_pair_lanes(PairLanes::avx2)) world->use_pair_lanes_where_they_pay(widest_pair_lanes());
+    } else if (opt.lanes != "scalar") {
+      const std::optional<PairLanes> lanes = pair_lanes_named(opt.lanes);
       if (!lanes) throw std::runtime_error("--lanes " + opt.lanes + ": not auto, scalar, sse2, avx2 or avx512");
       if (!cpu_has_pair_lanes(*lanes)) throw std::runtime_error("--lanes " + opt.lanes + ": this CPU does not run them");
       world->use_pair_lanes(*lanes);
@@ -404,9 +410,10 @@ RunOutcome run(RunSpec spec, const RunOptions& opt, const Checkpoint* resume) {
       log->warn("--threads {} is more than the {} cores here: the threads take turns on them, slower than {}", opt.threads,
                 omp_get_num_procs(), omp_get_num_procs());
     log->info("{}: {} particles ({} contact pairs listed, {} bonds), dt = {:.4g} s = {:.3f} of critical, {} steps, {} threads, "
-              "contact kernel in {} lanes",
+              "contact kernel in {} lanes{}",
               spec.name, w.particles().size(), w.contacts().size(), w.bonds().size(), w.dt(),
-              w.dt() / w.critical_step().dt, spec.steps, threads, pair_lanes_name(w.pair_lanes()));
+              w.dt() / w.critical_step().dt, spec.steps, threads, pair_lanes_name(w.pair_lanes()),
+              lanes_where_they_pay && w.pair_lanes() != PairLanes::scalar ? " where half the listed pairs touch, else scalar" : "");
     std::optional<SeriesRecorder> recorder;
     if (resume) recorder.emplace(spec, opt.out / "series.csv", earlier_series, resume->progress.series_rows);
     else recorder.emplace(spec, w, opt.out / "series.csv");

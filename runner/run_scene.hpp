@@ -15,7 +15,7 @@ struct RunOptions {
   int threads = 0;              // 0: OpenMP's default
   double progress_seconds = 2;  // wall-time interval between progress lines
   bool generic_kernel = false;  // benchmarks: every contact slot compiled in (same physics)
-  std::string lanes = "scalar";  // the contact kernel's SIMD lanes: scalar, auto (the widest) or a name
+  std::string lanes = "auto";  // the contact kernel's SIMD lanes: auto (where they pay), scalar, or a width on every step
   bool fixed_threads = false;   // run at `threads` throughout (benchmarks); else runner/thread_tuner.hpp
   double tuner_window_seconds = 0.02;  // the tuner's measuring window (tests: 0 switches every 3 steps)
   // whether the tuner may ask the kernel how many cores are free (runner/free_cores.hpp), and skip

@@ -70,6 +70,7 @@ struct Variant {
   const char* scene = nullptr;  // a scene of its own instead of the template
   bool input_order = false;     // `search.order: input`: the particles kept as listed
   const char* extra = nullptr;  // scene lines added to the template
+  bool packed = false;          // the soil packed until most listed pairs touch (lanes pay)
 };
 
 // A periodic cell squeezed by its servo (the periodic kernels, images, wraps, the cell's sums
@@ -152,6 +153,9 @@ const Variant kVariants[] = {
     {"periodic", "T D epsd", "", "", false, kPeriodic},
     {"flat_walls", "T D epsd", "", "", false, kFlatWalls},
     {"group_loads", "T - none", "k_t: 2.5e5, mu_t: 0.4", "k_t: 2.5e5, mu_t: 0.4", false, nullptr, false, kGroupLoads},
+    // dense enough that `--lanes auto` runs the kernel in lanes (where the CPU has AVX2)
+    {"friction_packed", "T D none", "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4", "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4",
+     false, nullptr, false, nullptr, true},
     // the input order, the default until spatial order became it: these three kept the hashes
     // they had then (plain, epsd_all, bonds)
     {"plain_input_order", "- - none", "k_t: 0", "k_t: 0", false, nullptr, true},
@@ -180,6 +184,10 @@ std::string scene_text(const Variant& v) {
   if (v.extra) extra += v.extra;
   put("@extra", extra);
   if (v.input_order) put("search: {skin: 0.0005}", "search: {skin: 0.0005, order: input}");
+  if (v.packed) {
+    // a gravity that packs the soil onto the floor within the run's first half
+    put("gravity: [0, -9.81]", "gravity: [0, -300]");
+  }
   return s;
 }
 
@@ -275,6 +283,21 @@ TEST_CASE("golden outputs of every kernel variant are unchanged bit for bit") {
     // (its history of a slot the scene lacks, such as xi under mu_t = 0, is saved but acts on
     // nothing: the particles must agree)
     CHECK(particles_of(test::read_file(generic.out / "state.csv")) == particles_of(test::read_file(opt.out / "state.csv")));
+    // the run above chose SIMD lanes where they pay (--lanes auto); the scalar kernel on every
+    // step gives the same bits
+    if (v.packed && cpu_has_pair_lanes(PairLanes::avx2)) {  // it does test the lanes
+      const std::string summary = test::read_file(opt.out / "summary.json");
+      const std::string key = "\"lane_steps\": ";
+      const auto at = summary.find(key);
+      REQUIRE(at != std::string::npos);
+      CHECK(std::stoull(summary.substr(at + key.size())) > 0);
+    }
+    RunOptions scalar = opt;
+    scalar.out = dir / (std::string(v.name) + "_scalar");
+    scalar.lanes = "scalar";
+    REQUIRE(run_scene(spec, scalar).ok);
+    CHECK(test::read_file(scalar.out / "series.csv") == test::read_file(opt.out / "series.csv"));
+    CHECK(test::read_file(scalar.out / "state.csv") == test::read_file(opt.out / "state.csv"));
     if (!update) {
       REQUIRE_MESSAGE(expected.count(v.name) == 1, "no golden hash for this scene: run with DSSI_GOLDEN_UPDATE=1");
       CHECK(expected.at(v.name) == hash);

@@ -120,3 +120,71 @@ TEST_CASE("a world starts scalar - and laws the lanes do not cover stay scalar w
   const bool periodic_covered = select_lane_kernel(contact::Features{}, true, PairLanes::sse2) != nullptr;
   CHECK_FALSE(periodic_covered);  // nor periodic cells
 }
+
+namespace {
+
+// A hexagonal patch squeezed to 0.95 of its touching spacing, free to burst: at first nearly
+// every listed pair touches (the lanes pay), a few rebuilds later almost none does (they do not).
+Scene bursting_patch(bool friction = true) {
+  test::MaterialSpec soil;
+  soil.k_n = 1e6;
+  soil.c_n = 20;
+  soil.k_t = 2.5e5;
+  soil.c_t = 5;
+  soil.mu_t = friction ? 0.3 : 0;
+  Scene s = test::empty_scene(2e-5, {test::material(soil, "soil")});
+  s.groups = {"soil"};
+  s.skin = 0.001;
+  const double r = 0.005, a = 1.9 * r;
+  for (int row = 0; row < 24; ++row)
+    for (int col = 0; col < 30; ++col)
+      s.particles.add(test::disk(s, a * (col + 0.5 * (row % 2)), a * 0.8660254037844386 * row, r));
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("the share of touching pairs the lanes are chosen by counts the pairs that touch") {
+  // against the coordination numbers (each touching pair counts once for each disk)
+  World w(bursting_patch(), 1);
+  for (int round = 0; round < 4; ++round) {
+    std::uint64_t ends = 0;
+    for (std::uint32_t z : coordination_numbers(w)) ends += z;
+    CAPTURE(round);
+    REQUIRE(w.contacts().size() > 0);
+    CHECK(touching_share(w.particles(), w.contacts()) * static_cast<double>(w.contacts().size()) ==
+          doctest::Approx(static_cast<double>(ends / 2)).epsilon(1e-12));
+    w.run(40);
+  }
+}
+
+TEST_CASE("lanes where they pay: on for dense lists only - and the scalar kernel's bits on 1 and 2 threads") {
+  const Scene s = bursting_patch();
+  REQUIRE(s.particles.size() >= kMinParallelItems);  // the parallel loop, several blocks
+  contact::Features frictionless = World(s, 1).features();
+  CHECK(lanes_pay(World(s, 1).features(), kLaneTouchingShare));
+  CHECK_FALSE(lanes_pay(World(s, 1).features(), 0.49));
+  frictionless.models[contact::kTangential] = 0;  // no pair runs a tangential model
+  CHECK_FALSE(lanes_pay(frictionless, 1.0));  // only the Coulomb spring's lanes pay
+  World without_friction(bursting_patch(false), 1);
+  without_friction.use_pair_lanes_where_they_pay(widest_pair_lanes());
+  CHECK(without_friction.pair_lanes() == PairLanes::scalar);
+
+  const int steps = 1000;
+  World scalar(s, 1);
+  scalar.run(steps);
+  REQUIRE(scalar.contacts().builds > 3);
+  CHECK(scalar.lane_steps() == 0);
+  const std::uint64_t expected = state_hash(scalar);
+  const PairLanes widest = widest_pair_lanes();
+  for (int threads : {1, 2}) {
+    CAPTURE(threads);
+    World w(s, threads);
+    w.use_pair_lanes_where_they_pay(widest);
+    REQUIRE(w.pair_lanes() == widest);
+    w.run(steps);
+    CHECK(w.lane_steps() > 0);      // the packed patch, in lanes
+    CHECK(w.lane_steps() < steps);  // the burst one, not
+    CHECK(state_hash(w) == expected);
+  }
+}
