@@ -110,27 +110,16 @@ double leapfrog_range(Particles& p, const ContactList& list, const BondList& bon
     fy[i] = fyi;
     double vxi = vx[i] + fxi * inv_mass[i] * dt;
     double vyi = vy[i] + fyi * inv_mass[i] * dt;
-    [[maybe_unused]] double wi = 0;
-    if constexpr (kTurns) {
-      const double ti = torque[i] + (kUniformLoads ? lt : load_t[grp]);
-      torque[i] = ti;
-      wi = omega[i] + ti * inv_inertia[i] * dt;
-    }
     [[maybe_unused]] std::uint8_t mask = 0;
     if constexpr (kMotion) {
       mask = p.fixed[i] ? 0 : motion.mask[grp];
       if (mask & kMoveVx) vxi = motion.vx[grp];
       if (mask & kMoveVy) vyi = motion.vy[grp];
-      if constexpr (kTurns) if (mask & kMoveOmega) wi = motion.omega[grp];
       if (mask & kMoveUx) vxi = (p.x0[i] + motion.ux[grp] - x[i]) / dt;
       if (mask & kMoveUy) vyi = (p.y0[i] + motion.uy[grp] - y[i]) / dt;
     }
     vx[i] = vxi;
     vy[i] = vyi;
-    if constexpr (kTurns) {
-      omega[i] = wi;
-      theta[i] += wi * dt;
-    }
     double xi = x[i] + vxi * dt, yi = y[i] + vyi * dt;
     if constexpr (kMotion) {
       // a prescribed displacement is met exactly, not up to the rounding of (u - x) / dt * dt
@@ -141,6 +130,20 @@ double leapfrog_range(Particles& p, const ContactList& list, const BondList& bon
     y[i] = yi;
     const double ex = xi - x_built[i], ey = yi - y_built[i];
     d2[i - begin] = ex * ex + ey * ey;
+  }
+  // The rotation in a loop of its own: the same operations on each particle, but a loop that
+  // streams 7 arrays beside one that streams 17 (docs/performance.md, "The rotation apart").
+  if constexpr (kTurns) {
+#pragma GCC ivdep
+    for (std::size_t i = begin; i < end; ++i) {
+      const double ti = torque[i] + (kUniformLoads ? lt : load_t[group[i]]);
+      torque[i] = ti;
+      double wi = omega[i] + ti * inv_inertia[i] * dt;
+      if constexpr (kMotion)
+        if (!p.fixed[i] && (motion.mask[group[i]] & kMoveOmega)) wi = motion.omega[group[i]];
+      omega[i] = wi;
+      theta[i] += wi * dt;
+    }
   }
   double max_d2 = 0;
   for (std::size_t k = 0; k < end - begin; ++k) max_d2 = std::max(max_d2, d2[k]);
