@@ -55,7 +55,7 @@ struct ContactList {
   // transposed index: slots of the remote pairs in which particle j is the partner, ascending
   std::vector<std::uint32_t> by_partner_offset, by_partner;
   // positions at the last build, for the skin criterion
-  std::vector<double> x_built, y_built;
+  ParticleArray<double> x_built, y_built;  // (engine/staggered_allocator.hpp)
   std::uint64_t builds = 0;
   // Periodic cells (engine/periodic_cell.hpp): per pair, the image of j that i touches, in cell
   // lengths along x and y (empty when no axis is periodic); the cell as this step's force pass

@@ -88,7 +88,7 @@ struct EnergyLedger {
   std::vector<std::vector<LedgerContact>> blocks, last_blocks;
   std::vector<LedgerContact> bond_contacts, last_bond_contacts;  // by bond
   std::vector<double> bond_energy;                 // per bond, its springs' energy at t_n
-  std::vector<double> vx_old, vy_old, omega_old;  // v_{n-1/2}
+  ParticleArray<double> vx_old, vy_old, omega_old;  // v_{n-1/2}
   std::vector<double> wall_vx_old, wall_vy_old;
 };
 

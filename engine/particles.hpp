@@ -14,6 +14,8 @@
 #include <span>
 #include <vector>
 
+#include "engine/staggered_allocator.hpp"
+
 namespace dssi {
 
 struct ParticleSpec {
@@ -27,23 +29,25 @@ struct ParticleSpec {
 };
 
 // Read or written every step.
+// (each array at its own offset in the page: engine/staggered_allocator.hpp)
 struct ParticleState {
-  std::vector<double> x, y, theta;
-  std::vector<double> vx, vy, omega;
-  std::vector<double> fx, fy, torque;
-  std::vector<double> radius;
+  ParticleArray<double> x, y, theta;
+  ParticleArray<double> vx, vy, omega;
+  ParticleArray<double> fx, fy, torque;
+  ParticleArray<double> radius;
   // Inverse mass and inertia are zero for fixed particles, so the update needs no branch to keep
   // them still: a kick of f * 0 leaves v = 0 and the drift adds nothing.
-  std::vector<double> inv_mass, inv_inertia;
-  std::vector<double> mass;  // gravity force m g (0 effect on fixed ones through inv_mass)
+  ParticleArray<double> inv_mass, inv_inertia;
+  ParticleArray<double> mass;  // gravity force m g (0 effect on fixed ones through inv_mass)
 };
 
 // Read by loads, recorders and the rare contact-list rebuild.
 struct ParticleBookkeeping {
-  std::vector<double> x0, y0;  // reference positions (displacement recorders, prescribed motion)
-  std::vector<double> inertia;
-  std::vector<std::uint16_t> material, group;
-  std::vector<std::uint8_t> fixed;
+  // (in the same arrays as the hot state, so that one loop can walk both kinds)
+  ParticleArray<double> x0, y0;  // reference positions (displacement recorders, prescribed motion)
+  ParticleArray<double> inertia;
+  ParticleArray<std::uint16_t> material, group;  // read by the contact kernel and the update
+  ParticleArray<std::uint8_t> fixed;
 };
 
 // The particle store: both, index for index. Its functions keep the invariant the update relies

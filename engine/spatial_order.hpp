@@ -36,10 +36,10 @@ std::vector<std::uint32_t> inverse_order(const std::vector<std::uint32_t>& order
 void permute_particles(Particles& p, const std::vector<std::uint32_t>& order);
 
 // The same for any per-particle array.
-template <class T>
-void permute(std::vector<T>& v, const std::vector<std::uint32_t>& order) {
+template <class T, class A>
+void permute(std::vector<T, A>& v, const std::vector<std::uint32_t>& order) {
   if (v.empty()) return;
-  std::vector<T> out(order.size());
+  std::vector<T, A> out(order.size());
   for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[order[k]];
   v.swap(out);
 }

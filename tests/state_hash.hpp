@@ -10,7 +10,8 @@ namespace dssi::test {
 
 inline constexpr std::uint64_t kFnvOffset = 1469598103934665603ull;
 
-inline void fnv_mix(std::uint64_t& h, const std::vector<double>& v) {
+template <class A>
+inline void fnv_mix(std::uint64_t& h, const std::vector<double, A>& v) {
   for (double d : v) {
     std::uint64_t b;
     std::memcpy(&b, &d, sizeof b);

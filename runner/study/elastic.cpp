@@ -40,7 +40,7 @@ std::vector<StudyResult> results_of(const ElasticSpec& s, const StudyInputs& in)
   const Extent e0 = extent_of(before.x, before.y, p.radius, m), e1 = extent_of(p.x, p.y, p.radius, m);
   const double thickness = w.scene().thickness;
   // the changes of height and width: from the boundaries when the scene names them
-  auto mean = [&](const std::vector<double>& v, std::uint16_t g) {
+  auto mean = [&](std::span<const double> v, std::uint16_t g) {
     double sum = 0;
     const auto members = w.groups().of(g);
     for (auto i : members) sum += v[i];
@@ -53,7 +53,9 @@ std::vector<StudyResult> results_of(const ElasticSpec& s, const StudyInputs& in)
       const auto& u = axis == 0 ? (now ? w.walls().ux : before.wall_ux) : (now ? w.walls().uy : before.wall_uy);
       return u[*b.wall];
     }
-    return mean(axis == 0 ? (now ? p.x : before.x) : (now ? p.y : before.y), *b.group);
+    const std::span<const double> v = axis == 0 ? (now ? std::span<const double>(p.x) : before.x)
+                                                : (now ? std::span<const double>(p.y) : before.y);
+    return mean(v, *b.group);
   };
   const double dh = s.top.given() ? at(s.top, 1, true) - at(s.top, 1, false) : e1.height() - e0.height();
   const double dw = s.left.given() && s.right.given()

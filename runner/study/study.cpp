@@ -75,7 +75,8 @@ std::vector<StudyResult> evaluate_studies(const std::vector<Study>& studies, con
 
 Snapshot take_snapshot(const World& w) {
   const CellState& c = w.cell();
-  return {w.time(), w.particles().x, w.particles().y, {c.length[0], c.length[1]}, {c.stress[0], c.stress[3]},
+  const Particles& p = w.particles();
+  return {w.time(), {p.x.begin(), p.x.end()}, {p.y.begin(), p.y.end()}, {c.length[0], c.length[1]}, {c.stress[0], c.stress[3]},
           w.walls().ux, w.walls().uy};
 }
 
@@ -89,7 +90,7 @@ analysis::Signal signal(const SeriesRecorder& series, std::size_t column) {
   return analysis::Signal{series.times(), series.column(column)};
 }
 
-Extent extent_of(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& r,
+Extent extent_of(std::span<const double> x, std::span<const double> y, std::span<const double> r,
                  std::span<const std::uint32_t> m) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   Extent e{inf, -inf, inf, -inf};

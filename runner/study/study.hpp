@@ -36,7 +36,7 @@ struct Extent {
   [[nodiscard]] double width() const { return x_hi - x_lo; }
   [[nodiscard]] double height() const { return y_hi - y_lo; }
 };
-Extent extent_of(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& r,
+Extent extent_of(std::span<const double> x, std::span<const double> y, std::span<const double> r,
                  std::span<const std::uint32_t> members);
 
 // The Study of an analysis's parameters and its evaluation, needing the state at `snapshots`.

@@ -1,0 +1,53 @@
+#pragma once
+// The allocator of the particle arrays: each array starts at its own offset within a 4 KiB page.
+//
+// Why: glibc maps every block of 1 MiB or more on pages of its own (runner/main.cpp fixes that
+// threshold), so at 10^6 disks every particle array started 16 bytes into a page. A loop over
+// particles then touches x[i], y[i], vx[i], ... at addresses that differ by multiples of 4096:
+// one set of the 8-way L1 cache for a dozen or more lines, and loads the CPU takes for aliases
+// of earlier stores ("4K aliasing"). The leapfrog update of the friction bed at 10^6 disks ran
+// 2.3x slower than its bytes allow, and a 24-array loop 7x slower than the same loop over
+// staggered arrays (docs/performance.md, "Particle arrays apart in the page").
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <new>
+#include <vector>
+
+namespace dssi {
+
+namespace stagger {
+// Offsets step by a cache line through 48 of the 64 L1 sets, one array after another.
+inline constexpr std::size_t kLine = 64, kSlots = 48;
+inline std::size_t next_offset() {
+  static std::atomic<std::size_t> count{0};
+  return kLine * (1 + count.fetch_add(1, std::memory_order_relaxed) % kSlots);
+}
+}  // namespace stagger
+
+template <class T>
+struct StaggeredAllocator {
+  using value_type = T;
+  StaggeredAllocator() = default;
+  template <class U>
+  StaggeredAllocator(const StaggeredAllocator<U>&) noexcept {}
+
+  T* allocate(std::size_t n) {
+    const std::size_t offset = stagger::next_offset();  // >= kLine: room for it before the array
+    auto* base = static_cast<unsigned char*>(::operator new(n * sizeof(T) + offset, std::align_val_t{stagger::kLine}));
+    unsigned char* data = base + offset;
+    reinterpret_cast<std::size_t*>(data)[-1] = offset;
+    return reinterpret_cast<T*>(data);
+  }
+  void deallocate(T* p, std::size_t) noexcept {
+    auto* data = reinterpret_cast<unsigned char*>(p);
+    ::operator delete(data - reinterpret_cast<std::size_t*>(data)[-1], std::align_val_t{stagger::kLine});
+  }
+  friend bool operator==(const StaggeredAllocator&, const StaggeredAllocator&) { return true; }
+};
+
+// An array of the hot particle state.
+template <class T>
+using ParticleArray = std::vector<T, StaggeredAllocator<T>>;
+
+}  // namespace dssi
