@@ -131,8 +131,10 @@ double leapfrog_range(Particles& p, const ContactList& list, const BondList& bon
     const double ex = xi - x_built[i], ey = yi - y_built[i];
     d2[i - begin] = ex * ex + ey * ey;
   }
-  // The rotation in a loop of its own: the same operations on each particle, but a loop that
-  // streams 7 arrays beside one that streams 17 (docs/performance.md, "The rotation apart").
+  // The rotation in a loop of its own: the same operations on each particle, in a loop of 7
+  // arrays beside one of 17. Over arrays at one offset in their pages it took the friction bed's
+  // update at 10^6 disks from 24.7 to 10.7 ms a step; with them apart (ParticleArray) it gains
+  // 1.02x there and nothing in cache (docs/performance.md, "The update at 10^6 disks").
   if constexpr (kTurns) {
 #pragma GCC ivdep
     for (std::size_t i = begin; i < end; ++i) {

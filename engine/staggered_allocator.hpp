@@ -5,12 +5,12 @@
 // threshold), so at 10^6 disks every particle array started 16 bytes into a page. A loop over
 // particles then touches x[i], y[i], vx[i], ... at addresses that differ by multiples of 4096:
 // one set of the 8-way L1 cache for a dozen or more lines, and loads the CPU takes for aliases
-// of earlier stores ("4K aliasing"). The leapfrog update of the friction bed at 10^6 disks ran
-// 2.3x slower than its bytes allow, and a 24-array loop 7x slower than the same loop over
-// staggered arrays (docs/performance.md, "Particle arrays apart in the page").
+// of earlier stores ("4K aliasing"). The friction bed's update at 10^6 disks took 11.0 ms a step
+// so, 7.8 with the arrays apart, and a loop over 24 arrays ran 7.6x faster staggered
+// (tools/bench_page_offsets.sh; docs/performance.md, "SIMD lanes where they pay, and the
+// particle arrays apart in the page").
 #include <atomic>
 #include <cstddef>
-#include <cstdint>
 #include <new>
 #include <vector>
 
