@@ -11,14 +11,16 @@
 // particle arrays apart in the page").
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
+#include <limits>
 #include <new>
 #include <vector>
 
 namespace dssi {
 
 namespace stagger {
-// Offsets step by a cache line through 48 of the 64 L1 sets, one array after another.
-inline constexpr std::size_t kLine = 64, kSlots = 48;
+// Arrays start 64, 128, ... 3,072 bytes into a page, one after another: 48 of the 64 L1 sets.
+inline constexpr std::size_t kLine = 64, kSlots = 48, kPage = 4096;
 inline std::size_t next_offset() {
   static std::atomic<std::size_t> count{0};
   return kLine * (1 + count.fetch_add(1, std::memory_order_relaxed) % kSlots);
@@ -32,11 +34,17 @@ struct StaggeredAllocator {
   template <class U>
   StaggeredAllocator(const StaggeredAllocator<U>&) noexcept {}
 
+  // The array starts at the next offset within its page whatever the block's own address (a
+  // block from the heap lies anywhere, one mapped on its own at a page's start), with the pad
+  // before it, at least a line, stored in front of it for deallocate.
   T* allocate(std::size_t n) {
-    const std::size_t offset = stagger::next_offset();  // >= kLine: room for it before the array
-    auto* base = static_cast<unsigned char*>(::operator new(n * sizeof(T) + offset, std::align_val_t{stagger::kLine}));
-    unsigned char* data = base + offset;
-    reinterpret_cast<std::size_t*>(data)[-1] = offset;
+    constexpr auto kMaxBytes = static_cast<std::size_t>(std::numeric_limits<std::ptrdiff_t>::max());
+    if (n > (kMaxBytes - stagger::kPage) / sizeof(T)) throw std::bad_array_new_length();
+    auto* base = static_cast<unsigned char*>(::operator new(n * sizeof(T) + stagger::kPage, std::align_val_t{stagger::kLine}));
+    std::size_t pad = (stagger::next_offset() - reinterpret_cast<std::uintptr_t>(base)) % stagger::kPage;
+    if (pad == 0) pad = stagger::kPage;  // (both are multiples of a line: pad is 0 or >= 64)
+    unsigned char* data = base + pad;
+    reinterpret_cast<std::size_t*>(data)[-1] = pad;
     return reinterpret_cast<T*>(data);
   }
   void deallocate(T* p, std::size_t) noexcept {

@@ -31,6 +31,7 @@ add_executable(dssi_tests
   test_thread_tuner.cpp
   test_free_cores.cpp
   test_turning.cpp
+  test_particle_arrays.cpp
 )
 target_link_libraries(dssi_tests PRIVATE dssi_engine dssi_runner dssi_flags doctest::doctest)
 target_compile_definitions(dssi_tests PRIVATE DSSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DSSI_EXE="$<TARGET_FILE:dssi>")
