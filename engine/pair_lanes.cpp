@@ -143,10 +143,7 @@ double touching_share(const Particles& p, const ContactList& list) {
   const std::size_t m = list.size();
   if (m == 0) return 0.0;
   std::size_t touching = 0;
-  for_each_pair(list, [&](std::uint32_t i, std::uint32_t j, std::uint32_t) {
-    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], reach = p.radius[i] + p.radius[j];
-    touching += !(dx * dx + dy * dy >= reach * reach);  // the kernels' test (NaN touches)
-  });
+  for_each_touching(p, list, [&](std::uint32_t, std::uint32_t, std::uint32_t, double) { ++touching; });
   return static_cast<double>(touching) / static_cast<double>(m);
 }
 

@@ -145,15 +145,21 @@ Scene bursting_patch(bool friction = true) {
 }  // namespace
 
 TEST_CASE("the share of touching pairs the lanes are chosen by counts the pairs that touch") {
-  // against the coordination numbers (each touching pair counts once for each disk)
+  // against a count over every pair of disks (the list holds every touching pair: none is fixed)
   World w(bursting_patch(), 1);
   for (int round = 0; round < 4; ++round) {
-    std::uint64_t ends = 0;
-    for (std::uint32_t z : coordination_numbers(w)) ends += z;
+    const Particles& p = w.particles();
+    std::size_t touching = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::size_t j = i + 1; j < p.size(); ++j) {
+        const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], reach = p.radius[i] + p.radius[j];
+        touching += dx * dx + dy * dy < reach * reach;
+      }
     CAPTURE(round);
     REQUIRE(w.contacts().size() > 0);
-    CHECK(touching_share(w.particles(), w.contacts()) * static_cast<double>(w.contacts().size()) ==
-          doctest::Approx(static_cast<double>(ends / 2)).epsilon(1e-12));
+    // a ratio of two counts: exact up to the division's rounding
+    CHECK(touching_share(p, w.contacts()) ==
+          doctest::Approx(static_cast<double>(touching) / static_cast<double>(w.contacts().size())).epsilon(1e-15));
     w.run(40);
   }
 }
