@@ -15,6 +15,12 @@ LAMMPS's loop time), dssi's time per step split into search / forces / update, a
 memory (max RSS) of each process, as medians over --reps runs. Memory per particle is the
 marginal cost between the two largest sizes. Results: DIR/bench.json and DIR/bench.md.
 The machine is shared: quote the ratios, measured side by side, not the absolute rates.
+
+Before and after every run on more than one thread or rank it measures how long a cache line
+takes to go between the two CPUs and back (tools/core_round_trip.c, built here with `cc`), and
+reports the median per row: on this VM it is about 110 ns at some minutes and 450-500 ns at
+others, and 2-thread runs move with it (docs/performance.md, "The 2-thread noise is the host's
+core-to-core latency"). A row whose runs saw both is flagged "mixed".
 """
 import argparse
 import atexit
@@ -131,6 +137,46 @@ def max_rss_kb(stderr):
     return int(m.group(1)) if m else None
 
 
+def build_round_trip(work):
+    """tools/core_round_trip.c built into WORK, or None where there is no C compiler."""
+    exe = os.path.join(work, "core_round_trip")
+    src = os.path.join(ROOT, "tools", "core_round_trip.c")
+    cc = shutil.which("cc") or shutil.which("gcc")
+    if not cc or subprocess.run([cc, "-O2", "-pthread", src, "-o", exe]).returncode != 0:
+        print("bench: no C compiler for tools/core_round_trip.c; the core round trip is not measured", file=sys.stderr)
+        return None
+    return exe
+
+
+def round_trip_ns(exe):
+    if exe is None:
+        return None
+    p = subprocess.run([exe], capture_output=True, text=True)
+    return float(p.stdout) if p.returncode == 0 else None
+
+
+def with_round_trip(exe, parallel, run):
+    """run(), and where it is parallel the core round trip just before and just after it."""
+    before = round_trip_ns(exe) if parallel else None
+    r = run()
+    after = round_trip_ns(exe) if parallel else None
+    r["round_trip_ns"] = [x for x in (before, after) if x is not None]
+    return r
+
+
+# where the round trip is far (the host put the vCPUs apart), and where near: 2.5x apart on this VM
+FAR_ROUND_TRIP_NS = 250.0
+
+
+def round_trip_label(runs):
+    seen = [x for r in runs for x in r.get("round_trip_ns", [])]
+    if not seen:
+        return "-"
+    far = [x > FAR_ROUND_TRIP_NS for x in seen]
+    state = "far" if all(far) else "near" if not any(far) else "mixed"
+    return f"{statistics.median(seen):.0f} ({state})"
+
+
 def run_dssi(exe, scene_path, out, threads, bed_disks):
     # pinned: a benchmark's "2 threads" is two threads, not what the runner's tuner would pick
     cmd = ["/usr/bin/time", "-v", exe, "run", scene_path, "-o", out, "-t", str(threads), "--fixed-threads"]
@@ -197,6 +243,7 @@ def main():
     # --check returned early and left them, as did an interrupted run)
     atexit.register(shutil.rmtree, work, ignore_errors=True)
     csv_path = os.path.join(ROOT, "experiments", "bench", "settled_10k.csv")
+    rt_exe = None if a.scenes_only or a.check else build_round_trip(work)
     if a.scenes_only:
         os.makedirs(a.scenes_only, exist_ok=True)
         for size in a.sizes:
@@ -226,10 +273,11 @@ def main():
         for rep in range(a.reps):
             for physics in a.physics:
                 for threads in a.threads:
-                    d_runs[physics, threads].append(
-                        run_dssi(a.exe, scenes[physics], os.path.join(work, "run"), threads, 10000 * tiles))
+                    d_runs[physics, threads].append(with_round_trip(rt_exe, threads > 1, lambda: run_dssi(
+                        a.exe, scenes[physics], os.path.join(work, "run"), threads, 10000 * tiles)))
                     if not a.no_lammps:
-                        l_runs[physics, threads].append(run_lammps(data, physics, STEPS[size], threads, work))
+                        l_runs[physics, threads].append(with_round_trip(rt_exe, threads > 1, lambda: run_lammps(
+                            data, physics, STEPS[size], threads, work)))
         for physics in a.physics:
             for threads in a.threads:
                 d, l = d_runs[physics, threads], l_runs[physics, threads]
@@ -237,9 +285,13 @@ def main():
                        "particles": d[0]["particles"], "steps": d[0]["steps"], "dssi_builds": d[0]["builds"]}
                 for k in ("pss", "search", "forces", "update", "rss_kb", "end_rss_kb"):
                     row["dssi_" + k] = statistics.median(r[k] for r in d)
+                row["dssi_round_trip_ns"] = [r["round_trip_ns"] for r in d]
+                row["dssi_round_trip"] = round_trip_label(d)
                 if l:
                     row["lammps_pss"] = statistics.median(r["pss"] for r in l)
                     row["lammps_rss_kb"] = statistics.median(r["rss_kb"] for r in l)
+                    row["lammps_round_trip_ns"] = [r["round_trip_ns"] for r in l]
+                    row["lammps_round_trip"] = round_trip_label(l)
                     row["ratio"] = statistics.median(x["pss"] / y["pss"] for x, y in zip(d, l))
                 if "full" in a.physics and physics != "full":
                     row["over_full"] = statistics.median(
@@ -251,8 +303,8 @@ def main():
                 print(json.dumps(row), flush=True)
     with open(os.path.join(a.out, "bench.json"), "w") as f:
         json.dump(results, f, indent=1)
-    lines = ["| disks | physics | threads | steps (dssi list builds) | dssi M particle-steps/s | LAMMPS M | dssi / LAMMPS | dssi / its full physics | dssi 2 threads / 1 | search / forces / update (us per step) | dssi max RSS (MB) | LAMMPS max RSS per rank (MB) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| disks | physics | threads | steps (dssi list builds) | dssi M particle-steps/s | LAMMPS M | dssi / LAMMPS | dssi / its full physics | dssi 2 threads / 1 | search / forces / update (us per step) | dssi max RSS (MB) | LAMMPS max RSS per rank (MB) | core round trip, dssi / LAMMPS (ns) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in results:
         lam = f"{r['lammps_pss'] / 1e6:.2f}" if "lammps_pss" in r else "-"
         ratio = f"{r['ratio']:.1f}x" if "ratio" in r else "-"
@@ -261,7 +313,7 @@ def main():
         speedup = f"{r['speedup']:.2f}" if "speedup" in r else "-"
         lines.append(f"| {r['particles']} | {r['physics']} | {r['threads']} | {r['steps']} ({r['dssi_builds']}) | {r['dssi_pss'] / 1e6:.2f} | {lam} | {ratio} | {over} | {speedup} | "
                      f"{r['dssi_search'] * 1e6:.0f} / {r['dssi_forces'] * 1e6:.0f} / {r['dssi_update'] * 1e6:.0f} | "
-                     f"{r['dssi_rss_kb'] / 1024:.0f} | {lrss} |")
+                     f"{r['dssi_rss_kb'] / 1024:.0f} | {lrss} | {r['dssi_round_trip']} / {r.get('lammps_round_trip', '-')} |")
     # marginal memory per particle between the two largest sizes, one thread, full physics
     one = {r["particles"]: r for r in results if r["threads"] == min(a.threads) and r["physics"] == a.physics[0]}
     if len(one) >= 2:
