@@ -164,7 +164,8 @@ def with_round_trip(exe, parallel, run):
     return r
 
 
-# where the round trip is far (the host put the vCPUs apart), and where near: 2.5x apart on this VM
+# a round trip at or above this is the far state (the host put the vCPUs apart): this VM's two
+# states lie near 100 and 480 ns (tools/watch_round_trip.sh uses the same line)
 FAR_ROUND_TRIP_NS = 250.0
 
 
@@ -172,7 +173,7 @@ def round_trip_label(runs):
     seen = [x for r in runs for x in r.get("round_trip_ns", [])]
     if not seen:
         return "-"
-    far = [x > FAR_ROUND_TRIP_NS for x in seen]
+    far = [x >= FAR_ROUND_TRIP_NS for x in seen]
     state = "far" if all(far) else "near" if not any(far) else "mixed"
     return f"{statistics.median(seen):.0f} ({state})"
 
@@ -285,11 +286,14 @@ def main():
                        "particles": d[0]["particles"], "steps": d[0]["steps"], "dssi_builds": d[0]["builds"]}
                 for k in ("pss", "search", "forces", "update", "rss_kb", "end_rss_kb"):
                     row["dssi_" + k] = statistics.median(r[k] for r in d)
+                # each run's rate beside its round trips, to split a mixed row by state afterwards
+                row["dssi_pss_runs"] = [r["pss"] for r in d]
                 row["dssi_round_trip_ns"] = [r["round_trip_ns"] for r in d]
                 row["dssi_round_trip"] = round_trip_label(d)
                 if l:
                     row["lammps_pss"] = statistics.median(r["pss"] for r in l)
                     row["lammps_rss_kb"] = statistics.median(r["rss_kb"] for r in l)
+                    row["lammps_pss_runs"] = [r["pss"] for r in l]
                     row["lammps_round_trip_ns"] = [r["round_trip_ns"] for r in l]
                     row["lammps_round_trip"] = round_trip_label(l)
                     row["ratio"] = statistics.median(x["pss"] / y["pss"] for x, y in zip(d, l))
