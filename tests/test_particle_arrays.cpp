@@ -31,7 +31,7 @@ TEST_CASE("large particle arrays start at distinct offsets within their pages - 
     ++arrays;
   }
   CHECK(offsets.size() == static_cast<std::size_t>(arrays));  // no two hot arrays share a page offset
-  // copies, growth and the permutation keep the values (the allocator only moves addresses)
+  // copies and growth keep the values (the allocator only moves addresses)
   ParticleArray<double> copy = p.x;
   copy.push_back(-1);
   CHECK(copy[n - 1] == static_cast<double>(n - 1));

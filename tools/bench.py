@@ -169,13 +169,17 @@ def with_round_trip(exe, parallel, run):
 FAR_ROUND_TRIP_NS = 250.0
 
 
+def round_trip_state(trips):
+    """near, far, or mixed for round trips on both sides of the line; None for none."""
+    if not trips:
+        return None
+    far = [x >= FAR_ROUND_TRIP_NS for x in trips]
+    return "far" if all(far) else "near" if not any(far) else "mixed"
+
+
 def round_trip_label(runs):
     seen = [x for r in runs for x in r.get("round_trip_ns", [])]
-    if not seen:
-        return "-"
-    far = [x >= FAR_ROUND_TRIP_NS for x in seen]
-    state = "far" if all(far) else "near" if not any(far) else "mixed"
-    return f"{statistics.median(seen):.0f} ({state})"
+    return f"{statistics.median(seen):.0f} ({round_trip_state(seen)})" if seen else "-"
 
 
 def run_dssi(exe, scene_path, out, threads, bed_disks):

@@ -10,18 +10,16 @@ repetitions' medians: dssi against LAMMPS's 2 ranks (both runs of the repetition
 and dssi's 2 threads against its 1 thread of the same repetition, which does not depend on the
 state (docs/performance.md, "The 2-thread noise is the host's core-to-core latency").
 """
+import importlib.util
 import json
+import os
 import statistics
 import sys
 
-FAR_ROUND_TRIP_NS = 250.0  # as tools/bench.py
-
-
-def state(trips):
-    if not trips:
-        return None
-    far = [x >= FAR_ROUND_TRIP_NS for x in trips]
-    return "far" if all(far) else "near" if not any(far) else None
+spec = importlib.util.spec_from_file_location("bench", os.path.join(os.path.dirname(os.path.abspath(__file__)), "bench.py"))
+bench = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(bench)
+state = bench.round_trip_state  # a run is near or far by bench.py's own line; "mixed" is left out
 
 
 def main():
