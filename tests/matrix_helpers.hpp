@@ -5,6 +5,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <string>
@@ -60,10 +62,19 @@ inline std::vector<CsvRow> physics_columns(std::vector<CsvRow> rows) {
   return rows;
 }
 
+// Jobs whose summary says they ended. A job stopped by a signal also leaves a summary, with
+// status "interrupted": it is unfinished (the runner resumes it), and counting it made the
+// resume test fail whenever the signal found a job already stepping.
 inline std::size_t finished_jobs(const std::filesystem::path& out) {
   std::size_t n = 0;
   if (!std::filesystem::exists(out / "jobs")) return 0;
-  for (const auto& e : std::filesystem::directory_iterator(out / "jobs")) n += std::filesystem::exists(e.path() / "summary.json");
+  for (const auto& e : std::filesystem::directory_iterator(out / "jobs")) {
+    const auto summary = e.path() / "summary.json";
+    if (!std::filesystem::exists(summary)) continue;
+    std::ifstream in(summary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    n += text.find("\"status\": \"interrupted\"") == std::string::npos;
+  }
   return n;
 }
 
