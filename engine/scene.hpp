@@ -65,6 +65,10 @@ struct Scene {
   // for a generated bed, and invisible outside it (World::ids maps the engine's order to the
   // scene's). It changes the order of the force sums, so the last bits of a trajectory.
   bool spatial_order = false;
+  // In spatial order, every this many steps (0: never) the engine reads how far a flow has
+  // mixed the order (spatial_disorder) and sorts the particles again past kReorderDisorder:
+  // an open scene without the energy ledger only (World::reorder_due says why).
+  std::uint64_t reorder_every = 0;
   // Optional simulation domain: a particle that leaves it is frozen where it is (made a fixed
   // particle) and counted, so that a grain falling away forever costs nothing (and does not force
   // a contact search every step).

@@ -24,11 +24,27 @@ std::uint64_t hilbert_index(std::uint32_t side, std::uint32_t x, std::uint32_t y
   return d;
 }
 
-std::vector<std::uint32_t> spatial_order(const Particles& p, double cell, std::uint32_t tile) {
+namespace {
+
+// Each particle's place along the order (its tile's curve index above its cell's row-major place
+// in the tile), the comparison that ties a cell's disks by position, and the two kept together
+// so that the sort and the disorder count can never disagree.
+struct SpatialKeys {
+  const Particles& p;
+  std::vector<std::uint64_t> key;
+  // a before b; two disks at the same centre by their place now
+  [[nodiscard]] bool before(std::uint32_t a, std::uint32_t b) const {
+    if (key[a] != key[b]) return key[a] < key[b];
+    if (p.x[a] != p.x[b]) return p.x[a] < p.x[b];
+    if (p.y[a] != p.y[b]) return p.y[a] < p.y[b];
+    return a < b;
+  }
+};
+
+SpatialKeys spatial_keys(const Particles& p, double cell, std::uint32_t tile) {
   const std::size_t n = p.size();
-  std::vector<std::uint32_t> order(n);
-  std::iota(order.begin(), order.end(), 0u);
-  if (n < 2 || !(cell > 0)) return order;
+  SpatialKeys k{p, std::vector<std::uint64_t>(n, 0)};
+  if (n < 2 || !(cell > 0)) return k;
   const auto [x_lo, x_hi] = std::minmax_element(p.x.begin(), p.x.end());
   const auto [y_lo, y_hi] = std::minmax_element(p.y.begin(), p.y.end());
   const double extent = std::max(*x_hi - *x_lo, *y_hi - *y_lo);
@@ -40,22 +56,33 @@ std::vector<std::uint32_t> spatial_order(const Particles& p, double cell, std::u
   const std::uint32_t t = 1u << tile_bits;
   std::uint32_t tiles = 1;
   while (static_cast<double>(tiles) * t <= extent / step) tiles *= 2;
-  std::vector<std::uint64_t> key(n);
   for (std::size_t i = 0; i < n; ++i) {
     const auto cx = static_cast<std::uint32_t>(std::min<double>(tiles * t - 1, std::floor((p.x[i] - *x_lo) / step)));
     const auto cy = static_cast<std::uint32_t>(std::min<double>(tiles * t - 1, std::floor((p.y[i] - *y_lo) / step)));
     const std::uint64_t inside = static_cast<std::uint64_t>(cy & (t - 1)) * t + (cx & (t - 1));
-    key[i] = (hilbert_index(tiles, cx >> tile_bits, cy >> tile_bits) << (2 * tile_bits)) | inside;
+    k.key[i] = (hilbert_index(tiles, cx >> tile_bits, cy >> tile_bits) << (2 * tile_bits)) | inside;
   }
-  // ties (disks of one cell) by position, so that the input order never decides; two disks at
-  // the same centre last by id
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    if (key[a] != key[b]) return key[a] < key[b];
-    if (p.x[a] != p.x[b]) return p.x[a] < p.x[b];
-    if (p.y[a] != p.y[b]) return p.y[a] < p.y[b];
-    return a < b;
-  });
+  return k;
+}
+
+}  // namespace
+
+std::vector<std::uint32_t> spatial_order(const Particles& p, double cell, std::uint32_t tile) {
+  std::vector<std::uint32_t> order(p.size());
+  std::iota(order.begin(), order.end(), 0u);
+  if (p.size() < 2 || !(cell > 0)) return order;
+  const SpatialKeys k = spatial_keys(p, cell, tile);
+  // ties by position, so that the input order never decides
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return k.before(a, b); });
   return order;
+}
+
+double spatial_disorder(const Particles& p, double cell, std::uint32_t tile) {
+  if (p.size() < 2 || !(cell > 0)) return 0.0;
+  const SpatialKeys k = spatial_keys(p, cell, tile);
+  std::size_t descents = 0;
+  for (std::uint32_t i = 0; i + 1 < p.size(); ++i) descents += k.before(i + 1, i);
+  return static_cast<double>(descents) / static_cast<double>(p.size() - 1);
 }
 
 std::vector<std::uint32_t> inverse_order(const std::vector<std::uint32_t>& order) {

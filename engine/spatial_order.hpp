@@ -29,6 +29,12 @@ std::uint64_t hilbert_index(std::uint32_t side, std::uint32_t x, std::uint32_t y
 // cells a side of a tile (rounded down to a power of two, at most 64).
 std::vector<std::uint32_t> spatial_order(const Particles& p, double cell, std::uint32_t tile);
 
+// How far the particles' order has drifted from spatial_order's: the share of consecutive
+// pairs (k, k + 1) that spatial_order would put the other way round. 0 right after a sort; a
+// particle that moved into another cell makes about two. A function of the positions and the
+// order alone (not of when the contact list was built), so a resumed run reads the same.
+double spatial_disorder(const Particles& p, double cell, std::uint32_t tile);
+
 // The inverse permutation: inverse(order)[order[k]] = k.
 std::vector<std::uint32_t> inverse_order(const std::vector<std::uint32_t>& order);
 

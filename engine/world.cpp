@@ -160,9 +160,7 @@ World::World(Scene scene, int threads) : scene_(std::move(scene)), threads_(thre
   std::fill_n(restored.begin(), std::min(scene_.restored_particles, p_.size()), std::uint8_t{1});
   if (scene_.resume && !scene_.resume->order.empty()) order_particles(scene_.resume->order, restored);
   else if (scene_.spatial_order) {
-    // a tile of about one force-pass block (a disk a cell): 2^(bits / 2) cells a side
-    const std::uint32_t tile = 1u << ((pair_block_bits(p_.size()) + 1) / 2);
-    order_particles(spatial_order(p_, max_diameter_ + scene_.skin, tile), restored);
+    order_particles(spatial_order(p_, max_diameter_ + scene_.skin, order_tile()), restored);
   }
   else order_particles({}, restored);
   if (features_.bonds) bonds_ = make_bonds(p_, table_, scene_.bond_tolerance, grid_, threads_, restored, wrap);
@@ -215,14 +213,69 @@ void World::order_particles(std::vector<std::uint32_t> order, std::vector<std::u
   permute(restored, order);
   permute(cell_.image_x, order);
   permute(cell_.image_y, order);
-  // the flat walls' histories, one row of particles per wall
+  permute_wall_histories(order);
+  index_ = inverse_order(order);
+  ids_ = std::move(order);
+}
+
+void World::permute_wall_histories(const std::vector<std::uint32_t>& order) {
+  // one row of particles per wall
+  const std::size_t n = p_.size();
   for (auto* h : {&walls_.tangential, &walls_.rolling})
     for (std::size_t k = 0; k < walls_.walls.size(); ++k) {
       std::vector<double> row(h->begin() + static_cast<std::ptrdiff_t>(k * n), h->begin() + static_cast<std::ptrdiff_t>((k + 1) * n));
       for (std::size_t i = 0; i < n; ++i) (*h)[k * n + i] = row[order[i]];
     }
-  index_ = inverse_order(order);
-  ids_ = std::move(order);
+}
+
+std::uint32_t World::order_tile() const {
+  // a tile of about one force-pass block (a disk a cell): 2^(bits / 2) cells a side
+  return 1u << ((pair_block_bits(p_.size()) + 1) / 2);
+}
+
+// A check at fixed steps, not at the list's builds: a run resumed from a checkpoint builds its
+// list at other steps, and must sort at the same ones to keep the straight run's bits. Left
+// out: a periodic cell (its images per particle and per bond would have to follow) and the
+// energy ledger (it pairs this step's contacts with the last step's by particle).
+bool World::reorder_due() const {
+  return scene_.spatial_order && scene_.reorder_every > 0 && step_ > 0 && step_ % scene_.reorder_every == 0 &&
+         !cell_.any() && !scene_.energy;
+}
+
+void World::reorder_particles() {
+  if (cell_.any() || scene_.energy)
+    throw std::logic_error("sorting mid-run covers open scenes without the energy ledger (World::reorder_due)");
+  const std::size_t n = p_.size();
+  const std::vector<std::uint32_t> order = spatial_order(p_, max_diameter_ + scene_.skin, order_tile());
+  // the pairs' histories by the scene's ids, put back on the list built in the new order; the
+  // old list goes first, so that it and the saved histories are not held at once
+  const std::vector<SavedContact> contacts = saved_contacts();
+  const std::uint64_t builds = list_.builds;
+  const bool cell_servo = list_.cell_servo;
+  list_ = ContactList{};
+  list_.builds = builds;
+  list_.cell_servo = cell_servo;
+  permute_particles(p_, order);
+  permute_wall_histories(order);
+  const std::vector<std::uint32_t> place = inverse_order(order);
+  for (std::size_t b = 0; b < bonds_.size(); ++b) {
+    std::uint32_t a = place[bonds_.i[b]], c = place[bonds_.j[b]];
+    // the rolling history (omega_i - omega_j integrated) changes sign with the pair's ends
+    if (a > c) std::swap(a, c), bonds_.rolling[b] = -bonds_.rolling[b];
+    bonds_.i[b] = a, bonds_.j[b] = c;
+  }
+  if (!bonds_.empty()) {
+    bonds_.sort_by_pair();  // the bonds' sums follow their order, as a fresh world's do
+    bonds_.index(n);
+  }
+  std::vector<std::uint32_t> ids(n);
+  for (std::size_t k = 0; k < n; ++k) ids[k] = ids_[order[k]];
+  index_ = inverse_order(ids);
+  ids_ = std::move(ids);
+  groups_ = index_groups(p_, groups_.offset.size() - 1);
+  rebuild_contacts();
+  restore_contact_history(contacts);
+  ++reorders_;
 }
 
 void World::resume_at(const ResumePoint& r) {
@@ -378,7 +431,10 @@ void World::step() {
   const double dt = scene_.dt;
   const double t = time();
   double t0 = omp_get_wtime();
-  if (rebuild_) rebuild_contacts();
+  if (reorder_due() && spatial_disorder(p_, max_diameter_ + scene_.skin, order_tile()) > kReorderDisorder)
+    reorder_particles();
+  else if (rebuild_)
+    rebuild_contacts();
   double t1 = omp_get_wtime();
   const bool periodic = cell_.any();
   if (scene_.energy) ledger_before_forces(ledger_, p_, table_, list_, bonds_, walls_, periodic ? &list_.cell : nullptr, dt, threads_);

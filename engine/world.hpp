@@ -41,6 +41,10 @@ std::vector<std::uint8_t> kinematic_particles(const Particles& p, const std::vec
 // contact list): for `accuracy:` presets. Throws SceneError for pairs that cannot meet.
 CriticalStep scene_critical_step(const Scene& scene);
 
+// The share of consecutive particles out of spatial order (spatial_disorder) past which a
+// scene's reorder_every check sorts them again: docs/performance.md, "Sorting again mid-run".
+inline constexpr double kReorderDisorder = 0.05;
+
 class World;
 // Per particle: its touching contacts (by geometry, to the image across a periodic seam), intact
 // bonds and flat-wall contacts.
@@ -83,6 +87,13 @@ class World {
   [[nodiscard]] const std::vector<std::uint32_t>& ids() const { return ids_; }
   [[nodiscard]] std::uint32_t id_of(std::size_t k) const { return ids_[k]; }
   [[nodiscard]] std::uint32_t index_of(std::size_t id) const { return index_[id]; }
+  // Sorts the particles into spatial order now, every history carried over (what
+  // Scene::reorder_every does when a flow has mixed the order); the state afterwards is the
+  // state a fresh world in spatial order would make of this one's, bit for bit. Open scenes
+  // without the energy ledger only (reorder_due).
+  void reorder_particles();
+  // Times the particles were sorted again mid-run (Scene::reorder_every).
+  [[nodiscard]] std::uint64_t reorders() const { return reorders_; }
   // Particles frozen after leaving the scene's domain.
   [[nodiscard]] std::uint64_t escaped() const { return escaped_; }
 
@@ -125,6 +136,9 @@ class World {
   void restore_contact_history(const std::vector<SavedContact>& saved);
   void resume_at(const ResumePoint& r);
   void order_particles(std::vector<std::uint32_t> order, std::vector<std::uint8_t>& restored);
+  void permute_wall_histories(const std::vector<std::uint32_t>& order);
+  [[nodiscard]] std::uint32_t order_tile() const;
+  [[nodiscard]] bool reorder_due() const;
 
   Scene scene_;
   int threads_ = 0;
@@ -154,6 +168,7 @@ class World {
   bool rebuild_ = true;
   bool turns_ = true;  // some particle can turn (can_turn in world.cpp), fixed at construction
   std::uint64_t escaped_ = 0;
+  std::uint64_t reorders_ = 0;
   PhaseTimes times_;
 };
 

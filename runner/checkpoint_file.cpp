@@ -70,8 +70,9 @@ void write_checkpoint(const std::filesystem::path& path, const World& w, const R
   }
   extra.push_back(std::move(wm));
   StateSection snaps{"snapshots", "key,time,cell_length_x,cell_length_y,cell_stress_xx,cell_stress_yy", {}};
-  // in the engine's order, which the resumed run keeps (the analyses index them as it does)
-  StateSection snap_p{"snapshot_particles", "key,i,x,y", {}};
+  // by the scene's ids (a checkpoint of an older build, in the engine's order under another
+  // section's name, is refused: its snapshots then hold no particles)
+  StateSection snap_p{"snapshot_particles_by_id", "key,id,x,y", {}};
   StateSection snap_w{"snapshot_walls", "key,k,ux,uy", {}};
   for (const auto& [key, s] : progress.snapshots) {
     snaps.rows.push_back(fmt::format("{},{},{},{},{},{}", key, s.time, s.cell_length[0], s.cell_length[1], s.cell_stress[0], s.cell_stress[1]));
@@ -161,7 +162,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
     if (it == c.progress.snapshots.end()) throw std::runtime_error(r.where + ": a snapshot row of no snapshot");
     return it->second;
   };
-  for (const auto& r : section(extra, "snapshot_particles", path)) {
+  for (const auto& r : section(extra, "snapshot_particles_by_id", path)) {
     need_cells(r, 4);
     Snapshot& s = snapshot_of(r);
     s.x.push_back(number(r, 2));

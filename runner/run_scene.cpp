@@ -254,6 +254,7 @@ std::string summary_json(const RunSpec& spec, const World* w, const RunOutcome& 
     j.field("listed_pairs", static_cast<std::uint64_t>(w->contacts().size()));
     // pairs whose partner lies in a later force-pass block: they go through slots and the gather
     j.field("cross_block_pairs", static_cast<std::uint64_t>(w->contacts().fj_x.size()));
+    j.field("reorders", w->reorders());  // sorts into spatial order again, mid-run
     j.field("escaped_particles", w->escaped());
     j.field("bonds", static_cast<std::uint64_t>(w->bonds().size()));
     j.key("kernel").begin_object();

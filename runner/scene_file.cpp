@@ -25,6 +25,9 @@ constexpr std::string_view kTopKeys[] = {
 
 // A scene's particles are kept in spatial order unless its `search: {order: input}` says not.
 constexpr bool kSpatialOrderByDefault = true;
+// Steps between the checks of how far a flow has mixed that order (Scene::reorder_every):
+// `search: {reorder_every: 0}` never sorts again.
+constexpr std::uint64_t kReorderEveryByDefault = 0;
 
 // The scene-wide scalars: name, thickness, gravity, dt, search.
 void read_globals(SceneContext& cx, const Node& root) {
@@ -43,14 +46,19 @@ void read_globals(SceneContext& cx, const Node& root) {
   cx.spec.allow_initial_overlap = in.boolean(root, "", "allow_initial_overlap").value_or(false);
   s.bond_tolerance = in.non_negative_number(root, "", "bond_tolerance", s.bond_tolerance);
   s.spatial_order = kSpatialOrderByDefault;
+  s.reorder_every = kReorderEveryByDefault;
   if (const Node search = root["search"]) {
-    if (in.check_map(search, "search", {"skin", "order"})) {
+    if (in.check_map(search, "search", {"skin", "order", "reorder_every"})) {
       s.skin = in.non_negative_number(search, "search", "skin", s.skin);
       // the engine's particle order: `spatial` (neighbours in space near in memory) or `input`
       // (as listed); outputs are in the listed order either way
       if (const auto order = in.text(search, "search", "order")) {
         if (*order == "spatial" || *order == "input") s.spatial_order = *order == "spatial";
         else in.error(search["order"], "search.order", "expected spatial or input, got '" + *order + "'");
+      }
+      if (const auto every = in.integer(search, "search", "reorder_every")) {
+        if (*every < 0) in.error(search["reorder_every"], "search.reorder_every", "expected a number of steps >= 0 (0: never), got " + std::to_string(*every));
+        else s.reorder_every = static_cast<std::uint64_t>(*every);
       }
     }
   }

@@ -310,23 +310,31 @@ std::string results_of(const fs::path& dir) {
 TEST_CASE("an interrupted run resumed from its checkpoint ends as the straight run - series and VTK and analysis bit for bit") {
   // the bundled footing (a bed settling, a bonded footing under a ramped load, VTK frames) with
   // a settlement analysis, whose snapshot at 0.1 s the checkpoint resumed from must carry; in the
-  // engine's spatial order too, which the checkpoint carries (its reference section's place)
-  for (const std::string order : {"input", "spatial"}) {
+  // engine's spatial order too, which the checkpoint carries (its reference section's place),
+  // and sorted again every 100 steps (20 times in the run, before and after the checkpoint: the
+  // resumed run must sort at the same steps, and the snapshot follow its particles)
+  for (const std::string order : {"input", "spatial", "spatial\n  reorder_every: 100"}) {
     CAPTURE(order);
-    const auto d = fresh_dir("resume_footing_" + order);
+    const auto d = fresh_dir("resume_footing_" + std::to_string(order.size()));
     std::string scene = read_file(source_path("experiments/examples/footing.yaml")) +
                         "analysis:\n  settlement: {group: soil, initial_time: 0.1, center: 0.2615, half_width: 0.04, "
                         "force: 400, young_2d: 1.0e7, reference: 0.15}\n";
     const std::string search = "search:\n";
     REQUIRE(scene.find(search) != std::string::npos);
     scene.insert(scene.find(search) + search.size(), "  order: " + order + "\n");
-    const auto [straight, resumed] = straight_and_resumed(d, scene, "0.05", "\nsnapshot_particles\nkey,i,x,y\n0.1,0,");
+    const auto [straight, resumed] = straight_and_resumed(d, scene, "0.05", "\nsnapshot_particles_by_id\nkey,id,x,y\n0.1,0,");
     CHECK(read_file(straight / "series.csv") == read_file(resumed / "series.csv"));
     CHECK(read_file(straight / "particles.pvd") == read_file(resumed / "particles.pvd"));
     CHECK(read_file(straight / "vtk" / "particles_000004.vtp") == read_file(resumed / "vtk" / "particles_000004.vtp"));
     CHECK(results_of(straight).size() > 20);
     CHECK(results_of(straight) == results_of(resumed));
     CHECK(read_file(straight / "profile.csv") == read_file(resumed / "profile.csv"));
+    if (order.find("reorder_every") != std::string::npos) {
+      const std::string summary = read_file(straight / "summary.json");
+      const auto at = summary.find("\"reorders\": ");
+      REQUIRE(at != std::string::npos);
+      CHECK(std::stoi(summary.substr(at + 12)) > 1);
+    }
     fs::remove_all(d);
   }
 }

@@ -227,6 +227,11 @@ TEST_CASE("search.order: spatial runs the physics of the listed order - outputs 
   CHECK(e.find("bad.yaml:") != std::string::npos);
   CHECK(e.find("search.order") != std::string::npos);
   CHECK(e.find("expected spatial or input") != std::string::npos);
+  const fs::path bad_every = test::write_file(dir, "bad_every.yaml", scene + "search: {reorder_every: -5}\n");
+  const std::string e2 = error_of(bad_every);
+  CHECK(e2.find("bad_every.yaml:") != std::string::npos);
+  CHECK(e2.find("search.reorder_every") != std::string::npos);
+  CHECK(e2.find("got -5") != std::string::npos);
   fs::remove_all(dir);
 }
 

@@ -203,6 +203,79 @@ TEST_CASE("the same state in spatial and in listed order feels the same forces -
   CHECK(pairs_a == pairs_b);
 }
 
+TEST_CASE("sorting again mid-run is a save and a fresh start in spatial order - bit for bit - on 2 threads and 1") {
+  // a run in listed order, shuffled, so that the sort moves every particle: its histories
+  // (contacts with EPSD rolling, twisted bonds, the floor's) must follow their particles, and
+  // the sort must leave the state a fresh world in spatial order would make of it
+  Scene s = shuffled(bed_with_floor(), random_permutation(bed_with_floor().particles.size(), 3));
+  const std::size_t n = s.particles.size();
+  REQUIRE(n >= kMinParallelItems);
+  World sorted(s, 2);
+  sorted.run(6000);
+  const Scene state = state_of(sorted);
+  REQUIRE(state.contact_history.size() > 100);
+  REQUIRE(state.saved_bonds.size() > 10);
+  REQUIRE(state.wall_history.size() > 3);
+  CHECK(spatial_disorder(sorted.particles(), 0.011, 16) > 0.3);
+  sorted.reorder_particles();
+  CHECK(sorted.reorders() == 1);
+  CHECK(spatial_disorder(sorted.particles(), 0.011, 16) == 0.0);
+  Scene fresh_scene = state;
+  fresh_scene.spatial_order = true;
+  World fresh(fresh_scene, 1);
+  for (std::size_t k = 0; k < n; ++k) CHECK(sorted.id_of(k) == fresh.id_of(k));
+  sorted.run(3000);
+  fresh.run(3000);
+  REQUIRE(sorted.contacts().builds > 2);
+  const Particles &pa = sorted.particles(), &pb = fresh.particles();
+  std::size_t differ = 0;
+  for (std::size_t id = 0; id < n; ++id) {
+    const std::size_t i = sorted.index_of(id), j = fresh.index_of(id);
+    differ += pa.x[i] != pb.x[j] || pa.y[i] != pb.y[j] || pa.vx[i] != pb.vx[j] || pa.vy[i] != pb.vy[j] ||
+              pa.omega[i] != pb.omega[j] || pa.theta[i] != pb.theta[j] || pa.fx[i] != pb.fx[j] || pa.torque[i] != pb.torque[j];
+  }
+  CHECK(differ == 0);
+  auto same = [](const auto& a, const auto& b) { return std::tie(a.i, a.j, a.tangential, a.rolling) == std::tie(b.i, b.j, b.tangential, b.rolling); };
+  const auto ca = sorted.saved_contacts(), cb = fresh.saved_contacts();
+  CHECK(std::equal(ca.begin(), ca.end(), cb.begin(), cb.end(), same));
+  const auto ba = sorted.saved_bonds(), bb = fresh.saved_bonds();
+  CHECK(std::equal(ba.begin(), ba.end(), bb.begin(), bb.end(), same));
+}
+
+TEST_CASE("the disorder check sorts a flow at its fixed steps only - and a scene at rest never") {
+  // a shuffled bed in listed order has about half its neighbours in memory the wrong way round;
+  // sorted, none
+  Scene s = bed_with_floor();
+  const auto perm = random_permutation(s.particles.size(), 9);
+  const Scene mixed = shuffled(s, perm);
+  const double d = spatial_disorder(mixed.particles, 0.011, 16);
+  CHECK(d > 0.4);
+  CHECK(d < 0.6);
+  // spatial order, checked every 500 steps: the soil falls and lands, the block is pushed in
+  s.spatial_order = true;
+  s.reorder_every = 500;
+  World flow(s, 1);
+  std::size_t off_schedule = 0;
+  for (int k = 0; k < 4000; ++k) {
+    // the check is made as the step from a multiple of 500 begins
+    const std::uint64_t from = flow.step_count(), before = flow.reorders();
+    flow.step();
+    off_schedule += flow.reorders() != before && from % 500 != 0;
+  }
+  CHECK(off_schedule == 0);
+  CHECK(flow.reorders() >= 1);
+  // a bed at rest (no gravity, no motion: nothing moves) is never sorted again
+  Scene still = test::settling_bed(24, 24);
+  still.gravity = {0, 0};
+  still.motions.clear();
+  for (auto* v : {&still.particles.vx, &still.particles.vy}) std::fill(v->begin(), v->end(), 0.0);
+  still.spatial_order = true;
+  still.reorder_every = 10;
+  World rest(still, 1);
+  rest.run(200);
+  CHECK(rest.reorders() == 0);
+}
+
 TEST_CASE("an order that is not a permutation of the particles is refused") {
   Scene s = test::settling_bed(10, 10);
   ResumePoint r;

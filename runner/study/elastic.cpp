@@ -36,7 +36,7 @@ std::vector<StudyResult> results_of(const ElasticSpec& s, const StudyInputs& in)
   const auto& snapshots = in.snapshots;
   std::vector<StudyResult> out;
   const auto m = w.groups().of(s.sample);
-  const Snapshot& before = snapshot_at(snapshots, s.initial_time);
+  const Snapshot& before = snapshot_at(snapshots, s.initial_time, in.world);
   const Extent e0 = extent_of(before.x, before.y, p.radius, m), e1 = extent_of(p.x, p.y, p.radius, m);
   const double thickness = w.scene().thickness;
   // the changes of height and width: from the boundaries when the scene names them

@@ -20,7 +20,7 @@ struct ElasticCellSpec {
 std::vector<StudyResult> results_of(const ElasticCellSpec& s, const StudyInputs& in) {
   const World& w = in.world;
   const CellState& cell = w.cell();
-  const Snapshot& before = snapshot_at(in.snapshots, s.initial_time);
+  const Snapshot& before = snapshot_at(in.snapshots, s.initial_time, in.world);
   // tension positive for the solve: the cell's stress is compression positive
   const double dsx = -(cell.stress[0] - before.cell_stress[0]), dsy = -(cell.stress[3] - before.cell_stress[1]);
   const double ex = cell.length[0] / before.cell_length[0] - 1, ey = cell.length[1] / before.cell_length[1] - 1;

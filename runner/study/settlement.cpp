@@ -29,7 +29,7 @@ std::vector<StudyResult> results_of(const SettlementSpec& s, const StudyInputs& 
   const auto& snapshots = in.snapshots;
   const std::string& dir = in.dir;
   std::vector<StudyResult> out;
-  const Snapshot& before = snapshot_at(snapshots, s.initial_time);
+  const Snapshot& before = snapshot_at(snapshots, s.initial_time, in.world);
   // the top layer: the highest particle of the group in each bin one diameter wide
   const auto m = w.groups().of(s.group);
   double r_max = 0, x_lo = kInf;

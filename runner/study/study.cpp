@@ -76,14 +76,25 @@ std::vector<StudyResult> evaluate_studies(const std::vector<Study>& studies, con
 Snapshot take_snapshot(const World& w) {
   const CellState& c = w.cell();
   const Particles& p = w.particles();
-  return {w.time(), {p.x.begin(), p.x.end()}, {p.y.begin(), p.y.end()}, {c.length[0], c.length[1]}, {c.stress[0], c.stress[3]},
-          w.walls().ux, w.walls().uy};
+  const std::size_t n = p.size();
+  Snapshot s{w.time(), std::vector<double>(n), std::vector<double>(n), {c.length[0], c.length[1]}, {c.stress[0], c.stress[3]},
+             w.walls().ux, w.walls().uy};
+  for (std::size_t id = 0; id < n; ++id) {
+    s.x[id] = p.x[w.index_of(id)];
+    s.y[id] = p.y[w.index_of(id)];
+  }
+  return s;
 }
 
-const Snapshot& snapshot_at(const std::map<double, Snapshot>& s, double t) {
+Snapshot snapshot_at(const std::map<double, Snapshot>& s, double t, const World& w) {
   const auto it = s.find(t);
   if (it == s.end()) throw std::runtime_error(fmt::format("no snapshot at t = {} s (is it after the run's end?)", t));
-  return it->second;
+  Snapshot out = it->second;
+  for (std::size_t i = 0; i < out.x.size(); ++i) {
+    out.x[i] = it->second.x[w.id_of(i)];
+    out.y[i] = it->second.y[w.id_of(i)];
+  }
+  return out;
 }
 
 analysis::Signal signal(const SeriesRecorder& series, std::size_t column) {

@@ -26,8 +26,9 @@ Snapshot take_snapshot(const World& w);
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // ---- for the analyses' own files ----
-// The snapshot taken at time t (an error if the run ended before it).
-const Snapshot& snapshot_at(const std::map<double, Snapshot>& s, double t);
+// The snapshot taken at time t (an error if the run ended before it), its particles in w's
+// order now (the engine may have sorted them since: Scene::reorder_every).
+Snapshot snapshot_at(const std::map<double, Snapshot>& s, double t, const World& w);
 // A recorded column with its times.
 analysis::Signal signal(const SeriesRecorder& series, std::size_t column);
 // The box around the disks of `members` at positions x, y.

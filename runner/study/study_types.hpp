@@ -20,8 +20,9 @@ struct StudyResult {
   std::optional<double> paper, analytic;
 };
 
-// Positions of all particles at a moment of the run, a periodic cell's lengths and normal
-// stresses (xx, yy), and the flat walls' displacements.
+// Positions of all particles at a moment of the run (by the scene's ids: the engine's order may
+// change after it), a periodic cell's lengths and normal stresses (xx, yy), and the flat walls'
+// displacements.
 struct Snapshot {
   double time = 0;
   std::vector<double> x, y;
