@@ -59,39 +59,77 @@ void rebuild_contact_list(const Particles& p, const ContactListOptions& opt,
   bin_particles(p, max_diameter(p) + opt.skin, grid, opt.threads, opt.wrap);
   const bool periodic = opt.wrap.axis[0] || opt.wrap.axis[1];
 
-  // Pass 1: count each particle's pairs; pass 2: fill them, sorted by j.
+  // Each particle's pairs found once, sorted by j, into a buffer per thread (its contiguous
+  // share of the particles), then copied to their places: the search used to run twice, once
+  // to count and once to fill, and the count was a third of a flowing bed's search
+  // (docs/performance.md, "One search pass"). The list is the same whatever the thread count.
   std::vector<std::uint32_t> offset(n + 1, 0);
-  parallel_for(n, opt.threads, [&](std::size_t i) {
-    std::uint32_t count = 0;
-    for_each_neighbour(p, grid, opt.wrap, opt.skin, bonds, static_cast<std::uint32_t>(i),
-                       [&](std::uint32_t, int, int) { ++count; });
-    offset[i + 1] = count;
-  });
+  const int shares = run_parallel(n, opt.threads) ? thread_count(opt.threads) : 1;
+  const std::size_t old_pairs = list.offset.size() == n + 1 ? list.partner.size() : 0;
+  auto share_begin = [&](int t) { return n * static_cast<std::size_t>(t) / static_cast<std::size_t>(shares); };
+  std::vector<std::vector<std::uint32_t>> found(static_cast<std::size_t>(shares));
+  std::vector<std::vector<Neighbour>> found_near(periodic ? static_cast<std::size_t>(shares) : 0);
+  auto find = [&](int t) {
+    const std::size_t lo = share_begin(t), hi = share_begin(t + 1);
+    // about as many as the last list had, so that the buffer seldom grows
+    const std::size_t guess = old_pairs ? (list.offset[hi] - list.offset[lo]) + (list.offset[hi] - list.offset[lo]) / 8 + 64 : 0;
+    if (!periodic) {
+      std::vector<std::uint32_t>& out = found[static_cast<std::size_t>(t)];
+      out.reserve(guess);
+      for (std::size_t i = lo; i < hi; ++i) {
+        const std::size_t first = out.size();
+        for_each_neighbour(p, grid, opt.wrap, opt.skin, bonds, static_cast<std::uint32_t>(i),
+                           [&](std::uint32_t j, int, int) { out.push_back(j); });
+        std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+        offset[i + 1] = static_cast<std::uint32_t>(out.size() - first);
+      }
+      return;
+    }
+    std::vector<Neighbour>& near = found_near[static_cast<std::size_t>(t)];
+    near.reserve(guess);
+    for (std::size_t i = lo; i < hi; ++i) {
+      const std::size_t first = near.size();
+      for_each_neighbour(p, grid, opt.wrap, opt.skin, bonds, static_cast<std::uint32_t>(i), [&](std::uint32_t j, int sx, int sy) {
+        near.push_back({j, static_cast<std::int8_t>(sx), static_cast<std::int8_t>(sy)});
+      });
+      std::sort(near.begin() + static_cast<std::ptrdiff_t>(first), near.end(),
+                [](const Neighbour& a, const Neighbour& b) { return a.j < b.j; });
+      offset[i + 1] = static_cast<std::uint32_t>(near.size() - first);
+    }
+  };
+  if (shares > 1) {
+#pragma omp parallel num_threads(shares)
+    for (int t = omp_get_thread_num(); t < shares; t += omp_get_num_threads()) find(t);
+  } else {
+    find(0);
+  }
   for (std::size_t i = 0; i < n; ++i) offset[i + 1] += offset[i];
   const std::size_t m = offset[n];
   std::vector<std::uint32_t> partner(m);
   std::vector<std::int8_t> image_x(periodic ? m : 0), image_y(periodic ? m : 0);
-  parallel_for(n, opt.threads, [&](std::size_t i) {
-    std::uint32_t* out = partner.data() + offset[i];
-    std::uint32_t k = 0;
+  auto place = [&](int t) {
+    const std::size_t at = offset[share_begin(t)];
     if (!periodic) {
-      for_each_neighbour(p, grid, opt.wrap, opt.skin, bonds, static_cast<std::uint32_t>(i),
-                         [&](std::uint32_t j, int, int) { out[k++] = j; });
-      std::sort(out, out + k);
+      std::vector<std::uint32_t>& from = found[static_cast<std::size_t>(t)];
+      std::copy(from.begin(), from.end(), partner.begin() + static_cast<std::ptrdiff_t>(at));
+      release(from);
       return;
     }
-    std::vector<Neighbour> near;
-    for_each_neighbour(p, grid, opt.wrap, opt.skin, bonds, static_cast<std::uint32_t>(i), [&](std::uint32_t j, int sx, int sy) {
-      near.push_back({j, static_cast<std::int8_t>(sx), static_cast<std::int8_t>(sy)});
-    });
-    std::sort(near.begin(), near.end(), [](const Neighbour& a, const Neighbour& b) { return a.j < b.j; });
-    for (const Neighbour& e : near) {
-      out[k] = e.j;
-      image_x[offset[i] + k] = e.sx;
-      image_y[offset[i] + k] = e.sy;
-      ++k;
+    std::vector<Neighbour>& from = found_near[static_cast<std::size_t>(t)];
+    for (std::size_t k = 0; k < from.size(); ++k) {
+      partner[at + k] = from[k].j;
+      image_x[at + k] = from[k].sx;
+      image_y[at + k] = from[k].sy;
     }
-  });
+    release(from);
+  };
+  // the buffers go before the histories are made, so that the peak holds one of the two
+  if (shares > 1) {
+#pragma omp parallel num_threads(shares)
+    for (int t = omp_get_thread_num(); t < shares; t += omp_get_num_threads()) place(t);
+  } else {
+    place(0);
+  }
 
   // Carry history over: old and new pairs of i are both sorted by j, so one merge walk per i.
   std::vector<double> tangential(opt.tangential_history ? m : 0, 0.0);
