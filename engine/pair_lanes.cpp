@@ -139,11 +139,30 @@ bool lanes_pay(const contact::Features& f, double touching_share) {
   return friction && touching_share >= kLaneTouchingShare;
 }
 
-double touching_share(const Particles& p, const ContactList& list) {
+double touching_share(const Particles& p, const ContactList& list, int threads) {
   const std::size_t m = list.size();
   if (m == 0) return 0.0;
+  const auto n = static_cast<std::int64_t>(list.offset.size() - 1);
+  // i's pairs that touch, as for_each_touching finds them; at every build, so spread over the
+  // threads (it was 2 % of a flowing bed's run, serial)
+  auto touching_of = [&](std::int64_t k) {
+    const auto i = static_cast<std::uint32_t>(k);
+    std::size_t t = 0;
+    for (std::uint32_t c = list.offset[i]; c < list.offset[i + 1]; ++c) {
+      const std::uint32_t j = list.partner[c];
+      const double dx = p.x[j] - p.x[i] + list.shift_x(c), dy = p.y[j] - p.y[i] + list.shift_y(c);
+      const double reach = p.radius[i] + p.radius[j];
+      t += dx * dx + dy * dy < reach * reach;
+    }
+    return t;
+  };
   std::size_t touching = 0;
-  for_each_touching(p, list, [&](std::uint32_t, std::uint32_t, std::uint32_t, double) { ++touching; });
+  if (run_parallel(static_cast<std::size_t>(n), threads)) {
+#pragma omp parallel for schedule(static) reduction(+ : touching) num_threads(thread_count(threads))
+    for (std::int64_t i = 0; i < n; ++i) touching += touching_of(i);
+  } else {
+    for (std::int64_t i = 0; i < n; ++i) touching += touching_of(i);
+  }
   return static_cast<double>(touching) / static_cast<double>(m);
 }
 

@@ -54,7 +54,8 @@ inline constexpr double kLaneTouchingShare = 0.5;
 // Whether the lanes pay for this physics on a list of which `touching_share` of the pairs touch:
 // only with the Coulomb spring (without it they gained at most 1.05x on the densest bed).
 bool lanes_pay(const contact::Features& f, double touching_share);
-// The share of the list's pairs whose disks touch now, 0 for no pairs.
-double touching_share(const Particles& p, const ContactList& list);
+// The share of the list's pairs whose disks touch now, 0 for no pairs (for_each_touching's
+// test; a count, so the same on any number of threads).
+double touching_share(const Particles& p, const ContactList& list, int threads = 1);
 
 }  // namespace dssi

@@ -379,7 +379,7 @@ void World::use_pair_lanes_where_they_pay(PairLanes lanes) {
 // mid-run without changing a bit.
 void World::choose_lanes() {
   if (!lane_kernel_) return;
-  in_lanes_ = lanes_pay(features_, touching_share(p_, list_));
+  in_lanes_ = lanes_pay(features_, touching_share(p_, list_, threads_));
   contact_kernel_ = in_lanes_ ? lane_kernel_ : select_contact_kernel(features_, cell_.any());
 }
 

@@ -160,6 +160,7 @@ TEST_CASE("the share of touching pairs the lanes are chosen by counts the pairs 
     // a ratio of two counts: exact up to the division's rounding
     CHECK(touching_share(p, w.contacts()) ==
           doctest::Approx(static_cast<double>(touching) / static_cast<double>(w.contacts().size())).epsilon(1e-15));
+    CHECK(touching_share(p, w.contacts(), 2) == touching_share(p, w.contacts(), 1));  // a count on either
     w.run(40);
   }
 }
