@@ -248,7 +248,7 @@ void World::reorder_particles() {
   const std::size_t n = p_.size();
   const std::vector<std::uint32_t> order = spatial_order(p_, max_diameter_ + scene_.skin, order_tile());
   // the pairs' histories by the scene's ids, put back on the list built in the new order; the
-  // old list goes first, so that it and the saved histories are not held at once
+  // old list goes before that one is built, so that the two are never held at once
   const std::vector<SavedContact> contacts = saved_contacts();
   const std::uint64_t builds = list_.builds;
   const bool cell_servo = list_.cell_servo;

@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "engine/spatial_order.hpp"
+#include "runner/study/study.hpp"
 #include "scene_builder.hpp"
 
 using namespace dssi;
@@ -240,6 +241,25 @@ TEST_CASE("sorting again mid-run is a save and a fresh start in spatial order - 
   CHECK(std::equal(ca.begin(), ca.end(), cb.begin(), cb.end(), same));
   const auto ba = sorted.saved_bonds(), bb = fresh.saved_bonds();
   CHECK(std::equal(ba.begin(), ba.end(), bb.begin(), bb.end(), same));
+}
+
+TEST_CASE("an analysis's snapshot follows its particles through a sort") {
+  // taken, then the particles sorted without moving: the snapshot read back in the world's new
+  // order is where each particle stands
+  Scene s = shuffled(bed_with_floor(), random_permutation(bed_with_floor().particles.size(), 4));
+  World w(s, 1);
+  w.run(200);
+  const std::map<double, runner::Snapshot> snaps{{w.time(), runner::take_snapshot(w)}};
+  w.reorder_particles();
+  const runner::Snapshot back = runner::snapshot_at(snaps, snaps.begin()->first, w);
+  const Particles& p = w.particles();
+  std::size_t moved = 0, wrong = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    moved += w.id_of(i) != i;
+    wrong += back.x[i] != p.x[i] || back.y[i] != p.y[i];
+  }
+  CHECK(moved > p.size() / 2);
+  CHECK(wrong == 0);
 }
 
 TEST_CASE("the disorder check sorts a flow at its fixed steps only - and a scene at rest never") {
