@@ -3,6 +3,8 @@
 // control and record) and runner/study/ (analyses).
 #include "runner/scene_file.hpp"
 
+#include <fmt/format.h>
+
 #include "runner/scene/context.hpp"
 #include "runner/scene/read_loads.hpp"
 #include "runner/scene/read_materials.hpp"
@@ -88,6 +90,14 @@ RunSpec parse(const std::string& path, const std::string* text) {
   if (const Node d = root["domain"]) read_domain(cx, d);
   if (const Node st = root["stop"]) read_stop(cx, st);
   if (const Node v = root["vtk"]) read_vtk(cx, v);
+  // World::reorder_due: sorting mid-run is for open scenes in spatial order without the ledger
+  const Scene& sc = cx.spec.scene;
+  if (root["search"] && root["search"]["reorder_every"] && sc.reorder_every > 0 &&
+      (!sc.spatial_order || sc.periodic.any() || sc.energy))
+    cx.spec.warnings.push_back(fmt::format(
+        "{}: search.reorder_every has no effect {}: the particles keep the order they start in",
+        in.location(root["search"]["reorder_every"]),
+        !sc.spatial_order ? "with search.order: input" : sc.periodic.any() ? "in a periodic cell" : "with the energy ledger (an energy quantity is recorded)"));
   in.throw_if_errors();
   cx.spec.key_locations = in.locations();
   return std::move(cx.spec);

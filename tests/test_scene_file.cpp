@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -232,6 +233,14 @@ TEST_CASE("search.order: spatial runs the physics of the listed order - outputs 
   CHECK(e2.find("bad_every.yaml:") != std::string::npos);
   CHECK(e2.find("search.reorder_every") != std::string::npos);
   CHECK(e2.find("got -5") != std::string::npos);
+  // where it cannot act, it says so (and the scene runs)
+  const fs::path idle = test::write_file(dir, "idle.yaml", scene + "search: {order: input, reorder_every: 100}\n");
+  const RunSpec idle_spec = load_scene_file(idle.string());
+  const auto said = std::find_if(idle_spec.warnings.begin(), idle_spec.warnings.end(), [](const std::string& w) {
+    return w.find("search.reorder_every has no effect with search.order: input") != std::string::npos;
+  });
+  REQUIRE(said != idle_spec.warnings.end());
+  CHECK(said->find("idle.yaml:") != std::string::npos);
   fs::remove_all(dir);
 }
 
