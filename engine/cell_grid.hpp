@@ -83,6 +83,18 @@ inline void for_each_neighbour_cell_image(const CellGrid& g, std::int64_t cx, st
 // that lies next to it.
 template <class Fn>
 inline void for_each_near_image(const CellGrid& g, double x, double y, Fn&& fn) {
+  if (!g.sparse && !g.wrap_x && !g.wrap_y) {
+    // a dense grid without wraps: a row's three cells are consecutive in cell_start, so their
+    // members are one run, in the same order as cell by cell (a lookup a row, not a cell)
+    const std::int64_t cx = g.cx(x), cy = g.cy(y);
+    const auto x_lo = static_cast<std::size_t>(std::max<std::int64_t>(cx - 1, 0));
+    const auto x_hi = static_cast<std::size_t>(std::min(cx + 1, g.nx - 1));
+    for (std::int64_t row = std::max<std::int64_t>(cy - 1, 0); row <= std::min(cy + 1, g.ny - 1); ++row) {
+      const auto first = static_cast<std::size_t>(row * g.nx);
+      for (std::uint32_t k = g.cell_start[first + x_lo]; k < g.cell_start[first + x_hi + 1]; ++k) fn(g.members[k], 0, 0);
+    }
+    return;
+  }
   for_each_neighbour_cell_image(g, g.cx(x), g.cy(y), [&](std::int64_t cx, std::int64_t cy, int sx, int sy) {
     const CellRange cell = g.range(cx, cy);
     for (std::uint32_t k = cell.begin; k < cell.end; ++k) fn(g.members[k], sx, sy);

@@ -16,7 +16,7 @@ void for_each_neighbour(const Particles& p, const CellGrid& g, const GridWrap& w
                         const BondList* bonds, std::uint32_t i, Fn&& fn) {
   const double xi = p.x[i], yi = p.y[i], ri = p.radius[i];
   const bool fixed_i = p.fixed[i] != 0;
-  auto near = [&](std::uint32_t j, int sx, int sy) {
+  for_each_near_image(g, xi, yi, [&](std::uint32_t j, int sx, int sy) {
     if (j <= i) return;
     if (fixed_i && p.fixed[j]) return;
     const double dx = p.x[j] + sx * wrap.length[0] - xi, dy = p.y[j] + sy * wrap.length[1] - yi;
@@ -24,20 +24,7 @@ void for_each_neighbour(const Particles& p, const CellGrid& g, const GridWrap& w
     if (dx * dx + dy * dy >= reach * reach) return;
     if (bonds && bonds->bonded(i, j)) return;
     fn(j, sx, sy);
-  };
-  if (g.sparse || g.wrap_x || g.wrap_y) {
-    for_each_near_image(g, xi, yi, near);
-    return;
-  }
-  // A dense grid without wraps: a row's three cells are consecutive in cell_start, so their
-  // members are one run, visited in the same order as cell by cell (a lookup a row, not a cell)
-  const std::int64_t cx = g.cx(xi), cy = g.cy(yi);
-  const std::int64_t x_lo = std::max<std::int64_t>(cx - 1, 0), x_hi = std::min(cx + 1, g.nx - 1);
-  for (std::int64_t y = std::max<std::int64_t>(cy - 1, 0); y <= std::min(cy + 1, g.ny - 1); ++y) {
-    const auto row = static_cast<std::size_t>(y * g.nx);
-    const std::uint32_t end = g.cell_start[row + static_cast<std::size_t>(x_hi) + 1];
-    for (std::uint32_t k = g.cell_start[row + static_cast<std::size_t>(x_lo)]; k < end; ++k) near(g.members[k], 0, 0);
-  }
+  });
 }
 
 struct Neighbour {
@@ -110,12 +97,13 @@ void rebuild_contact_list(const Particles& p, const ContactListOptions& opt,
       offset[i + 1] = static_cast<std::uint32_t>(near.size() - first);
     }
   };
-  if (shares > 1) {
+  // each share by one thread (fewer threads than asked take several)
+  auto for_each_share = [&](auto&& fn) {
+    if (shares == 1) return fn(0);
 #pragma omp parallel num_threads(shares)
-    for (int t = omp_get_thread_num(); t < shares; t += omp_get_num_threads()) find(t);
-  } else {
-    find(0);
-  }
+    for (int t = omp_get_thread_num(); t < shares; t += omp_get_num_threads()) fn(t);
+  };
+  for_each_share(find);
   for (std::size_t i = 0; i < n; ++i) offset[i + 1] += offset[i];
   const std::size_t m = offset[n];
   std::vector<std::uint32_t> partner(m);
@@ -137,12 +125,7 @@ void rebuild_contact_list(const Particles& p, const ContactListOptions& opt,
     release(from);
   };
   // the buffers go before the histories are made, so that the peak holds one of the two
-  if (shares > 1) {
-#pragma omp parallel num_threads(shares)
-    for (int t = omp_get_thread_num(); t < shares; t += omp_get_num_threads()) place(t);
-  } else {
-    place(0);
-  }
+  for_each_share(place);
 
   // Carry history over: old and new pairs of i are both sorted by j, so one merge walk per i.
   std::vector<double> tangential(opt.tangential_history ? m : 0, 0.0);

@@ -85,15 +85,23 @@ inline void for_each_pair(const ContactList& l, Fn&& fn) {
     for (std::uint32_t c = l.offset[i]; c < l.offset[i + 1]; ++c) fn(i, l.partner[c], c);
 }
 
+// Whether listed pair c (i, j) touches now, with its squared distance: the one test of every
+// reader of "touching" (for_each_touching, touching_share).
+inline bool pair_touches(const Particles& p, const ContactList& l, std::uint32_t i, std::uint32_t j, std::uint32_t c,
+                         double& d2) {
+  const double dx = p.x[j] - p.x[i] + l.shift_x(c), dy = p.y[j] - p.y[i] + l.shift_y(c);
+  const double reach = p.radius[i] + p.radius[j];
+  d2 = dx * dx + dy * dy;
+  return d2 < reach * reach;
+}
+
 // Calls fn(i, j, c, d2) for the listed pairs whose disks overlap now (d2: the squared centre
 // distance, to j's image in a periodic cell), by the contact kernel's own test.
 template <class Fn>
 inline void for_each_touching(const Particles& p, const ContactList& l, Fn&& fn) {
   for_each_pair(l, [&](std::uint32_t i, std::uint32_t j, std::uint32_t c) {
-    const double dx = p.x[j] - p.x[i] + l.shift_x(c), dy = p.y[j] - p.y[i] + l.shift_y(c);
-    const double reach = p.radius[i] + p.radius[j];
-    const double d2 = dx * dx + dy * dy;
-    if (d2 < reach * reach) fn(i, j, c, d2);
+    double d2 = 0;
+    if (pair_touches(p, l, i, j, c, d2)) fn(i, j, c, d2);
   });
 }
 

@@ -148,12 +148,8 @@ double touching_share(const Particles& p, const ContactList& list, int threads) 
   auto touching_of = [&](std::int64_t k) {
     const auto i = static_cast<std::uint32_t>(k);
     std::size_t t = 0;
-    for (std::uint32_t c = list.offset[i]; c < list.offset[i + 1]; ++c) {
-      const std::uint32_t j = list.partner[c];
-      const double dx = p.x[j] - p.x[i] + list.shift_x(c), dy = p.y[j] - p.y[i] + list.shift_y(c);
-      const double reach = p.radius[i] + p.radius[j];
-      t += dx * dx + dy * dy < reach * reach;
-    }
+    double d2 = 0;
+    for (std::uint32_t c = list.offset[i]; c < list.offset[i + 1]; ++c) t += pair_touches(p, list, i, list.partner[c], c, d2);
     return t;
   };
   std::size_t touching = 0;

@@ -251,10 +251,8 @@ void World::reorder_particles() {
   // old list goes before that one is built, so that the two are never held at once
   const std::vector<SavedContact> contacts = saved_contacts();
   const std::uint64_t builds = list_.builds;
-  const bool cell_servo = list_.cell_servo;
-  list_ = ContactList{};
+  list_ = ContactList{};  // (an open scene's list: no cell servo to keep)
   list_.builds = builds;
-  list_.cell_servo = cell_servo;
   permute_particles(p_, order);
   permute_wall_histories(order);
   const std::vector<std::uint32_t> place = inverse_order(order);
