@@ -1,6 +1,7 @@
 #include "engine/pair_lanes.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstdint>
 #include <type_traits>
@@ -15,25 +16,33 @@ namespace {
 
 using pair_lanes::LaneArgs;
 using pair_lanes::LaneLaw;
+using pair_lanes::LaneRolling;
 using EntryFn = void (*)(const LaneArgs&, LaneLaw, std::size_t, std::size_t);
 
 // Pairs of materials whose parameters the lanes hold on the stack; a scene with more materials
 // runs the scalar kernel (the parameters are gathered per pair from these arrays).
 constexpr std::size_t kMaxLaneMaterials = 16;
 
-template <bool kFriction, bool kRolling, bool kDamping>
-using LaneLawOf = contact::Law<contact::LinearNormal, std::conditional_t<kFriction, contact::LinearTangential, contact::NoTangential>,
-                               std::conditional_t<kRolling, contact::ConstantRolling, contact::NoRolling>, kDamping>;
+template <LaneRolling kRolling>
+using RollingModelOf =
+    std::conditional_t<kRolling == LaneRolling::epsd, contact::EpsdRolling,
+                       std::conditional_t<kRolling == LaneRolling::constant, contact::ConstantRolling, contact::NoRolling>>;
 
-template <EntryFn kEntry, bool kFriction, bool kRolling, bool kDamping>
+template <bool kFriction, LaneRolling kRolling, bool kDamping>
+using LaneLawOf = contact::Law<contact::LinearNormal, std::conditional_t<kFriction, contact::LinearTangential, contact::NoTangential>,
+                               RollingModelOf<kRolling>, kDamping>;
+
+template <EntryFn kEntry, bool kFriction, LaneRolling kRolling, bool kDamping>
 void lane_contact_forces(Particles& p, const PairTable& table, ContactList& list, double dt, int threads) {
+  constexpr bool kEpsd = kRolling == LaneRolling::epsd;
   const std::size_t pairs = table.n * table.n;
-  if (table.n > kMaxLaneMaterials || (kFriction && list.tangential.size() != list.size())) {
+  if (table.n > kMaxLaneMaterials || (kFriction && list.tangential.size() != list.size()) ||
+      (kEpsd && list.rolling.size() != list.size())) {
     pair_pass::contact_forces<LaneLawOf<kFriction, kRolling, kDamping>, false>(p, table, list, dt, threads);
     return;
   }
   constexpr std::size_t kMax = kMaxLaneMaterials * kMaxLaneMaterials;
-  double k_n[kMax], c_n[kMax], k_t[kMax], c_t[kMax], mu_t[kMax], mu_r[kMax];
+  double k_n[kMax], c_n[kMax], k_t[kMax], c_t[kMax], mu_t[kMax], mu_r[kMax], k_roll[kMax], roll_damping[kMax];
   bool uniform = true;
   for (std::size_t q = 0; q < pairs; ++q) {
     const ContactParams& cp = table.params[q];
@@ -42,14 +51,16 @@ void lane_contact_forces(Particles& p, const PairTable& table, ContactList& list
     k_t[q] = cp.get<contact::LinearTangential>().k_t;
     c_t[q] = cp.get<contact::LinearTangential>().c_t;
     mu_t[q] = cp.get<contact::LinearTangential>().mu_t;
-    mu_r[q] = cp.get<contact::ConstantRolling>().mu_r;
+    if constexpr (kEpsd) {
+      const auto& epsd = cp.get<contact::EpsdRolling>();
+      mu_r[q] = epsd.mu_r, k_roll[q] = epsd.k_roll, roll_damping[q] = epsd.damping_ratio;
+    } else {
+      mu_r[q] = cp.get<contact::ConstantRolling>().mu_r, k_roll[q] = 0, roll_damping[q] = 0;
+    }
     // bitwise equal, so that a broadcast gives every pair the value a gather would
-    uniform = uniform && std::bit_cast<std::uint64_t>(k_n[q]) == std::bit_cast<std::uint64_t>(k_n[0]) &&
-              std::bit_cast<std::uint64_t>(c_n[q]) == std::bit_cast<std::uint64_t>(c_n[0]) &&
-              std::bit_cast<std::uint64_t>(k_t[q]) == std::bit_cast<std::uint64_t>(k_t[0]) &&
-              std::bit_cast<std::uint64_t>(c_t[q]) == std::bit_cast<std::uint64_t>(c_t[0]) &&
-              std::bit_cast<std::uint64_t>(mu_t[q]) == std::bit_cast<std::uint64_t>(mu_t[0]) &&
-              std::bit_cast<std::uint64_t>(mu_r[q]) == std::bit_cast<std::uint64_t>(mu_r[0]);
+    const auto same = [q](const double* v) { return std::bit_cast<std::uint64_t>(v[q]) == std::bit_cast<std::uint64_t>(v[0]); };
+    uniform = uniform && same(k_n) && same(c_n) && same(k_t) && same(c_t) && same(mu_t) && same(mu_r) && same(k_roll) &&
+              same(roll_damping);
   }
   const std::size_t n = p.size();
   LaneArgs a{};
@@ -57,14 +68,16 @@ void lane_contact_forces(Particles& p, const PairTable& table, ContactList& list
   a.block = std::size_t{1} << list.block_bits;
   a.x = p.x.data(), a.y = p.y.data(), a.vx = p.vx.data(), a.vy = p.vy.data(), a.w = p.omega.data();
   a.r = p.radius.data();
+  a.inv_i = p.inv_inertia.data();
   a.mat = p.material.data();
   a.offset = list.offset.data(), a.split = list.split.data(), a.slot_base = list.slot_base.data();
   a.partner = list.partner.data();
   a.fj_x = list.fj_x.data(), a.fj_y = list.fj_y.data(), a.tj = list.tj.data();
   a.fx = p.fx.data(), a.fy = p.fy.data(), a.torque = p.torque.data();
   a.xi = kFriction ? list.tangential.data() : nullptr;
+  a.rot = kEpsd ? list.rolling.data() : nullptr;
   a.materials = table.n;
-  a.k_n = k_n, a.c_n = c_n, a.k_t = k_t, a.c_t = c_t, a.mu_t = mu_t, a.mu_r = mu_r;
+  a.k_n = k_n, a.c_n = c_n, a.k_t = k_t, a.c_t = c_t, a.mu_t = mu_t, a.mu_r = mu_r, a.k_roll = k_roll, a.roll_damping = roll_damping;
   a.dt = dt;
   const LaneLaw law{kFriction, kRolling, kDamping, uniform};
   const std::size_t blocks = (n + a.block - 1) / a.block;
@@ -77,14 +90,22 @@ void lane_contact_forces(Particles& p, const PairTable& table, ContactList& list
   list.shares.run(blocks, threads, /*follow=*/true, run_block);
 }
 
+template <EntryFn kEntry, bool kFriction, LaneRolling kRolling>
+constexpr std::array<ContactForceFn, 2> lane_kernels_damped() {
+  return {&lane_contact_forces<kEntry, kFriction, kRolling, false>, &lane_contact_forces<kEntry, kFriction, kRolling, true>};
+}
+
+template <EntryFn kEntry, bool kFriction>
+constexpr std::array<std::array<ContactForceFn, 2>, 3> lane_kernels_rolling() {
+  return {lane_kernels_damped<kEntry, kFriction, LaneRolling::none>(), lane_kernels_damped<kEntry, kFriction, LaneRolling::constant>(),
+          lane_kernels_damped<kEntry, kFriction, LaneRolling::epsd>()};
+}
+
 template <EntryFn kEntry>
-ContactForceFn lane_kernel_of(bool friction, bool rolling, bool damping) {
-  static constexpr ContactForceFn kKernels[2][2][2] = {
-      {{&lane_contact_forces<kEntry, false, false, false>, &lane_contact_forces<kEntry, false, false, true>},
-       {&lane_contact_forces<kEntry, false, true, false>, &lane_contact_forces<kEntry, false, true, true>}},
-      {{&lane_contact_forces<kEntry, true, false, false>, &lane_contact_forces<kEntry, true, false, true>},
-       {&lane_contact_forces<kEntry, true, true, false>, &lane_contact_forces<kEntry, true, true, true>}}};
-  return kKernels[friction][rolling][damping];
+ContactForceFn lane_kernel_of(bool friction, LaneRolling rolling, bool damping) {
+  static constexpr std::array<std::array<std::array<ContactForceFn, 2>, 3>, 2> kKernels = {
+      lane_kernels_rolling<kEntry, false>(), lane_kernels_rolling<kEntry, true>()};
+  return kKernels[friction][static_cast<std::size_t>(rolling)][damping];
 }
 
 template <class M, class List>
@@ -175,9 +196,11 @@ ContactForceFn select_lane_kernel(const contact::Features& f, bool periodic, Pai
   if (f.only(kNormal) != model_index<contact::LinearNormal, contact::NormalModels>()) return nullptr;
   const std::uint8_t t = f.only(kTangential), r = f.only(kRolling);
   const bool friction = t == model_index<contact::LinearTangential, contact::TangentialModels>();
-  const bool rolling = r == model_index<contact::ConstantRolling, contact::RollingModels>();
   if (!friction && t != model_index<contact::NoTangential, contact::TangentialModels>()) return nullptr;
-  if (!rolling && r != model_index<contact::NoRolling, contact::RollingModels>()) return nullptr;
+  LaneRolling rolling = LaneRolling::none;
+  if (r == model_index<contact::ConstantRolling, contact::RollingModels>()) rolling = LaneRolling::constant;
+  else if (r == model_index<contact::EpsdRolling, contact::RollingModels>()) rolling = LaneRolling::epsd;
+  else if (r != model_index<contact::NoRolling, contact::RollingModels>()) return nullptr;
   switch (lanes) {
     case PairLanes::sse2: return lane_kernel_of<&pair_lanes::block_forces_sse2>(friction, rolling, f.damping);
     case PairLanes::avx2: return lane_kernel_of<&pair_lanes::block_forces_avx2>(friction, rolling, f.damping);

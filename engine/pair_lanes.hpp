@@ -1,7 +1,7 @@
 #pragma once
 // The contact kernel with several pairs at once in SIMD lanes, for the laws most scenes run: the
-// linear spring-dashpot normal, frictionless or with the linear Coulomb spring, with or without
-// constant rolling resistance, in open (non-periodic) scenes.
+// linear spring-dashpot normal, frictionless or with the linear Coulomb spring, with no rolling
+// resistance, the constant moment or the EPSD spring-dashpot, in open (non-periodic) scenes.
 //
 // Bit-identical to the scalar kernel (engine/pair_pass.hpp): each lane does the scalar pair's
 // IEEE operations in the same order (no FMA: -ffp-contract=off), and every sum into a particle is

@@ -13,21 +13,28 @@ struct LaneArgs {
   std::size_t n = 0;      // particles
   std::size_t block = 0;  // particles per block of the force pass (ContactList::block_bits)
   const double *x, *y, *vx, *vy, *w, *r;
+  const double* inv_i;          // inverse moments of inertia (EPSD rolling only)
   const std::uint16_t* mat;
   const std::uint32_t *offset, *split, *slot_base, *partner;
   double *fj_x, *fj_y, *tj;     // remote pairs' shares
   double *fx, *fy, *torque;     // particles' accumulators
   double* xi;                   // tangential history (friction only)
-  // per pair of materials a, b at a * materials + b: the linear models' parameters
+  double* rot;                  // rolling history (EPSD rolling only)
+  // per pair of materials a, b at a * materials + b: the models' parameters
   std::size_t materials = 0;
-  const double *k_n, *c_n, *k_t, *c_t, *mu_t, *mu_r;
+  const double *k_n, *c_n, *k_t, *c_t, *mu_t, *mu_r, *k_roll, *roll_damping;
   double dt = 0;
 };
 
-// Which law: friction (linear Coulomb spring), rolling (constant), damping (dashpots), uniform
-// (every pair has the same parameters: broadcast, not gathered).
+// The rolling slot: none, constant (Zhou) or EPSD (an elastic-plastic spring-dashpot).
+enum class LaneRolling : std::uint8_t { none, constant, epsd };
+
+// Which law: friction (linear Coulomb spring), rolling, damping (dashpots), uniform (every pair
+// has the same parameters: broadcast, not gathered).
 struct LaneLaw {
-  bool friction, rolling, damping, uniform;
+  bool friction;
+  LaneRolling rolling;
+  bool damping, uniform;
 };
 
 // One entry per instruction set, each in its own translation unit: the force pass's block of

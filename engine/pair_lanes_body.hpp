@@ -1,8 +1,8 @@
 // The lane kernel's body, compiled once per instruction set by pair_lanes_{sse2,avx2,avx512}.cpp
 // with DSSI_LANES_ENTRY naming the entry. Everything here has internal linkage (see
 // pair_lanes_args.hpp for why), and each pair's arithmetic repeats the scalar kernel's,
-// operation for operation: LinearNormal::force, coulomb_spring, ConstantRolling::moment and
-// PairKernel::operator() (engine/contact/, engine/pair_pass.hpp). A change to one of those must be
+// operation for operation: LinearNormal::force, coulomb_spring, ConstantRolling::moment,
+// EpsdRolling::moment and PairKernel::operator() (engine/contact/, engine/pair_pass.hpp). A change to one of those must be
 // made here too; tests/test_pair_lanes.cpp compares the two bit for bit on every variant.
 // GCC 12's AVX-512 sqrt intrinsic passes an unset vector as its unused pass-through operand and
 // warns about it at every inlined sqrt (libstdc++'s header, not this code)
@@ -32,7 +32,6 @@ static_assert(kWindow % kLanes == 0);
 struct Window {
   alignas(64) std::uint32_t owner[kWindow];
   alignas(64) std::uint32_t partner[kWindow];
-  alignas(64) double xi[kWindow];
   alignas(64) double fx[kWindow];
   alignas(64) double fy[kWindow];
   alignas(64) double ti[kWindow];
@@ -49,16 +48,39 @@ struct Window {
   return V([&](auto l) { return base[idx[l]]; });
 }
 
-// The loads of pairs [k, k + m) of the window (m <= kWindow, a multiple of kLanes, the tail
-// padded with copies of a real pair), into the window's scratch.
-template <bool kFriction, bool kRolling, bool kDamping, bool kUniform>
-void lane_loads(const LaneArgs& a, Window& w, std::size_t m) {
+// A history's lanes k.. of a window whose real pairs end at m, read and written where the list
+// keeps them: a vector straddling m goes through a copy, so that no lane past m is touched (its
+// lanes read 0).
+[[gnu::always_inline]] inline V load_history(const double* h, std::size_t k, std::size_t m) {
+  if (k + kLanes <= m) return V(h + k, stdx::element_aligned);
+  alignas(64) double tail[kLanes];
+  for (std::size_t l = 0; l < kLanes; ++l) tail[l] = k + l < m ? h[k + l] : 0.0;
+  return V(tail, stdx::vector_aligned);
+}
+[[gnu::always_inline]] inline void store_history(const V& v, double* h, std::size_t k, std::size_t m) {
+  if (k + kLanes <= m) {
+    v.copy_to(h + k, stdx::element_aligned);
+    return;
+  }
+  alignas(64) double tail[kLanes];
+  v.copy_to(tail, stdx::vector_aligned);
+  for (std::size_t l = k; l < m; ++l) h[l] = tail[l - k];
+}
+
+// The loads of the window's pairs [0, padded) (padded <= kWindow, a multiple of kLanes, the
+// pairs from m on copies of a real pair), into the window's scratch. The histories of its m real
+// pairs (tangential at xi_of with friction, rolling at rot_of with EPSD) are updated in place.
+template <bool kFriction, LaneRolling kRolling, bool kDamping, bool kUniform>
+void lane_loads(const LaneArgs& a, Window& w, double* __restrict xi_of, double* __restrict rot_of, std::size_t m,
+                std::size_t padded) {
+  constexpr bool kEpsd = kRolling == LaneRolling::epsd;
   const V zero(0.0);
   const V one(1.0);
+  const V two(2.0);
   const V dt(a.dt);
   w.touching_count = 0;
-  w.lanes_filled = m;
-  for (std::size_t k = 0; k < m; k += kLanes) {
+  w.lanes_filled = padded;
+  for (std::size_t k = 0; k < padded; k += kLanes) {
     const std::uint32_t* io = w.owner + k;
     const std::uint32_t* jo = w.partner + k;
     const V xi_ = gather(a.x, io);
@@ -74,7 +96,8 @@ void lane_loads(const LaneArgs& a, Window& w, std::size_t m) {
     // the scalar kernel's `d2 >= reach * reach` means apart, so a NaN distance counts as touching
     const Mask touching = !(d2 >= reach * reach);
     if (stdx::none_of(touching)) {
-      if constexpr (kFriction) zero.copy_to(w.xi + k, stdx::vector_aligned);
+      if constexpr (kFriction) store_history(zero, xi_of, k, m);
+      if constexpr (kEpsd) store_history(zero, rot_of, k, m);
       for (double* out : {w.fx, w.fy, w.ti, w.tj, w.touching}) zero.copy_to(out + k, stdx::vector_aligned);
       continue;
     }
@@ -95,9 +118,10 @@ void lane_loads(const LaneArgs& a, Window& w, std::size_t m) {
     const V overlap = reach - d;
 
     // the pair's parameters: broadcast, or gathered by its materials
-    V k_n = zero, c_n = zero, k_t = zero, c_t = zero, mu_t = zero, mu_r = zero;
+    V k_n = zero, c_n = zero, k_t = zero, c_t = zero, mu_t = zero, mu_r = zero, k_roll = zero, roll_damping = zero;
     if constexpr (kUniform) {
       k_n = a.k_n[0], c_n = a.c_n[0], k_t = a.k_t[0], c_t = a.c_t[0], mu_t = a.mu_t[0], mu_r = a.mu_r[0];
+      k_roll = a.k_roll[0], roll_damping = a.roll_damping[0];
     } else {
       alignas(64) std::uint32_t pair[kLanes];
       for (std::size_t l = 0; l < kLanes; ++l) pair[l] = a.mat[io[l]] * static_cast<std::uint32_t>(a.materials) + a.mat[jo[l]];
@@ -108,7 +132,11 @@ void lane_loads(const LaneArgs& a, Window& w, std::size_t m) {
         if constexpr (kDamping) c_t = gather(a.c_t, pair);
         mu_t = gather(a.mu_t, pair);
       }
-      if constexpr (kRolling) mu_r = gather(a.mu_r, pair);
+      if constexpr (kRolling != LaneRolling::none) mu_r = gather(a.mu_r, pair);
+      if constexpr (kEpsd) {
+        k_roll = gather(a.k_roll, pair);
+        roll_damping = gather(a.roll_damping, pair);
+      }
     }
 
     // LinearNormal::force: max(0, k_n du - c_n v_n), std::max(0.0, f) being (0 < f) ? f : 0
@@ -120,7 +148,7 @@ void lane_loads(const LaneArgs& a, Window& w, std::size_t m) {
     // coulomb_spring
     V f_t = zero;
     if constexpr (kFriction) {
-      V xi = V(w.xi + k, stdx::vector_aligned);
+      V xi = load_history(xi_of, k, m);
       xi = xi + v_t * dt;
       f_t = -k_t * xi;
       if constexpr (kDamping) f_t = f_t - c_t * v_t;
@@ -133,16 +161,39 @@ void lane_loads(const LaneArgs& a, Window& w, std::size_t m) {
         stdx::where(slip, xi) = spring;
       }
       stdx::where(!touching, xi) = zero;  // a contact's history ends with it
-      xi.copy_to(w.xi + k, stdx::vector_aligned);
+      store_history(xi, xi_of, k, m);
     }
 
     // ConstantRolling::moment: 0 where omega_rel == 0, else -copysign(mu_r R* |F_n|, omega_rel)
     V m_roll = zero;
-    if constexpr (kRolling) {
+    if constexpr (kRolling == LaneRolling::constant) {
       const V omega_rel = wi - wj;
       const V r_eff = ri * rj / (ri + rj);
       const V moment = -stdx::copysign(mu_r * r_eff * stdx::abs(f_n), omega_rel);
       stdx::where(omega_rel != zero, m_roll) = moment;
+    }
+    // EpsdRolling::moment: the spring on the accumulated rotation and its dashpot, or, past the
+    // cap mu_r R* |F_n|, the cap with the rotation scaled back (the cap's division only where
+    // some lane reaches it)
+    if constexpr (kEpsd) {
+      const V omega_rel = wi - wj;
+      const V r_eff = ri * rj / (ri + rj);
+      const V k_r = k_roll * r_eff * r_eff;
+      V rot = load_history(rot_of, k, m);
+      rot = rot + omega_rel * dt;
+      const V limit = mu_r * r_eff * stdx::abs(f_n);
+      const V spring = -k_r * rot;
+      const V inertia_eff = one / (gather(a.inv_i, io) + gather(a.inv_i, jo));
+      m_roll = spring - two * roll_damping * stdx::sqrt(k_r * inertia_eff) * omega_rel;
+      const Mask capped = touching && (stdx::abs(spring) > limit);
+      if (stdx::any_of(capped)) {
+        V back = zero;
+        stdx::where(k_r > zero, back) = stdx::copysign(limit / k_r, rot);
+        stdx::where(capped, rot) = back;
+        stdx::where(capped, m_roll) = stdx::copysign(limit, spring);
+      }
+      stdx::where(!touching, rot) = zero;  // a contact's history ends with it
+      store_history(rot, rot_of, k, m);
     }
 
     // PairKernel::operator(): force on j = f_n n + f_t t, t = (-n_y, n_x); +0 where apart (see
@@ -157,9 +208,9 @@ void lane_loads(const LaneArgs& a, Window& w, std::size_t m) {
 }
 
 // The window's pairs [c0, c0 + m) of particles [first, last) (or, for a particle with more pairs
-// than a window, a part of its own): owners, partners and histories in, loads in lanes,
-// histories out.
-template <bool kFriction, bool kRolling, bool kDamping, bool kUniform>
+// than a window, a part of its own): owners and partners in, then loads in lanes, the histories
+// updated where they are stored.
+template <bool kFriction, LaneRolling kRolling, bool kDamping, bool kUniform>
 void fill_and_compute(const LaneArgs& a, Window& w, std::size_t first, std::size_t last, std::size_t c0, std::size_t m) {
   // owner[k] = first + (particles after `first` whose pairs start at or before k): a running
   // sum, without a branch per pair
@@ -171,17 +222,13 @@ void fill_and_compute(const LaneArgs& a, Window& w, std::size_t first, std::size
     w.owner[k] = owner;
     w.partner[k] = a.partner[c0 + k];
   }
-  if constexpr (kFriction)
-    for (std::size_t k = 0; k < m; ++k) w.xi[k] = a.xi[c0 + k];
   const std::size_t padded = (m + kLanes - 1) / kLanes * kLanes;
   for (std::size_t k = m; k < padded; ++k) {  // copies of a real pair, never summed
     w.owner[k] = w.owner[0];
     w.partner[k] = w.partner[0];
-    if constexpr (kFriction) w.xi[k] = 0.0;
   }
-  lane_loads<kFriction, kRolling, kDamping, kUniform>(a, w, padded);
-  if constexpr (kFriction)
-    for (std::size_t k = 0; k < m; ++k) a.xi[c0 + k] = w.xi[k];
+  lane_loads<kFriction, kRolling, kDamping, kUniform>(a, w, kFriction ? a.xi + c0 : nullptr,
+                                                      kRolling == LaneRolling::epsd ? a.rot + c0 : nullptr, m, padded);
 }
 
 // One block of particles [begin, end): the pairs' loads in lanes, a window of whole particles at
@@ -189,7 +236,7 @@ void fill_and_compute(const LaneArgs& a, Window& w, std::size_t first, std::size
 // order. A pair apart has loads +0 here where BlockPass skips it: the same bits, since no
 // accumulator is ever -0 (each starts at +0, and x + y is -0 only for x = y = -0) and x + 0 = x
 // for every other x, and x - 0 = x for all.
-template <bool kFriction, bool kRolling, bool kDamping, bool kUniform>
+template <bool kFriction, LaneRolling kRolling, bool kDamping, bool kUniform>
 void block_pass(const LaneArgs& a, std::size_t begin, std::size_t end) {
   const std::uint32_t* __restrict off = a.offset;
   const std::uint32_t* __restrict split = a.split;
@@ -260,13 +307,13 @@ void block_pass(const LaneArgs& a, std::size_t begin, std::size_t end) {
   }
 }
 
-template <bool kFriction, bool kRolling, bool kDamping>
+template <bool kFriction, LaneRolling kRolling, bool kDamping>
 void with_uniform(const LaneArgs& a, bool uniform, std::size_t begin, std::size_t end) {
   if (uniform) block_pass<kFriction, kRolling, kDamping, true>(a, begin, end);
   else block_pass<kFriction, kRolling, kDamping, false>(a, begin, end);
 }
 
-template <bool kFriction, bool kRolling>
+template <bool kFriction, LaneRolling kRolling>
 void with_damping(const LaneArgs& a, LaneLaw law, std::size_t begin, std::size_t end) {
   if (law.damping) with_uniform<kFriction, kRolling, true>(a, law.uniform, begin, end);
   else with_uniform<kFriction, kRolling, false>(a, law.uniform, begin, end);
@@ -275,13 +322,15 @@ void with_damping(const LaneArgs& a, LaneLaw law, std::size_t begin, std::size_t
 }  // namespace
 
 void DSSI_LANES_ENTRY(const LaneArgs& a, LaneLaw law, std::size_t begin, std::size_t end) {
-  if (law.friction) {
-    if (law.rolling) with_damping<true, true>(a, law, begin, end);
-    else with_damping<true, false>(a, law, begin, end);
-  } else {
-    if (law.rolling) with_damping<false, true>(a, law, begin, end);
-    else with_damping<false, false>(a, law, begin, end);
-  }
+  const auto with_rolling = [&]<bool kFriction>() {
+    switch (law.rolling) {
+      case LaneRolling::none: with_damping<kFriction, LaneRolling::none>(a, law, begin, end); break;
+      case LaneRolling::constant: with_damping<kFriction, LaneRolling::constant>(a, law, begin, end); break;
+      case LaneRolling::epsd: with_damping<kFriction, LaneRolling::epsd>(a, law, begin, end); break;
+    }
+  };
+  if (law.friction) with_rolling.template operator()<true>();
+  else with_rolling.template operator()<false>();
 }
 
 }  // namespace dssi::pair_lanes

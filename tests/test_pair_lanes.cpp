@@ -12,26 +12,31 @@ using namespace dssi;
 
 namespace {
 
-// the particles' state and the pairs' tangential history
+// the particles' state and the pairs' tangential and rolling histories
 std::uint64_t state_hash(const World& w) {
   std::uint64_t h = test::state_hash(w.particles());
   test::fnv_mix(h, w.contacts().tangential);
+  test::fnv_mix(h, w.contacts().rolling);
   return h;
 }
 
 struct LawCase {
-  bool friction, rolling, damping, uniform;
+  bool friction = false;
+  test::RollingModel rolling = test::RollingModel::none;
+  bool damping = false, uniform = false;
   [[nodiscard]] std::string name() const {
     std::string n = friction ? "friction" : "frictionless";
-    if (rolling) n += " + constant rolling";
+    if (rolling == test::RollingModel::constant) n += " + constant rolling";
+    if (rolling == test::RollingModel::epsd) n += " + EPSD rolling";
     n += damping ? ", damped" : ", undamped";
     n += uniform ? ", one material" : ", two materials";
     return n;
   }
 };
 
-// Polydisperse soil thrown about at 0.5 m/s in a box of fixed disks: impacts, sliding, spin from
-// rest (omega_rel exactly 0 at first touch), list rebuilds, pairs across the force pass's blocks.
+// Polydisperse soil thrown about at 0.5 m/s in a box of fixed disks, every other column spinning:
+// impacts, sliding, spin from rest (omega_rel exactly 0 at first touch), list rebuilds, pairs
+// across the force pass's blocks.
 Scene lane_bed(const LawCase& c) {
   test::MaterialSpec soil;
   soil.k_n = 1e6;
@@ -39,15 +44,21 @@ Scene lane_bed(const LawCase& c) {
   soil.k_t = c.friction ? 2.5e5 : 0;
   soil.c_t = c.friction && c.damping ? 10 : 0;
   soil.mu_t = c.friction ? 0.3 : 0;
-  soil.mu_r = c.rolling ? 0.1 : 0;
-  soil.rolling = c.rolling ? test::RollingModel::constant : test::RollingModel::none;
+  const bool rolling = c.rolling != test::RollingModel::none;
+  soil.mu_r = rolling ? 0.1 : 0;
+  soil.rolling = c.rolling;
   test::MaterialSpec wall = soil;
   if (!c.uniform) {  // other parameters on the wall, so that the pairs' parameters are gathered
     wall.k_n = 3e6;
     if (c.friction) wall.mu_t = 0.5;
-    if (c.rolling) wall.mu_r = 0.05;
+    if (rolling) wall.mu_r = 0.05;
   }
   Scene s = test::empty_scene(2e-5, {test::material(soil, "soil"), test::material(wall, "wall")});
+  if (c.rolling == test::RollingModel::epsd) {  // a rolling spring without friction too, and its cap reached
+    s.materials[0].keys.set("k_roll", 2e5);
+    s.materials[1].keys.set("k_roll", c.uniform ? 2e5 : 6e5);
+    if (!c.uniform) s.materials[1].keys.set("rolling_damping_ratio", 0.1);
+  }
   s.groups = {"soil", "wall"};
   s.gravity = {0, -9.81};
   s.skin = 0.001;
@@ -66,6 +77,7 @@ Scene lane_bed(const LawCase& c) {
       auto d = test::disk(s, 2.05 * r * (col + 1) + 0.2 * r * u(rng), 2.05 * r * (row + 1.5), r * (0.8 + 0.15 * u(rng)));
       d.vx = 0.5 * u(rng);
       d.vy = 0.5 * u(rng);
+      if (col % 2 == 1) d.omega = 50 * u(rng);  // spin without friction too; the even columns start still
       s.particles.add(d);
     }
   return s;
@@ -77,8 +89,9 @@ TEST_CASE("the lane kernels run every covered law to the scalar kernel's bits at
   const PairLanes widths[] = {PairLanes::sse2, PairLanes::avx2, PairLanes::avx512};
   const int steps = 1200;
   int compared = 0;
-  for (int bits = 0; bits < 16; ++bits) {
-    const LawCase c{(bits & 1) != 0, (bits & 2) != 0, (bits & 4) != 0, (bits & 8) != 0};
+  const test::RollingModel rolling[] = {test::RollingModel::none, test::RollingModel::constant, test::RollingModel::epsd};
+  for (int bits = 0; bits < 24; ++bits) {
+    const LawCase c{(bits & 1) != 0, rolling[bits / 8], (bits & 2) != 0, (bits & 4) != 0};
     CAPTURE(c.name());
     const Scene s = lane_bed(c);
     REQUIRE(s.particles.size() >= kMinParallelItems);  // the parallel loop, several blocks
@@ -100,23 +113,23 @@ TEST_CASE("the lane kernels run every covered law to the scalar kernel's bits at
       ++compared;
     }
   }
-  CHECK(compared >= 16);  // at least the SSE2 lanes, which every x86-64 CPU has
+  CHECK(compared >= 24);  // at least the SSE2 lanes, which every x86-64 CPU has
 }
 
 TEST_CASE("a world starts scalar - and laws the lanes do not cover stay scalar when lanes are asked for") {
-  Scene s = lane_bed({true, true, true, false});
+  Scene s = lane_bed({true, test::RollingModel::epsd, true, false});
   CHECK(World(s, 1).pair_lanes() == PairLanes::scalar);
   {
     World w(s, 1);
     w.use_pair_lanes(PairLanes::sse2);
     CHECK(w.pair_lanes() == PairLanes::sse2);
   }
-  // EPSD rolling is not in the lanes
-  s.materials[0].model[contact::kRolling] = *contact::model_index(contact::kRolling, "epsd");
-  s.materials[1].model[contact::kRolling] = *contact::model_index(contact::kRolling, "epsd");
-  World epsd(s, 1);
-  epsd.use_pair_lanes(PairLanes::sse2);
-  CHECK(epsd.pair_lanes() == PairLanes::scalar);
+  // the Hertz normal is not in the lanes
+  s.materials[0] = test::hertz_material(1e8, 0.3, 0.5, 0.3, 2500, "soil");
+  s.materials[1] = test::hertz_material(1e8, 0.3, 0.5, 0.3, 2500, "wall");
+  World hertz(s, 1);
+  hertz.use_pair_lanes(PairLanes::sse2);
+  CHECK(hertz.pair_lanes() == PairLanes::scalar);
   const bool periodic_covered = select_lane_kernel(contact::Features{}, true, PairLanes::sse2) != nullptr;
   CHECK_FALSE(periodic_covered);  // nor periodic cells
 }
