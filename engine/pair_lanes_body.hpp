@@ -227,6 +227,14 @@ void fill_and_compute(const LaneArgs& a, Window& w, std::size_t first, std::size
     w.owner[k] = w.owner[0];
     w.partner[k] = w.partner[0];
   }
+  // the next window's histories and partners, about as many pairs on: streams the hardware's
+  // prefetchers lose among the particle arrays' (docs/performance.md, "The lanes take EPSD")
+  constexpr std::size_t kLine = 64 / sizeof(double);
+  if constexpr (kFriction)
+    for (std::size_t k = 0; k < m; k += kLine) __builtin_prefetch(a.xi + c0 + m + k, 1);
+  if constexpr (kRolling == LaneRolling::epsd)
+    for (std::size_t k = 0; k < m; k += kLine) __builtin_prefetch(a.rot + c0 + m + k, 1);
+  for (std::size_t k = 0; k < m; k += 2 * kLine) __builtin_prefetch(a.partner + c0 + m + k, 0);
   lane_loads<kFriction, kRolling, kDamping, kUniform>(a, w, kFriction ? a.xi + c0 : nullptr,
                                                       kRolling == LaneRolling::epsd ? a.rot + c0 : nullptr, m, padded);
 }
