@@ -363,6 +363,7 @@ void World::use_pair_lanes(PairLanes lanes) {
   contact_kernel_ = lane_kernel ? lane_kernel : select_contact_kernel(features_, cell_.any());
   lanes_ = lane_kernel ? lanes : PairLanes::scalar;
   lane_kernel_ = nullptr;
+  lanes_eligible_ = false;
   in_lanes_ = lane_kernel != nullptr;
 }
 
@@ -370,21 +371,26 @@ void World::use_pair_lanes_where_they_pay(PairLanes lanes) {
   // (physics whose lanes pay on no list stays scalar)
   lane_kernel_ = lanes_pay(features_, 1.0) ? select_lane_kernel(features_, cell_.any(), lanes) : nullptr;
   lanes_ = lane_kernel_ ? lanes : PairLanes::scalar;
+  scalar_kernel_ = select_contact_kernel(features_, cell_.any());
+  lanes_eligible_ = false;
   choose_lanes();
 }
 
-// At each list's build: the kernel is a pure function of the state, so the choice can change
-// mid-run without changing a bit.
+// At each list's build: whether the lanes may pay on it; step() then runs the kernel the trial
+// says. Either kernel is the same function of the state, so the choice can change mid-run
+// without changing a bit.
 void World::choose_lanes() {
   if (!lane_kernel_) return;
-  in_lanes_ = lanes_pay(features_, touching_share(p_, list_, threads_));
-  contact_kernel_ = in_lanes_ ? lane_kernel_ : select_contact_kernel(features_, cell_.any());
+  const bool eligible = lanes_pay(features_, touching_share(p_, list_, threads_));
+  if (eligible && !lanes_eligible_) lane_trial_.restart();
+  lanes_eligible_ = eligible;
 }
 
 void World::use_generic_kernel() {
   contact_kernel_ = generic_contact_kernel(cell_.any());
   lanes_ = PairLanes::scalar;
   lane_kernel_ = nullptr;
+  lanes_eligible_ = false;
   in_lanes_ = false;
   list_options_.tangential_history = list_options_.rolling_history = true;
   rebuild_contacts();
@@ -436,7 +442,13 @@ void World::step() {
   double t1 = omp_get_wtime();
   const bool periodic = cell_.any();
   if (scene_.energy) ledger_before_forces(ledger_, p_, table_, list_, bonds_, walls_, periodic ? &list_.cell : nullptr, dt, threads_);
+  if (lane_kernel_) {
+    in_lanes_ = lanes_eligible_ && lane_trial_.lanes_next();
+    contact_kernel_ = in_lanes_ ? lane_kernel_ : scalar_kernel_;
+  }
+  const double k0 = omp_get_wtime();
   contact_kernel_(p_, table_, list_, dt, threads_);
+  if (lanes_eligible_) lane_trial_.timed(omp_get_wtime() - k0, list_.size());
   lane_steps_ += in_lanes_ ? 1 : 0;
   if (!bonds_.empty()) compute_bond_forces(p_, table_, bonds_, dt, threads_, periodic ? &list_.cell : nullptr);
   // the bonds' share of the cell's stress, on the branches their forces were computed on

@@ -15,6 +15,7 @@
 #include "engine/contact_list.hpp"
 #include "engine/energy_ledger.hpp"
 #include "engine/forces.hpp"
+#include "engine/lane_trial.hpp"
 #include "engine/pair_lanes.hpp"
 #include "engine/parallel.hpp"
 #include "engine/scene.hpp"
@@ -109,19 +110,23 @@ class World {
   // physics, else the scalar kernel (engine/pair_lanes.hpp): the same bits either way. A world
   // starts scalar.
   void use_pair_lanes(PairLanes lanes);
-  // The same, but only on the contact lists where they pay (lanes_pay, decided at each list's
-  // build from the share of its pairs that touch); the scalar kernel on the others.
+  // The same, but only where they pay: on the contact lists where they may (lanes_pay, decided
+  // at each list's build from the share of its pairs that touch), and there only while they
+  // time faster than the scalar kernel (engine/lane_trial.hpp); the scalar kernel elsewhere.
   void use_pair_lanes_where_they_pay(PairLanes lanes);
   // The lanes the kernel runs in (where they pay, if so asked): scalar where none cover the
   // physics (or the generic kernel).
   [[nodiscard]] PairLanes pair_lanes() const { return lanes_; }
   // Steps whose contact kernel ran in lanes.
   [[nodiscard]] std::uint64_t lane_steps() const { return lane_steps_; }
+  // Where the lanes run where they pay: the timing trials between them and the scalar kernel.
+  [[nodiscard]] const LaneTrial& lane_trial() const { return lane_trial_; }
   // Whether some particle can turn; where none can, the update leaves rotation out (the same
   // bits: tests/test_turning.cpp).
   [[nodiscard]] bool turns() const { return turns_; }
   // Threads for the steps to come: any count gives the same bits, so this may change mid-run.
   void set_threads(int threads) {
+    if (threads != threads_) lane_trial_.restart();  // the faster kernel may be the other now
     threads_ = threads;
     list_options_.threads = threads;
   }
@@ -158,6 +163,9 @@ class World {
   ContactForceFn contact_kernel_ = nullptr;
   PairLanes lanes_ = PairLanes::scalar;
   ContactForceFn lane_kernel_ = nullptr;  // where use_pair_lanes_where_they_pay found one
+  ContactForceFn scalar_kernel_ = nullptr;  // and the kernel it runs where they do not pay
+  bool lanes_eligible_ = false;           // lanes_pay says the lanes may pay on this list
+  LaneTrial lane_trial_;                  // and this says whether they do
   bool in_lanes_ = false;                 // contact_kernel_ is a lane kernel
   std::uint64_t lane_steps_ = 0;
   GroupIndex groups_;

@@ -24,6 +24,7 @@ add_executable(dssi_tests
   test_hertz.cpp
   test_walls.cpp
   test_spatial_order.cpp
+  test_lane_trial.cpp
   test_pair_lanes.cpp
   test_energy.cpp
   test_periodic.cpp

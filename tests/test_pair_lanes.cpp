@@ -208,3 +208,18 @@ TEST_CASE("lanes where they pay: on for dense lists only - and the scalar kernel
     CHECK(state_hash(w) == expected);
   }
 }
+
+TEST_CASE("where the lanes may pay the world times them against the scalar kernel - again when its thread count changes") {
+  World w(bursting_patch(), 1);
+  w.use_pair_lanes_where_they_pay(widest_pair_lanes());
+  REQUIRE(w.pair_lanes() != PairLanes::scalar);
+  CHECK(w.lane_trial().trials() == 0);
+  w.run(2 * LaneTrial::kWindow);  // the packed patch: a window on each kernel
+  CHECK(w.lane_trial().trials() == 1);
+  CHECK(w.lane_steps() >= static_cast<std::uint64_t>(LaneTrial::kWindow));
+  w.run(2 * LaneTrial::kWindow);  // held
+  CHECK(w.lane_trial().trials() == 1);
+  w.set_threads(2);
+  w.run(2 * LaneTrial::kWindow);
+  CHECK(w.lane_trial().trials() == 2);
+}

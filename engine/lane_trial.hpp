@@ -1,0 +1,70 @@
+#pragma once
+// Whether the SIMD lanes or the scalar contact kernel is faster here, found by timing both.
+//
+// Where the lanes pay depends on the caches, not only on the bed: they load a window of pairs
+// at once, which hides misses, but they compute every listed pair, touching or not. On one
+// thread of a Zen 4 core they ran the 10^4-disk full-physics bed 1.8x faster than the scalar
+// kernel (its arrays overflow the core's L2) and a 1,474-disk study bed at 0.85x (it fits)
+// (docs/performance.md, "The lanes take EPSD rolling"). No size rule carries from one CPU or
+// thread count to another, so the world measures: both kernels give the same bits, so which
+// one runs moves only the speed.
+//
+// A trial times kWindow steps with each kernel, scalar first, and compares the medians of the
+// kernel's time per listed pair (the median, so that one step the OS interrupted does not
+// decide); the faster then runs for kHold steps, and a new trial starts. The caller starts one
+// whenever the lanes become eligible again or the thread count changes.
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+namespace dssi {
+
+class LaneTrial {
+ public:
+  static constexpr int kWindow = 16;
+  static constexpr std::uint64_t kHold = 4000;
+
+  // Whether the next step runs in lanes.
+  [[nodiscard]] bool lanes_next() const { return phase_ == Phase::hold ? chosen_lanes_ : phase_ == Phase::lanes; }
+  // After a step run as lanes_next() said: the contact kernel's time (s) and the pairs listed.
+  void timed(double seconds, std::size_t pairs) {
+    const double per_pair = pairs > 0 ? seconds / static_cast<double>(pairs) : seconds;
+    switch (phase_) {
+      case Phase::scalar:
+        scalar_[static_cast<std::size_t>(done_++)] = per_pair;
+        if (done_ == kWindow) phase_ = Phase::lanes, done_ = 0;
+        break;
+      case Phase::lanes:
+        lanes_[static_cast<std::size_t>(done_++)] = per_pair;
+        if (done_ == kWindow) {
+          chosen_lanes_ = median(lanes_) < median(scalar_);
+          phase_ = Phase::hold, done_ = 0, held_ = 0;
+          ++trials_;
+        }
+        break;
+      case Phase::hold:
+        if (++held_ >= kHold) restart();
+        break;
+    }
+  }
+  // A new trial from the next step.
+  void restart() { phase_ = Phase::scalar, done_ = 0, held_ = 0; }
+  // Trials finished, and whether the last chose the lanes.
+  [[nodiscard]] std::uint64_t trials() const { return trials_; }
+  [[nodiscard]] bool chose_lanes() const { return chosen_lanes_; }
+
+ private:
+  enum class Phase { scalar, lanes, hold };
+  static double median(std::array<double, kWindow> v) {
+    std::nth_element(v.begin(), v.begin() + kWindow / 2, v.end());
+    return v[kWindow / 2];
+  }
+  Phase phase_ = Phase::scalar;
+  int done_ = 0;
+  std::uint64_t held_ = 0, trials_ = 0;
+  bool chosen_lanes_ = false;
+  std::array<double, kWindow> scalar_{}, lanes_{};
+};
+
+}  // namespace dssi
