@@ -154,11 +154,7 @@ bool cpu_has_pair_lanes(PairLanes lanes) {
   return false;
 }
 
-bool lanes_pay(const contact::Features& f, double touching_share) {
-  const bool friction = !f.mixed(contact::kTangential) &&
-                        f.only(contact::kTangential) == model_index<contact::LinearTangential, contact::TangentialModels>();
-  return friction && touching_share >= kLaneTouchingShare;
-}
+bool lanes_may_pay(double touching_share) { return touching_share >= kLaneTouchingShare; }
 
 double touching_share(const Particles& p, const ContactList& list, int threads) {
   const std::size_t m = list.size();

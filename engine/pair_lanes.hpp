@@ -14,7 +14,7 @@
 // scalar kernel with the Coulomb spring on a list most of whose pairs touch (a settled bed:
 // 1.3x on the benchmark's), and slower where most are apart (a falling or loose bed: 0.8x).
 // Worlds start scalar; World::use_pair_lanes runs them on every step, and
-// World::use_pair_lanes_where_they_pay (`dssi run`'s default) on the lists where lanes_pay, and
+// World::use_pair_lanes_where_they_pay (`dssi run`'s default) on the lists where lanes_may_pay, and
 // there while they time faster than the scalar kernel (engine/lane_trial.hpp): the lanes hide
 // cache misses, so they lose where the scene fits in a core's cache.
 //
@@ -53,9 +53,9 @@ ContactForceFn select_lane_kernel(const contact::Features& f, bool periodic, Pai
 // (measured crossing between 0.29 and 0.52 with friction, docs/performance.md): 0.5 keeps the
 // lanes off where they were not measured faster.
 inline constexpr double kLaneTouchingShare = 0.5;
-// Whether the lanes pay for this physics on a list of which `touching_share` of the pairs touch:
-// only with the Coulomb spring (without it they gained at most 1.05x on the densest bed).
-bool lanes_pay(const contact::Features& f, double touching_share);
+// Whether the lanes may pay on a list of which `touching_share` of the pairs touch, for any law
+// they cover; whether they do depends on the caches, and World times it (engine/lane_trial.hpp).
+bool lanes_may_pay(double touching_share);
 // The share of the list's pairs whose disks touch now, 0 for no pairs (for_each_touching's
 // test; a count, so the same on any number of threads).
 double touching_share(const Particles& p, const ContactList& list, int threads = 1);

@@ -368,8 +368,7 @@ void World::use_pair_lanes(PairLanes lanes) {
 }
 
 void World::use_pair_lanes_where_they_pay(PairLanes lanes) {
-  // (physics whose lanes pay on no list stays scalar)
-  lane_kernel_ = lanes_pay(features_, 1.0) ? select_lane_kernel(features_, cell_.any(), lanes) : nullptr;
+  lane_kernel_ = select_lane_kernel(features_, cell_.any(), lanes);
   lanes_ = lane_kernel_ ? lanes : PairLanes::scalar;
   scalar_kernel_ = select_contact_kernel(features_, cell_.any());
   lanes_eligible_ = false;
@@ -381,7 +380,7 @@ void World::use_pair_lanes_where_they_pay(PairLanes lanes) {
 // without changing a bit.
 void World::choose_lanes() {
   if (!lane_kernel_) return;
-  const bool eligible = lanes_pay(features_, touching_share(p_, list_, threads_));
+  const bool eligible = lanes_may_pay(touching_share(p_, list_, threads_));
   if (eligible && !lanes_eligible_) lane_trial_.restart();
   lanes_eligible_ = eligible;
 }

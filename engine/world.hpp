@@ -110,7 +110,7 @@ class World {
   // physics, else the scalar kernel (engine/pair_lanes.hpp): the same bits either way. A world
   // starts scalar.
   void use_pair_lanes(PairLanes lanes);
-  // The same, but only where they pay: on the contact lists where they may (lanes_pay, decided
+  // The same, but only where they pay: on the contact lists where they may (lanes_may_pay, decided
   // at each list's build from the share of its pairs that touch), and there only while they
   // time faster than the scalar kernel (engine/lane_trial.hpp); the scalar kernel elsewhere.
   void use_pair_lanes_where_they_pay(PairLanes lanes);
@@ -164,7 +164,7 @@ class World {
   PairLanes lanes_ = PairLanes::scalar;
   ContactForceFn lane_kernel_ = nullptr;  // where use_pair_lanes_where_they_pay found one
   ContactForceFn scalar_kernel_ = nullptr;  // and the kernel it runs where they do not pay
-  bool lanes_eligible_ = false;           // lanes_pay says the lanes may pay on this list
+  bool lanes_eligible_ = false;           // lanes_may_pay says the lanes may pay on this list
   LaneTrial lane_trial_;                  // and this says whether they do
   bool in_lanes_ = false;                 // contact_kernel_ is a lane kernel
   std::uint64_t lane_steps_ = 0;

@@ -181,14 +181,8 @@ TEST_CASE("the share of touching pairs the lanes are chosen by counts the pairs 
 TEST_CASE("lanes where they pay: on for dense lists only - and the scalar kernel's bits on 1 and 2 threads") {
   const Scene s = bursting_patch();
   REQUIRE(s.particles.size() >= kMinParallelItems);  // the parallel loop, several blocks
-  contact::Features frictionless = World(s, 1).features();
-  CHECK(lanes_pay(World(s, 1).features(), kLaneTouchingShare));
-  CHECK_FALSE(lanes_pay(World(s, 1).features(), 0.49));
-  frictionless.models[contact::kTangential] = 0;  // no pair runs a tangential model
-  CHECK_FALSE(lanes_pay(frictionless, 1.0));  // only the Coulomb spring's lanes pay
-  World without_friction(bursting_patch(false), 1);
-  without_friction.use_pair_lanes_where_they_pay(widest_pair_lanes());
-  CHECK(without_friction.pair_lanes() == PairLanes::scalar);
+  CHECK(lanes_may_pay(kLaneTouchingShare));
+  CHECK_FALSE(lanes_may_pay(0.49));
 
   const int steps = 1000;
   World scalar(s, 1);
@@ -203,10 +197,16 @@ TEST_CASE("lanes where they pay: on for dense lists only - and the scalar kernel
     w.use_pair_lanes_where_they_pay(widest);
     REQUIRE(w.pair_lanes() == widest);
     w.run(steps);
-    CHECK(w.lane_steps() > 0);      // the packed patch, in lanes
+    CHECK(w.lane_steps() > 0);      // the packed patch, in lanes (at least for its trial)
     CHECK(w.lane_steps() < steps);  // the burst one, not
     CHECK(state_hash(w) == expected);
   }
+  // without friction the same: any law the lanes cover
+  World without_friction(bursting_patch(false), 1);
+  without_friction.use_pair_lanes_where_they_pay(widest);
+  CHECK(without_friction.pair_lanes() == widest);
+  without_friction.run(2 * LaneTrial::kWindow);
+  CHECK(without_friction.lane_steps() == static_cast<std::uint64_t>(LaneTrial::kWindow));
 }
 
 TEST_CASE("where the lanes may pay the world times them against the scalar kernel - again when its thread count changes") {
