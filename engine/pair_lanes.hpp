@@ -14,9 +14,9 @@
 // scalar kernel with the Coulomb spring on a list most of whose pairs touch (a settled bed:
 // 1.3x on the benchmark's), and slower where most are apart (a falling or loose bed: 0.8x).
 // Worlds start scalar; World::use_pair_lanes runs them on every step, and
-// World::use_pair_lanes_where_they_pay (`dssi run`'s default) on the lists where lanes_may_pay, and
-// there while they time faster than the scalar kernel (engine/lane_trial.hpp): the lanes hide
-// cache misses, so they lose where the scene fits in a core's cache.
+// World::use_pair_lanes_where_they_pay (`dssi run`'s default) on the lists where lanes_may_pay,
+// and there while they time faster than the scalar kernel (engine/lane_trial.hpp): the lanes
+// hide cache misses, so they lose where the scene fits in a core's cache.
 //
 // The lanes are compiled three times, for x86-64 (SSE2, 2 lanes), x86-64-v3 (AVX2, 4) and
 // x86-64-v4 (AVX-512, 8), and chosen at run time from what the CPU has; the rest of the

@@ -2,8 +2,9 @@
 // with DSSI_LANES_ENTRY naming the entry. Everything here has internal linkage (see
 // pair_lanes_args.hpp for why), and each pair's arithmetic repeats the scalar kernel's,
 // operation for operation: LinearNormal::force, coulomb_spring, ConstantRolling::moment,
-// EpsdRolling::moment and PairKernel::operator() (engine/contact/, engine/pair_pass.hpp). A change to one of those must be
-// made here too; tests/test_pair_lanes.cpp compares the two bit for bit on every variant.
+// EpsdRolling::moment and PairKernel::operator() (engine/contact/, engine/pair_pass.hpp). A
+// change to one of those must be made here too; tests/test_pair_lanes.cpp compares the two bit
+// for bit on every variant.
 // GCC 12's AVX-512 sqrt intrinsic passes an unset vector as its unused pass-through operand and
 // warns about it at every inlined sqrt (libstdc++'s header, not this code)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"

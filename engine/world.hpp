@@ -110,9 +110,9 @@ class World {
   // physics, else the scalar kernel (engine/pair_lanes.hpp): the same bits either way. A world
   // starts scalar.
   void use_pair_lanes(PairLanes lanes);
-  // The same, but only where they pay: on the contact lists where they may (lanes_may_pay, decided
-  // at each list's build from the share of its pairs that touch), and there only while they
-  // time faster than the scalar kernel (engine/lane_trial.hpp); the scalar kernel elsewhere.
+  // The same, but only where they pay: on the contact lists where they may (lanes_may_pay,
+  // decided at each list's build from the share of its pairs that touch), and there only while
+  // they time faster than the scalar kernel (engine/lane_trial.hpp); the scalar kernel elsewhere.
   void use_pair_lanes_where_they_pay(PairLanes lanes);
   // The lanes the kernel runs in (where they pay, if so asked): scalar where none cover the
   // physics (or the generic kernel).
