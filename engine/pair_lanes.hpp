@@ -49,10 +49,10 @@ bool cpu_has_pair_lanes(PairLanes lanes);
 // a Mixed slot, periodic cells) or the CPU lacks them; the caller then keeps the scalar kernel.
 ContactForceFn select_lane_kernel(const contact::Features& f, bool periodic, PairLanes lanes);
 
-// Below this share of touching pairs in a list, the lanes are slower than the scalar kernel
-// (measured crossing between 0.29 and 0.52 with friction, docs/performance.md): 0.5 keeps the
-// lanes off where they were not measured faster.
-inline constexpr double kLaneTouchingShare = 0.5;
+// Below this share of touching pairs in a list the lanes were slower than the scalar kernel in
+// every law and on every machine measured (0.64-0.84x at 0.19-0.23; at 0.29 0.70-0.92x, at 0.52
+// 0.85-1.50x: docs/performance.md), so no trial is run there; above it the trial decides.
+inline constexpr double kLaneTouchingShare = 0.25;
 // Whether the lanes may pay on a list of which `touching_share` of the pairs touch, for any law
 // they cover; whether they do depends on the caches, and World times it (engine/lane_trial.hpp).
 bool lanes_may_pay(double touching_share);

@@ -371,18 +371,18 @@ void World::use_pair_lanes_where_they_pay(PairLanes lanes) {
   lane_kernel_ = select_lane_kernel(features_, cell_.any(), lanes);
   lanes_ = lane_kernel_ ? lanes : PairLanes::scalar;
   scalar_kernel_ = select_contact_kernel(features_, cell_.any());
-  lanes_eligible_ = false;
+  lane_trial_.restart();
   choose_lanes();
 }
 
 // At each list's build: whether the lanes may pay on it; step() then runs the kernel the trial
-// says. Either kernel is the same function of the state, so the choice can change mid-run
-// without changing a bit.
+// says. The trial goes on where it was when a list falls below the share and the next rises
+// above it again: a bed hovering at the share would otherwise start one at every other build.
+// Either kernel is the same function of the state, so the choice can change mid-run without
+// changing a bit.
 void World::choose_lanes() {
   if (!lane_kernel_) return;
-  const bool eligible = lanes_may_pay(touching_share(p_, list_, threads_));
-  if (eligible && !lanes_eligible_) lane_trial_.restart();
-  lanes_eligible_ = eligible;
+  lanes_eligible_ = lanes_may_pay(touching_share(p_, list_, threads_));
 }
 
 void World::use_generic_kernel() {

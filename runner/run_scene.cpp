@@ -414,7 +414,7 @@ RunOutcome run(RunSpec spec, const RunOptions& opt, const Checkpoint* resume) {
               "contact kernel in {} lanes{}",
               spec.name, w.particles().size(), w.contacts().size(), w.bonds().size(), w.dt(),
               w.dt() / w.critical_step().dt, spec.steps, threads, pair_lanes_name(w.pair_lanes()),
-              lanes_where_they_pay && w.pair_lanes() != PairLanes::scalar ? " on lists where at least half the pairs touch, else scalar" : "");
+              lanes_where_they_pay && w.pair_lanes() != PairLanes::scalar ? " where they time faster, else scalar" : "");
     std::optional<SeriesRecorder> recorder;
     if (resume) recorder.emplace(spec, opt.out / "series.csv", earlier_series, resume->progress.series_rows);
     else recorder.emplace(spec, w, opt.out / "series.csv");

@@ -182,7 +182,7 @@ TEST_CASE("lanes where they pay: on for dense lists only - and the scalar kernel
   const Scene s = bursting_patch();
   REQUIRE(s.particles.size() >= kMinParallelItems);  // the parallel loop, several blocks
   CHECK(lanes_may_pay(kLaneTouchingShare));
-  CHECK_FALSE(lanes_may_pay(0.49));
+  CHECK_FALSE(lanes_may_pay(0.24));
 
   const int steps = 1000;
   World scalar(s, 1);
