@@ -12,7 +12,7 @@
 // A trial times kWindow steps with each kernel, scalar first, and compares the medians of the
 // kernel's time per listed pair (the median, so that one step the OS interrupted does not
 // decide); the faster then runs for kHold steps, and a new trial starts. Only the steps where
-// the lanes may run count; the caller starts a trial afresh when the thread count changes.
+// the lanes may run count. World keeps one trial per thread count.
 #include <algorithm>
 #include <array>
 #include <cstddef>

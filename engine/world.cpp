@@ -371,7 +371,7 @@ void World::use_pair_lanes_where_they_pay(PairLanes lanes) {
   lane_kernel_ = select_lane_kernel(features_, cell_.any(), lanes);
   lanes_ = lane_kernel_ ? lanes : PairLanes::scalar;
   scalar_kernel_ = select_contact_kernel(features_, cell_.any());
-  lane_trial_.restart();
+  lane_trials_.clear();
   choose_lanes();
 }
 
@@ -383,6 +383,20 @@ void World::use_pair_lanes_where_they_pay(PairLanes lanes) {
 void World::choose_lanes() {
   if (!lane_kernel_) return;
   lanes_eligible_ = lanes_may_pay(touching_share(p_, list_, threads_));
+}
+
+LaneTrial& World::lane_trial_here() {
+  // a runner's thread tuner moves between counts (runner/thread_tuner.hpp): each keeps its own
+  // choice, so a window at the other count times the kernel that count runs, not a trial
+  const auto t = static_cast<std::size_t>(thread_count(threads_));
+  if (lane_trials_.size() <= t) lane_trials_.resize(t + 1);
+  return lane_trials_[t];
+}
+
+const LaneTrial& World::lane_trial() const {
+  static const LaneTrial kNotYet;
+  const auto t = static_cast<std::size_t>(thread_count(threads_));
+  return t < lane_trials_.size() ? lane_trials_[t] : kNotYet;
 }
 
 void World::use_generic_kernel() {
@@ -442,12 +456,12 @@ void World::step() {
   const bool periodic = cell_.any();
   if (scene_.energy) ledger_before_forces(ledger_, p_, table_, list_, bonds_, walls_, periodic ? &list_.cell : nullptr, dt, threads_);
   if (lane_kernel_) {
-    in_lanes_ = lanes_eligible_ && lane_trial_.lanes_next();
+    in_lanes_ = lanes_eligible_ && lane_trial_here().lanes_next();
     contact_kernel_ = in_lanes_ ? lane_kernel_ : scalar_kernel_;
   }
   const double k0 = omp_get_wtime();
   contact_kernel_(p_, table_, list_, dt, threads_);
-  if (lanes_eligible_) lane_trial_.timed(omp_get_wtime() - k0, list_.size());
+  if (lanes_eligible_) lane_trial_here().timed(omp_get_wtime() - k0, list_.size());
   lane_steps_ += in_lanes_ ? 1 : 0;
   if (!bonds_.empty()) compute_bond_forces(p_, table_, bonds_, dt, threads_, periodic ? &list_.cell : nullptr);
   // the bonds' share of the cell's stress, on the branches their forces were computed on

@@ -119,14 +119,14 @@ class World {
   [[nodiscard]] PairLanes pair_lanes() const { return lanes_; }
   // Steps whose contact kernel ran in lanes.
   [[nodiscard]] std::uint64_t lane_steps() const { return lane_steps_; }
-  // Where the lanes run where they pay: the timing trials between them and the scalar kernel.
-  [[nodiscard]] const LaneTrial& lane_trial() const { return lane_trial_; }
+  // Where the lanes run where they pay: the timing trials between them and the scalar kernel at
+  // the present thread count (each count has its own: the faster kernel may differ).
+  [[nodiscard]] const LaneTrial& lane_trial() const;
   // Whether some particle can turn; where none can, the update leaves rotation out (the same
   // bits: tests/test_turning.cpp).
   [[nodiscard]] bool turns() const { return turns_; }
   // Threads for the steps to come: any count gives the same bits, so this may change mid-run.
   void set_threads(int threads) {
-    if (threads != threads_) lane_trial_.restart();  // the faster kernel may be the other now
     threads_ = threads;
     list_options_.threads = threads;
   }
@@ -136,6 +136,7 @@ class World {
  private:
   void rebuild_contacts();
   void choose_lanes();
+  LaneTrial& lane_trial_here();
   void sync_list_cell();
   void freeze_escaped();
   void restore_contact_history(const std::vector<SavedContact>& saved);
@@ -165,7 +166,7 @@ class World {
   ContactForceFn lane_kernel_ = nullptr;  // where use_pair_lanes_where_they_pay found one
   ContactForceFn scalar_kernel_ = nullptr;  // and the kernel it runs where they do not pay
   bool lanes_eligible_ = false;           // lanes_may_pay says the lanes may pay on this list
-  LaneTrial lane_trial_;                  // and this says whether they do
+  std::vector<LaneTrial> lane_trials_;    // and these say whether they do, by thread count
   bool in_lanes_ = false;                 // contact_kernel_ is a lane kernel
   std::uint64_t lane_steps_ = 0;
   GroupIndex groups_;

@@ -209,7 +209,7 @@ TEST_CASE("lanes where they pay: on for dense lists only - and the scalar kernel
   CHECK(without_friction.lane_steps() == static_cast<std::uint64_t>(LaneTrial::kWindow));
 }
 
-TEST_CASE("where the lanes may pay the world times them against the scalar kernel - again when its thread count changes") {
+TEST_CASE("where the lanes may pay the world times them against the scalar kernel - at each thread count on its own") {
   World w(bursting_patch(), 1);
   w.use_pair_lanes_where_they_pay(widest_pair_lanes());
   REQUIRE(w.pair_lanes() != PairLanes::scalar);
@@ -219,7 +219,14 @@ TEST_CASE("where the lanes may pay the world times them against the scalar kerne
   CHECK(w.lane_steps() >= static_cast<std::uint64_t>(LaneTrial::kWindow));
   w.run(2 * LaneTrial::kWindow);  // held
   CHECK(w.lane_trial().trials() == 1);
+  const bool chose_on_one = w.lane_trial().chose_lanes();
   w.set_threads(2);
+  CHECK(w.lane_trial().trials() == 0);  // two threads: a trial of their own
   w.run(2 * LaneTrial::kWindow);
-  CHECK(w.lane_trial().trials() == 2);
+  CHECK(w.lane_trial().trials() == 1);
+  w.set_threads(1);  // back to one: its choice still held, no new trial
+  const std::uint64_t before = w.lane_steps();
+  w.run(LaneTrial::kWindow);
+  CHECK(w.lane_trial().trials() == 1);
+  CHECK(w.lane_steps() - before == (chose_on_one ? static_cast<std::uint64_t>(LaneTrial::kWindow) : 0u));
 }
