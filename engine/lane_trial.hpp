@@ -9,10 +9,11 @@
 // thread count to another, so the world measures: both kernels give the same bits, so which
 // one runs moves only the speed.
 //
-// A trial times kWindow steps with each kernel, scalar first, and compares the medians of the
-// kernel's time per listed pair (the median, so that one step the OS interrupted does not
-// decide); the faster then runs for kHold steps, and a new trial starts. Only the steps where
-// the lanes may run count. World keeps one trial per thread count.
+// A trial times kWindow steps with each kernel, taking turns step by step (scalar first), so
+// that a change in the host's load between two halves cannot decide, and compares the medians
+// of the kernel's time per listed pair (the median, so that a few steps the OS interrupted do
+// not decide); the faster then runs for kHold steps, and a new trial starts. Only the steps
+// where the lanes may run count. World keeps one trial per thread count.
 #include <algorithm>
 #include <array>
 #include <cstddef>
@@ -26,42 +27,33 @@ class LaneTrial {
   static constexpr std::uint64_t kHold = 4000;
 
   // Whether the next step runs in lanes.
-  [[nodiscard]] bool lanes_next() const { return phase_ == Phase::hold ? chosen_lanes_ : phase_ == Phase::lanes; }
+  [[nodiscard]] bool lanes_next() const { return trying_ ? done_ % 2 == 1 : chosen_lanes_; }
   // After a step run as lanes_next() said: the contact kernel's time (s) and the pairs listed.
   void timed(double seconds, std::size_t pairs) {
     const double per_pair = pairs > 0 ? seconds / static_cast<double>(pairs) : seconds;
-    switch (phase_) {
-      case Phase::scalar:
-        scalar_[static_cast<std::size_t>(done_++)] = per_pair;
-        if (done_ == kWindow) phase_ = Phase::lanes, done_ = 0;
-        break;
-      case Phase::lanes:
-        lanes_[static_cast<std::size_t>(done_++)] = per_pair;
-        if (done_ == kWindow) {
-          chosen_lanes_ = median(lanes_) < median(scalar_);
-          phase_ = Phase::hold, done_ = 0, held_ = 0;
-          ++trials_;
-        }
-        break;
-      case Phase::hold:
-        if (++held_ >= kHold) restart();
-        break;
+    if (!trying_) {
+      if (++held_ >= kHold) restart();
+      return;
     }
+    (done_ % 2 == 1 ? lanes_ : scalar_)[static_cast<std::size_t>(done_ / 2)] = per_pair;
+    if (++done_ < 2 * kWindow) return;
+    chosen_lanes_ = median(lanes_) < median(scalar_);
+    trying_ = false, done_ = 0, held_ = 0;
+    ++trials_;
   }
   // A new trial from the next step.
-  void restart() { phase_ = Phase::scalar, done_ = 0, held_ = 0; }
+  void restart() { trying_ = true, done_ = 0, held_ = 0; }
   // Trials finished, and whether the last chose the lanes.
   [[nodiscard]] std::uint64_t trials() const { return trials_; }
   [[nodiscard]] bool chose_lanes() const { return chosen_lanes_; }
 
  private:
-  enum class Phase { scalar, lanes, hold };
   static double median(std::array<double, kWindow> v) {
     std::nth_element(v.begin(), v.begin() + kWindow / 2, v.end());
     return v[kWindow / 2];
   }
-  Phase phase_ = Phase::scalar;
-  int done_ = 0;
+  bool trying_ = true;
+  int done_ = 0;  // steps of this trial, the scalar kernel's even, the lanes' odd
   std::uint64_t held_ = 0, trials_ = 0;
   bool chosen_lanes_ = false;
   std::array<double, kWindow> scalar_{}, lanes_{};
