@@ -165,11 +165,14 @@ void lane_loads(const LaneArgs& a, Window& w, double* __restrict xi_of, double* 
       store_history(xi, xi_of, k, m);
     }
 
+    // contact::kinematics' rolling rate and radius, for either rolling model
+    V m_roll = zero, omega_rel = zero, r_eff = zero;
+    if constexpr (kRolling != LaneRolling::none) {
+      omega_rel = wi - wj;
+      r_eff = ri * rj / (ri + rj);
+    }
     // ConstantRolling::moment: 0 where omega_rel == 0, else -copysign(mu_r R* |F_n|, omega_rel)
-    V m_roll = zero;
     if constexpr (kRolling == LaneRolling::constant) {
-      const V omega_rel = wi - wj;
-      const V r_eff = ri * rj / (ri + rj);
       const V moment = -stdx::copysign(mu_r * r_eff * stdx::abs(f_n), omega_rel);
       stdx::where(omega_rel != zero, m_roll) = moment;
     }
@@ -177,8 +180,6 @@ void lane_loads(const LaneArgs& a, Window& w, double* __restrict xi_of, double* 
     // cap mu_r R* |F_n|, the cap with the rotation scaled back (the cap's division only where
     // some lane reaches it)
     if constexpr (kEpsd) {
-      const V omega_rel = wi - wj;
-      const V r_eff = ri * rj / (ri + rj);
       const V k_r = k_roll * r_eff * r_eff;
       V rot = load_history(rot_of, k, m);
       rot = rot + omega_rel * dt;

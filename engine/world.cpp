@@ -455,13 +455,15 @@ void World::step() {
   double t1 = omp_get_wtime();
   const bool periodic = cell_.any();
   if (scene_.energy) ledger_before_forces(ledger_, p_, table_, list_, bonds_, walls_, periodic ? &list_.cell : nullptr, dt, threads_);
+  // where the lanes may run, the trial says which kernel does, and times it
+  LaneTrial* const trial = lane_kernel_ && lanes_eligible_ ? &lane_trial_here() : nullptr;
   if (lane_kernel_) {
-    in_lanes_ = lanes_eligible_ && lane_trial_here().lanes_next();
+    in_lanes_ = trial && trial->lanes_next();
     contact_kernel_ = in_lanes_ ? lane_kernel_ : scalar_kernel_;
   }
-  const double k0 = omp_get_wtime();
+  const double k0 = trial ? omp_get_wtime() : 0.0;
   contact_kernel_(p_, table_, list_, dt, threads_);
-  if (lanes_eligible_) lane_trial_here().timed(omp_get_wtime() - k0, list_.size());
+  if (trial) trial->timed(omp_get_wtime() - k0, list_.size());
   lane_steps_ += in_lanes_ ? 1 : 0;
   if (!bonds_.empty()) compute_bond_forces(p_, table_, bonds_, dt, threads_, periodic ? &list_.cell : nullptr);
   // the bonds' share of the cell's stress, on the branches their forces were computed on
