@@ -75,6 +75,7 @@ template <bool kFriction, LaneRolling kRolling, bool kDamping, bool kUniform>
 void lane_loads(const LaneArgs& a, Window& w, double* __restrict xi_of, double* __restrict rot_of, std::size_t m,
                 std::size_t padded) {
   constexpr bool kEpsd = kRolling == LaneRolling::epsd;
+  constexpr bool kTorques = kFriction || kRolling != LaneRolling::none;
   const V zero(0.0);
   const V one(1.0);
   const V two(2.0);
@@ -99,7 +100,9 @@ void lane_loads(const LaneArgs& a, Window& w, double* __restrict xi_of, double* 
     if (stdx::none_of(touching)) {
       if constexpr (kFriction) store_history(zero, xi_of, k, m);
       if constexpr (kEpsd) store_history(zero, rot_of, k, m);
-      for (double* out : {w.fx, w.fy, w.ti, w.tj, w.touching}) zero.copy_to(out + k, stdx::vector_aligned);
+      for (double* out : {w.fx, w.fy, w.touching}) zero.copy_to(out + k, stdx::vector_aligned);
+      if constexpr (kTorques)
+        for (double* out : {w.ti, w.tj}) zero.copy_to(out + k, stdx::vector_aligned);
       continue;
     }
     V flag = zero;
@@ -200,12 +203,16 @@ void lane_loads(const LaneArgs& a, Window& w, double* __restrict xi_of, double* 
 
     // PairKernel::operator(): force on j = f_n n + f_t t, t = (-n_y, n_x); +0 where apart (see
     // block_pass: adding it changes no sum)
-    V out_fx = f_n * nx - f_t * ny, out_fy = f_n * ny + f_t * nx, out_ti = -ri * f_t + m_roll, out_tj = -rj * f_t - m_roll;
-    for (V* out : {&out_fx, &out_fy, &out_ti, &out_tj}) stdx::where(!touching, *out) = zero;
+    V out_fx = f_n * nx - f_t * ny, out_fy = f_n * ny + f_t * nx;
+    for (V* out : {&out_fx, &out_fy}) stdx::where(!touching, *out) = zero;
     out_fx.copy_to(w.fx + k, stdx::vector_aligned);
     out_fy.copy_to(w.fy + k, stdx::vector_aligned);
-    out_ti.copy_to(w.ti + k, stdx::vector_aligned);
-    out_tj.copy_to(w.tj + k, stdx::vector_aligned);
+    if constexpr (kTorques) {  // else every torque is +0, which the sums leave out as BlockPass does
+      V out_ti = -ri * f_t + m_roll, out_tj = -rj * f_t - m_roll;
+      for (V* out : {&out_ti, &out_tj}) stdx::where(!touching, *out) = zero;
+      out_ti.copy_to(w.ti + k, stdx::vector_aligned);
+      out_tj.copy_to(w.tj + k, stdx::vector_aligned);
+    }
   }
 }
 
@@ -248,6 +255,7 @@ void fill_and_compute(const LaneArgs& a, Window& w, std::size_t first, std::size
 // for every other x, and x - 0 = x for all.
 template <bool kFriction, LaneRolling kRolling, bool kDamping, bool kUniform>
 void block_pass(const LaneArgs& a, std::size_t begin, std::size_t end) {
+  constexpr bool kTorques = kFriction || kRolling != LaneRolling::none;
   const std::uint32_t* __restrict off = a.offset;
   const std::uint32_t* __restrict split = a.split;
   const std::uint32_t* __restrict slot_base = a.slot_base;
@@ -261,31 +269,38 @@ void block_pass(const LaneArgs& a, std::size_t begin, std::size_t end) {
 
   Window w;
   // The sums of particle i's pairs [c, c_end), window pairs from k0 on, onto i's running share.
-  // A pair apart adds only zeros, so where most of the window's pairs are apart (a loose or
-  // falling bed) the local sums skip them, as the scalar kernel does; where most touch (a settled
-  // bed), a branch per pair would be mispredicted more often than the adds it saves cost.
+  // A pair apart adds only zeros, so where fewer than a quarter of the window's pairs touch (a
+  // loose or falling bed) the local sums skip them, as the scalar kernel does. Above that a
+  // branch per pair is mispredicted more often than the adds it saves cost (some 15 cycles a
+  // mispredict against about 4 for an apart pair's adds: even near a share of 0.2); at 0.47, with the
+  // branch taken below a half, the relaxed frictionless bed's force pass ran 1.12x slower
+  // (docs/performance.md, "Frictionless pairs add no torques").
   auto sum_pairs = [&](std::size_t i, std::size_t c, std::size_t c_end, std::size_t k, double& fxi, double& fyi,
                        double& ti) {
     const std::size_t local_end = split[i] < c_end ? (split[i] > c ? split[i] : c) : c_end;
-    const bool sparse = 2 * w.touching_count < w.lanes_filled;
+    const bool sparse = 4 * w.touching_count < w.lanes_filled;
     for (; c < local_end; ++c, ++k) {  // local: j is in this block
       if (sparse && w.touching[k] == 0) continue;
       const std::uint32_t j = w.partner[k];
       fx[j] += w.fx[k];
       fy[j] += w.fy[k];
-      torque[j] += w.tj[k];
       fxi -= w.fx[k];
       fyi -= w.fy[k];
-      ti += w.ti[k];
+      if constexpr (kTorques) {
+        torque[j] += w.tj[k];
+        ti += w.ti[k];
+      }
     }
     for (; c < c_end; ++c, ++k) {  // remote: j's share waits in the pair's slot
       const std::uint32_t s = slot_base[i] + static_cast<std::uint32_t>(c - split[i]);
       fjx[s] = w.fx[k];
       fjy[s] = w.fy[k];
-      tjs[s] = w.tj[k];
       fxi -= w.fx[k];
       fyi -= w.fy[k];
-      ti += w.ti[k];
+      if constexpr (kTorques) {  // (else tj keeps the zeros of the list's build, as in BlockPass)
+        tjs[s] = w.tj[k];
+        ti += w.ti[k];
+      }
     }
   };
   std::size_t i = begin;
@@ -299,7 +314,7 @@ void block_pass(const LaneArgs& a, std::size_t begin, std::size_t end) {
       }
       fx[i] += fxi;
       fy[i] += fyi;
-      torque[i] += ti;
+      if constexpr (kTorques) torque[i] += ti;
       ++i;
       continue;
     }
@@ -312,7 +327,7 @@ void block_pass(const LaneArgs& a, std::size_t begin, std::size_t end) {
       sum_pairs(i, off[i], off[i + 1], off[i] - c0, fxi, fyi, ti);
       fx[i] += fxi;
       fy[i] += fyi;
-      torque[i] += ti;
+      if constexpr (kTorques) torque[i] += ti;
     }
   }
 }
