@@ -9,7 +9,11 @@
 // thread count to another, so the world measures: both kernels give the same bits, so which
 // one runs moves only the speed.
 //
-// A trial times kWindow steps with each kernel, taking turns step by step (scalar first), so
+// A trial first runs kWarmup steps untimed on the kernel held so far (the scalar kernel at
+// first): on two threads the first 30-odd steps of a run ran 2-3x slower than the next on both
+// kernels, a trend steep enough for the medians to pick the lanes where they lose by 10 %
+// (docs/performance.md, "A warm-up before the trial"). Then it times kWindow steps with each
+// kernel, taking turns step by step (scalar first), so
 // that a change in the host's load between two halves cannot decide, and compares the medians
 // of the kernel's time per listed pair (the median, so that a few steps the OS interrupted do
 // not decide); the faster then runs for kHold steps, and a new trial starts. Only the steps
@@ -23,16 +27,21 @@ namespace dssi {
 
 class LaneTrial {
  public:
+  static constexpr int kWarmup = 32;
   static constexpr int kWindow = 16;
   static constexpr std::uint64_t kHold = 4000;
 
   // Whether the next step runs in lanes.
-  [[nodiscard]] bool lanes_next() const { return trying_ ? done_ % 2 == 1 : chosen_lanes_; }
+  [[nodiscard]] bool lanes_next() const { return trying_ && done_ >= 0 ? done_ % 2 == 1 : chosen_lanes_; }
   // After a step run as lanes_next() said: the contact kernel's time (s) and the pairs listed.
   void timed(double seconds, std::size_t pairs) {
     const double per_pair = pairs > 0 ? seconds / static_cast<double>(pairs) : seconds;
     if (!trying_) {
       if (++held_ >= kHold) restart();
+      return;
+    }
+    if (done_ < 0) {  // warming up
+      ++done_;
       return;
     }
     (done_ % 2 == 1 ? lanes_ : scalar_)[static_cast<std::size_t>(done_ / 2)] = per_pair;
@@ -41,8 +50,8 @@ class LaneTrial {
     trying_ = false, done_ = 0, held_ = 0;
     ++trials_;
   }
-  // A new trial from the next step.
-  void restart() { trying_ = true, done_ = 0, held_ = 0; }
+  // A new trial from the next step, its warm-up first.
+  void restart() { trying_ = true, done_ = -kWarmup, held_ = 0; }
   // Trials finished, and whether the last chose the lanes.
   [[nodiscard]] std::uint64_t trials() const { return trials_; }
   [[nodiscard]] bool chose_lanes() const { return chosen_lanes_; }
@@ -53,7 +62,7 @@ class LaneTrial {
     return v[kWindow / 2];
   }
   bool trying_ = true;
-  int done_ = 0;  // steps of this trial, the scalar kernel's even, the lanes' odd
+  int done_ = -kWarmup;  // steps of this trial: the warm-up's negative, then the scalar kernel's even, the lanes' odd
   std::uint64_t held_ = 0, trials_ = 0;
   bool chosen_lanes_ = false;
   std::array<double, kWindow> scalar_{}, lanes_{};

@@ -10,11 +10,16 @@ using dssi::LaneTrial;
 
 namespace {
 
-// Runs one trial's 2 * kWindow steps: each step's time from `scalar` or `lanes` (given the
-// step's number in the trial) by the kernel the trial asked for, per listed pair of `pairs`.
-// Returns the steps run in lanes.
+// Runs a trial's kWarmup steps, each as slow as a first step can be, then its 2 * kWindow
+// timed ones: each step's time from `scalar` or `lanes` (given the step's number after the
+// warm-up) by the kernel the trial asked for, per listed pair of `pairs`. Returns the timed
+// steps run in lanes.
+void warm_up(LaneTrial& t) {
+  for (int k = 0; k < LaneTrial::kWarmup; ++k) t.timed(1.0, 1000);
+}
 template <class Scalar, class Lanes>
 int run_trial(LaneTrial& t, Scalar scalar, Lanes lanes, std::size_t pairs = 1000) {
+  warm_up(t);
   int in_lanes = 0;
   for (int k = 0; k < 2 * LaneTrial::kWindow; ++k) {
     const bool l = t.lanes_next();
@@ -42,12 +47,39 @@ TEST_CASE("the lane trial times both kernels by turns - and holds the faster") {
       t.timed(1.0, 1000);  // a slow step while holding decides nothing
     }
     t.timed(1.0, 1000);
-    CHECK_FALSE(t.lanes_next());  // held kHold steps: a new trial, from the scalar kernel
+    // held kHold steps: a new trial, its warm-up on the held kernel, then the scalar kernel first
+    CHECK(t.lanes_next() == lanes_faster);
+    warm_up(t);
+    CHECK_FALSE(t.lanes_next());
   }
+}
+
+TEST_CASE("the lane trial warms up untimed on the kernel it holds - so a run's slow first steps do not decide") {
+  LaneTrial t;
+  for (int k = 0; k < LaneTrial::kWarmup; ++k) {
+    REQUIRE_FALSE(t.lanes_next());  // nothing held yet: the scalar kernel
+    t.timed(k % 2 == 0 ? 1.0 : 1e-9, 1000);  // times that, counted, would make the lanes faster
+  }
+  CHECK(t.trials() == 0);
+  // the lanes 20 % slower from here on: the trial must keep the scalar kernel
+  run_trial(t, [](int) { return 1e-4; }, [](int) { return 1.2e-4; });
+  CHECK(t.trials() == 1);
+  CHECK_FALSE(t.chose_lanes());
+  // after a hold of the lanes the next warm-up runs the lanes
+  LaneTrial u;
+  run_trial(u, [](int) { return 2e-4; }, [](int) { return 1e-4; });
+  REQUIRE(u.chose_lanes());
+  for (std::uint64_t k = 0; k < LaneTrial::kHold; ++k) u.timed(1e-4, 1000);
+  for (int k = 0; k < LaneTrial::kWarmup; ++k) {
+    REQUIRE(u.lanes_next());
+    u.timed(1e-4, 1000);
+  }
+  CHECK_FALSE(u.lanes_next());  // then the timed steps, the scalar kernel's first
 }
 
 TEST_CASE("the lane trial takes turns - so a host that slows halfway through does not decide") {
   LaneTrial t;
+  warm_up(t);
   int k = 0;
   bool alternated = true;
   for (; k < 2 * LaneTrial::kWindow; ++k) {
@@ -70,6 +102,7 @@ TEST_CASE("the lane trial goes by the median step - so a few interrupted steps d
 
 TEST_CASE("the lane trial compares time per listed pair - so a list rebuilt mid-trial does not decide") {
   LaneTrial t;
+  warm_up(t);
   // a list of 1,000 pairs for 17 steps, then one of 3,000 whose steps take three times as long,
   // the lanes 10 % faster per pair throughout: the scalar kernel had 9 steps on the short list,
   // the lanes 8, so the medians of the raw times would pick the scalar kernel
@@ -81,12 +114,16 @@ TEST_CASE("the lane trial compares time per listed pair - so a list rebuilt mid-
   CHECK(t.chose_lanes());
 }
 
-TEST_CASE("a restarted lane trial begins again from its scalar window") {
+TEST_CASE("a restarted lane trial begins again from its warm-up - then its scalar window") {
   LaneTrial t;
   run_trial(t, [](int) { return 2e-4; }, [](int) { return 1e-4; });
   REQUIRE(t.lanes_next());
   t.restart();
+  CHECK(t.lanes_next());  // warming up on the lanes it held
+  warm_up(t);
   CHECK_FALSE(t.lanes_next());
+  t.restart();  // a restart mid-trial warms up again
+  CHECK(t.lanes_next());
   run_trial(t, [](int) { return 1e-4; }, [](int) { return 2e-4; });
   CHECK(t.trials() == 2);
   CHECK_FALSE(t.chose_lanes());

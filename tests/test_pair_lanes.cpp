@@ -205,7 +205,7 @@ TEST_CASE("lanes where they pay: on for dense lists only - and the scalar kernel
   World without_friction(bursting_patch(false), 1);
   without_friction.use_pair_lanes_where_they_pay(widest);
   CHECK(without_friction.pair_lanes() == widest);
-  without_friction.run(2 * LaneTrial::kWindow);
+  without_friction.run(LaneTrial::kWarmup + 2 * LaneTrial::kWindow);
   CHECK(without_friction.lane_steps() == static_cast<std::uint64_t>(LaneTrial::kWindow));
 }
 
@@ -214,7 +214,7 @@ TEST_CASE("where the lanes may pay the world times them against the scalar kerne
   w.use_pair_lanes_where_they_pay(widest_pair_lanes());
   REQUIRE(w.pair_lanes() != PairLanes::scalar);
   CHECK(w.lane_trial().trials() == 0);
-  w.run(2 * LaneTrial::kWindow);  // the packed patch: a window on each kernel
+  w.run(LaneTrial::kWarmup + 2 * LaneTrial::kWindow);  // the packed patch: a warm-up, a window on each kernel
   CHECK(w.lane_trial().trials() == 1);
   CHECK(w.lane_steps() >= static_cast<std::uint64_t>(LaneTrial::kWindow));
   w.run(2 * LaneTrial::kWindow);  // held
@@ -222,7 +222,7 @@ TEST_CASE("where the lanes may pay the world times them against the scalar kerne
   const bool chose_on_one = w.lane_trial().chose_lanes();
   w.set_threads(2);
   CHECK(w.lane_trial().trials() == 0);  // two threads: a trial of their own
-  w.run(2 * LaneTrial::kWindow);
+  w.run(LaneTrial::kWarmup + 2 * LaneTrial::kWindow);
   CHECK(w.lane_trial().trials() == 1);
   w.set_threads(1);  // back to one: its choice still held, no new trial
   const std::uint64_t before = w.lane_steps();
