@@ -18,6 +18,14 @@
 // of the kernel's time per listed pair (the median, so that a few steps the OS interrupted do
 // not decide); the faster then runs for kHold steps, and a new trial starts. Only the steps
 // where the lanes may run count. World keeps one trial per thread count.
+//
+// A new trial starts early too where a list's touching share has moved by more than
+// kShareDrift from the share the last trial decided on: the scalar kernel's cost follows the
+// touching pairs and its branch on them (mispredicted most near a share of a half), the lanes'
+// the listed pairs. The 10^4 frictionless bed relaxes from 0.72 to 0.44 over its first 2,500
+// steps: at 0.72 the two kernels tied, at 0.45 the lanes ran it 1.44x faster, and a trial
+// decided at the start held the scalar kernel through the run (docs/performance.md, "A warm-up
+// before the trial").
 #include <algorithm>
 #include <array>
 #include <cstddef>
@@ -30,6 +38,7 @@ class LaneTrial {
   static constexpr int kWarmup = 32;
   static constexpr int kWindow = 16;
   static constexpr std::uint64_t kHold = 4000;
+  static constexpr double kShareDrift = 0.1;
 
   // Whether the next step runs in lanes.
   [[nodiscard]] bool lanes_next() const { return trying_ && done_ >= 0 ? done_ % 2 == 1 : chosen_lanes_; }
@@ -48,7 +57,14 @@ class LaneTrial {
     if (++done_ < 2 * kWindow) return;
     chosen_lanes_ = median(lanes_) < median(scalar_);
     trying_ = false, done_ = 0, held_ = 0;
+    decided_share_ = share_;
     ++trials_;
+  }
+  // At each list's build: the share of its pairs that touch (touching_share). A trial under
+  // way goes on; a held choice is tried again once the share has drifted.
+  void list_built(double share) {
+    share_ = share;
+    if (!trying_ && (share > decided_share_ + kShareDrift || share < decided_share_ - kShareDrift)) restart();
   }
   // A new trial from the next step, its warm-up first.
   void restart() { trying_ = true, done_ = -kWarmup, held_ = 0; }
@@ -65,6 +81,7 @@ class LaneTrial {
   int done_ = -kWarmup;  // steps of this trial: the warm-up's negative, then the scalar kernel's even, the lanes' odd
   std::uint64_t held_ = 0, trials_ = 0;
   bool chosen_lanes_ = false;
+  double share_ = 0, decided_share_ = 0;  // the latest list's touching share, and the one decided on
   std::array<double, kWindow> scalar_{}, lanes_{};
 };
 

@@ -378,18 +378,25 @@ void World::use_pair_lanes_where_they_pay(PairLanes lanes) {
 // At each list's build: whether the lanes may pay on it; step() then runs the kernel the trial
 // says. The trial goes on where it was when a list falls below the share and the next rises
 // above it again: a bed hovering at the share would otherwise start one at every other build.
+// Each trial hears the list's share, and tries again where it has drifted (LaneTrial).
 // Either kernel is the same function of the state, so the choice can change mid-run without
 // changing a bit.
 void World::choose_lanes() {
   if (!lane_kernel_) return;
-  lanes_eligible_ = lanes_may_pay(touching_share(p_, list_, threads_));
+  list_touching_share_ = touching_share(p_, list_, threads_);
+  lanes_eligible_ = lanes_may_pay(list_touching_share_);
+  for (LaneTrial& trial : lane_trials_) trial.list_built(list_touching_share_);
 }
 
 LaneTrial& World::lane_trial_here() {
   // a runner's thread tuner moves between counts (runner/thread_tuner.hpp): each keeps its own
   // choice, so a window at the other count times the kernel that count runs, not a trial
   const auto t = static_cast<std::size_t>(thread_count(threads_));
-  if (lane_trials_.size() <= t) lane_trials_.resize(t + 1);
+  if (lane_trials_.size() <= t) {
+    const std::size_t had = lane_trials_.size();
+    lane_trials_.resize(t + 1);
+    for (std::size_t k = had; k <= t; ++k) lane_trials_[k].list_built(list_touching_share_);  // new trials' first list
+  }
   return lane_trials_[t];
 }
 

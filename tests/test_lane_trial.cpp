@@ -128,3 +128,32 @@ TEST_CASE("a restarted lane trial begins again from its warm-up - then its scala
   CHECK(t.trials() == 2);
   CHECK_FALSE(t.chose_lanes());
 }
+
+TEST_CASE("a held lane choice is tried again once the list's touching share drifts - and not before") {
+  LaneTrial t;
+  t.list_built(0.72);
+  run_trial(t, [](int) { return 1e-4; }, [](int) { return 1.2e-4; });  // decided on 0.72: scalar
+  REQUIRE(t.trials() == 1);
+  REQUIRE_FALSE(t.chose_lanes());
+  // builds within kShareDrift of 0.72 either way keep the choice
+  for (double share : {0.72 - 0.9 * LaneTrial::kShareDrift, 0.72 + 0.9 * LaneTrial::kShareDrift, 0.7}) {
+    t.list_built(share);
+    t.timed(1e-4, 1000);
+    CHECK_FALSE(t.lanes_next());
+  }
+  // the bed relaxes: a new trial (its warm-up, then timed steps by turns), which finds the lanes
+  t.list_built(0.72 - 1.1 * LaneTrial::kShareDrift);
+  const int in_lanes = run_trial(t, [](int) { return 1.3e-4; }, [](int) { return 1e-4; });
+  CHECK(in_lanes == LaneTrial::kWindow);
+  CHECK(t.trials() == 2);
+  CHECK(t.chose_lanes());
+  // decided on the drifted share: a list back near it holds; a build during a trial does not restart it
+  t.list_built(0.72 - 1.05 * LaneTrial::kShareDrift);
+  t.timed(1e-4, 1000);
+  CHECK(t.lanes_next());
+  t.restart();
+  warm_up(t);
+  t.timed(1e-4, 1000);  // the trial's first timed step (scalar)
+  t.list_built(0.95);
+  CHECK(t.lanes_next());  // its second, in lanes: the same trial going on
+}
