@@ -24,8 +24,8 @@
 // touching pairs and its branch on them (mispredicted most near a share of a half), the lanes'
 // the listed pairs. The 10^4 frictionless bed relaxes from 0.72 to 0.44 over its first 2,500
 // steps: at 0.72 the two kernels tied, at 0.45 the lanes ran it 1.44x faster, and a trial
-// decided at the start held the scalar kernel through the run (docs/performance.md, "A warm-up
-// before the trial").
+// decided at the start held whichever won the tie through the run (docs/performance.md, "A
+// warm-up before the trial").
 #include <algorithm>
 #include <array>
 #include <cstddef>

@@ -272,9 +272,9 @@ void block_pass(const LaneArgs& a, std::size_t begin, std::size_t end) {
   // A pair apart adds only zeros, so where fewer than a quarter of the window's pairs touch (a
   // loose or falling bed) the local sums skip them, as the scalar kernel does. Above that a
   // branch per pair is mispredicted more often than the adds it saves cost (some 15 cycles a
-  // mispredict against about 4 for an apart pair's adds: even near a share of 0.2); at 0.47, with the
-  // branch taken below a half, the relaxed frictionless bed's force pass ran 1.12x slower
-  // (docs/performance.md, "Frictionless pairs add no torques").
+  // mispredict against about 4 for an apart pair's adds: they break even near a share of 0.2);
+  // at 0.47, with the branch taken below a half, the relaxed frictionless bed's force pass ran
+  // 1.12x slower (docs/performance.md, "Frictionless pairs add no torques").
   auto sum_pairs = [&](std::size_t i, std::size_t c, std::size_t c_end, std::size_t k, double& fxi, double& fyi,
                        double& ti) {
     const std::size_t local_end = split[i] < c_end ? (split[i] > c ? split[i] : c) : c_end;

@@ -166,8 +166,8 @@ class World {
   ContactForceFn lane_kernel_ = nullptr;  // where use_pair_lanes_where_they_pay found one
   ContactForceFn scalar_kernel_ = nullptr;  // and the kernel it runs where they do not pay
   bool lanes_eligible_ = false;           // lanes_may_pay says the lanes may pay on this list
-  double list_touching_share_ = 0;        // of this list's pairs, at its build
   std::vector<LaneTrial> lane_trials_;    // and these say whether they do, by thread count
+  double list_touching_share_ = 0;        // of this list's pairs, at its build (the trials hear it)
   bool in_lanes_ = false;                 // contact_kernel_ is a lane kernel
   std::uint64_t lane_steps_ = 0;
   GroupIndex groups_;
