@@ -62,7 +62,7 @@ TEST_CASE("the lane trial warms up untimed on the kernel it holds - so a run's s
   }
   CHECK(t.trials() == 0);
   // the lanes 20 % slower from here on: the trial must keep the scalar kernel
-  run_trial(t, [](int) { return 1e-4; }, [](int) { return 1.2e-4; });
+  for (int k = 0; k < 2 * LaneTrial::kWindow; ++k) t.timed(t.lanes_next() ? 1.2e-4 : 1e-4, 1000);
   CHECK(t.trials() == 1);
   CHECK_FALSE(t.chose_lanes());
   // after a hold of the lanes the next warm-up runs the lanes
