@@ -25,7 +25,8 @@
 // the listed pairs. The 10^4 frictionless bed relaxes from 0.72 to 0.44 over its first 2,500
 // steps: at 0.72 the two kernels tied, at 0.45 the lanes ran it 1.44x faster, and a trial
 // decided at the start held whichever won the tie through the run (docs/performance.md, "A
-// warm-up before the trial").
+// warm-up before the trial"). A share that swung by more than kShareDrift at every build would
+// start a trial at every build: at most kWindow steps on the slower kernel a build.
 #include <algorithm>
 #include <array>
 #include <cstddef>
