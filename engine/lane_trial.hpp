@@ -43,11 +43,12 @@ class LaneTrial {
 
   // Whether the next step runs in lanes.
   [[nodiscard]] bool lanes_next() const { return trying_ && done_ >= 0 ? done_ % 2 == 1 : chosen_lanes_; }
-  // After a step run as lanes_next() said: the contact kernel's time (s) and the pairs listed.
-  void timed(double seconds, std::size_t pairs) {
+  // After a step run as lanes_next() said: the contact kernel's time (s), the pairs listed and
+  // the share of them touching (touching_share, at the list's build).
+  void timed(double seconds, std::size_t pairs, double share = 0) {
     const double per_pair = pairs > 0 ? seconds / static_cast<double>(pairs) : seconds;
     if (!trying_) {
-      if (++held_ >= kHold) restart();
+      if (++held_ >= kHold || share > decided_share_ + kShareDrift || share < decided_share_ - kShareDrift) restart();
       return;
     }
     if (done_ < 0) {  // warming up
@@ -58,14 +59,8 @@ class LaneTrial {
     if (++done_ < 2 * kWindow) return;
     chosen_lanes_ = median(lanes_) < median(scalar_);
     trying_ = false, done_ = 0, held_ = 0;
-    decided_share_ = share_;
+    decided_share_ = share;
     ++trials_;
-  }
-  // At each list's build: the share of its pairs that touch (touching_share). A trial under
-  // way goes on; a held choice is tried again once the share has drifted.
-  void list_built(double share) {
-    share_ = share;
-    if (!trying_ && (share > decided_share_ + kShareDrift || share < decided_share_ - kShareDrift)) restart();
   }
   // A new trial from the next step, its warm-up first.
   void restart() { trying_ = true, done_ = -kWarmup, held_ = 0; }
@@ -82,7 +77,7 @@ class LaneTrial {
   int done_ = -kWarmup;  // steps of this trial: the warm-up's negative, then the scalar kernel's even, the lanes' odd
   std::uint64_t held_ = 0, trials_ = 0;
   bool chosen_lanes_ = false;
-  double share_ = 0, decided_share_ = 0;  // the latest list's touching share, and the one decided on
+  double decided_share_ = 0;  // the touching share the last trial decided on
   std::array<double, kWindow> scalar_{}, lanes_{};
 };
 

@@ -378,25 +378,19 @@ void World::use_pair_lanes_where_they_pay(PairLanes lanes) {
 // At each list's build: whether the lanes may pay on it; step() then runs the kernel the trial
 // says. The trial goes on where it was when a list falls below the share and the next rises
 // above it again: a bed hovering at the share would otherwise start one at every other build.
-// Each trial hears the list's share, and tries again where it has drifted (LaneTrial).
 // Either kernel is the same function of the state, so the choice can change mid-run without
 // changing a bit.
 void World::choose_lanes() {
   if (!lane_kernel_) return;
   list_touching_share_ = touching_share(p_, list_, threads_);
   lanes_eligible_ = lanes_may_pay(list_touching_share_);
-  for (LaneTrial& trial : lane_trials_) trial.list_built(list_touching_share_);
 }
 
 LaneTrial& World::lane_trial_here() {
   // a runner's thread tuner moves between counts (runner/thread_tuner.hpp): each keeps its own
   // choice, so a window at the other count times the kernel that count runs, not a trial
   const auto t = static_cast<std::size_t>(thread_count(threads_));
-  if (lane_trials_.size() <= t) {
-    const std::size_t had = lane_trials_.size();
-    lane_trials_.resize(t + 1);
-    for (std::size_t k = had; k <= t; ++k) lane_trials_[k].list_built(list_touching_share_);  // new trials' first list
-  }
+  if (lane_trials_.size() <= t) lane_trials_.resize(t + 1);
   return lane_trials_[t];
 }
 
@@ -470,7 +464,7 @@ void World::step() {
   }
   const double k0 = trial ? omp_get_wtime() : 0.0;
   contact_kernel_(p_, table_, list_, dt, threads_);
-  if (trial) trial->timed(omp_get_wtime() - k0, list_.size());
+  if (trial) trial->timed(omp_get_wtime() - k0, list_.size(), list_touching_share_);
   lane_steps_ += in_lanes_ ? 1 : 0;
   if (!bonds_.empty()) compute_bond_forces(p_, table_, bonds_, dt, threads_, periodic ? &list_.cell : nullptr);
   // the bonds' share of the cell's stress, on the branches their forces were computed on

@@ -167,7 +167,7 @@ class World {
   ContactForceFn scalar_kernel_ = nullptr;  // and the kernel it runs where they do not pay
   bool lanes_eligible_ = false;           // lanes_may_pay says the lanes may pay on this list
   std::vector<LaneTrial> lane_trials_;    // and these say whether they do, by thread count
-  double list_touching_share_ = 0;        // of this list's pairs, at its build (the trials hear it)
+  double list_touching_share_ = 0;        // of this list's pairs, at its build (the trial hears it)
   bool in_lanes_ = false;                 // contact_kernel_ is a lane kernel
   std::uint64_t lane_steps_ = 0;
   GroupIndex groups_;

@@ -14,17 +14,18 @@ namespace {
 // timed ones: each step's time from `scalar` or `lanes` (given the step's number after the
 // warm-up) by the kernel the trial asked for, per listed pair of `pairs`. Returns the timed
 // steps run in lanes.
-void warm_up(LaneTrial& t) {
-  for (int k = 0; k < LaneTrial::kWarmup; ++k) t.timed(1.0, 1000);
+// `share`: the lists' touching share throughout.
+void warm_up(LaneTrial& t, double share = 0) {
+  for (int k = 0; k < LaneTrial::kWarmup; ++k) t.timed(1.0, 1000, share);
 }
 template <class Scalar, class Lanes>
-int run_trial(LaneTrial& t, Scalar scalar, Lanes lanes, std::size_t pairs = 1000) {
-  warm_up(t);
+int run_trial(LaneTrial& t, Scalar scalar, Lanes lanes, std::size_t pairs = 1000, double share = 0) {
+  warm_up(t, share);
   int in_lanes = 0;
   for (int k = 0; k < 2 * LaneTrial::kWindow; ++k) {
     const bool l = t.lanes_next();
     in_lanes += l;
-    t.timed(l ? lanes(k) : scalar(k), pairs);
+    t.timed(l ? lanes(k) : scalar(k), pairs, share);
   }
   return in_lanes;
 }
@@ -131,29 +132,27 @@ TEST_CASE("a restarted lane trial begins again from its warm-up - then its scala
 
 TEST_CASE("a held lane choice is tried again once the list's touching share drifts - and not before") {
   LaneTrial t;
-  t.list_built(0.72);
-  run_trial(t, [](int) { return 1e-4; }, [](int) { return 1.2e-4; });  // decided on 0.72: scalar
+  const double d = LaneTrial::kShareDrift;
+  run_trial(t, [](int) { return 1e-4; }, [](int) { return 1.2e-4; }, 1000, 0.72);  // decided on 0.72: scalar
   REQUIRE(t.trials() == 1);
   REQUIRE_FALSE(t.chose_lanes());
-  // builds within kShareDrift of 0.72 either way keep the choice
-  for (double share : {0.72 - 0.9 * LaneTrial::kShareDrift, 0.72 + 0.9 * LaneTrial::kShareDrift, 0.7}) {
-    t.list_built(share);
-    t.timed(1e-4, 1000);
+  // lists within kShareDrift of 0.72 either way keep the choice
+  for (double share : {0.72 - 0.9 * d, 0.72 + 0.9 * d, 0.7}) {
+    t.timed(1e-4, 1000, share);
     CHECK_FALSE(t.lanes_next());
   }
-  // the bed relaxes: a new trial (its warm-up, then timed steps by turns), which finds the lanes
-  t.list_built(0.72 - 1.1 * LaneTrial::kShareDrift);
-  const int in_lanes = run_trial(t, [](int) { return 1.3e-4; }, [](int) { return 1e-4; });
+  // the bed relaxes: the held step on the drifted list ends the hold; a new trial (its warm-up,
+  // then timed steps by turns) finds the lanes
+  t.timed(1e-4, 1000, 0.72 - 1.1 * d);
+  const int in_lanes = run_trial(t, [](int) { return 1.3e-4; }, [](int) { return 1e-4; }, 1000, 0.72 - 1.1 * d);
   CHECK(in_lanes == LaneTrial::kWindow);
   CHECK(t.trials() == 2);
   CHECK(t.chose_lanes());
-  // decided on the drifted share: a list back near it holds; a build during a trial does not restart it
-  t.list_built(0.72 - 1.05 * LaneTrial::kShareDrift);
-  t.timed(1e-4, 1000);
+  // decided on the drifted share: a list near it holds; a trial under way ignores the share
+  t.timed(1e-4, 1000, 0.72 - 1.05 * d);
   CHECK(t.lanes_next());
   t.restart();
-  warm_up(t);
-  t.timed(1e-4, 1000);  // the trial's first timed step (scalar)
-  t.list_built(0.95);
-  CHECK(t.lanes_next());  // its second, in lanes: the same trial going on
+  warm_up(t, 0.72);
+  t.timed(1e-4, 1000, 0.95);  // the trial's first timed step (scalar), on a list far from 0.72
+  CHECK(t.lanes_next());      // its second, in lanes: the same trial going on
 }
