@@ -49,6 +49,11 @@ struct Window {
   return V([&](auto l) { return base[idx[l]]; });
 }
 
+// Whether a law turns its disks (contact::Law::torques): without friction or rolling every torque
+// is +0, and the lanes, as BlockPass, leave the torques out.
+template <bool kFriction, LaneRolling kRolling>
+constexpr bool kTorques = kFriction || kRolling != LaneRolling::none;
+
 // A history's lanes k.. of a window whose real pairs end at m, read and written where the list
 // keeps them: a vector straddling m goes through a copy, so that no lane past m is touched (its
 // lanes read 0).
@@ -75,7 +80,6 @@ template <bool kFriction, LaneRolling kRolling, bool kDamping, bool kUniform>
 void lane_loads(const LaneArgs& a, Window& w, double* __restrict xi_of, double* __restrict rot_of, std::size_t m,
                 std::size_t padded) {
   constexpr bool kEpsd = kRolling == LaneRolling::epsd;
-  constexpr bool kTorques = kFriction || kRolling != LaneRolling::none;
   const V zero(0.0);
   const V one(1.0);
   const V two(2.0);
@@ -101,7 +105,7 @@ void lane_loads(const LaneArgs& a, Window& w, double* __restrict xi_of, double* 
       if constexpr (kFriction) store_history(zero, xi_of, k, m);
       if constexpr (kEpsd) store_history(zero, rot_of, k, m);
       for (double* out : {w.fx, w.fy, w.touching}) zero.copy_to(out + k, stdx::vector_aligned);
-      if constexpr (kTorques)
+      if constexpr (kTorques<kFriction, kRolling>)
         for (double* out : {w.ti, w.tj}) zero.copy_to(out + k, stdx::vector_aligned);
       continue;
     }
@@ -207,7 +211,7 @@ void lane_loads(const LaneArgs& a, Window& w, double* __restrict xi_of, double* 
     for (V* out : {&out_fx, &out_fy}) stdx::where(!touching, *out) = zero;
     out_fx.copy_to(w.fx + k, stdx::vector_aligned);
     out_fy.copy_to(w.fy + k, stdx::vector_aligned);
-    if constexpr (kTorques) {  // else every torque is +0, which the sums leave out as BlockPass does
+    if constexpr (kTorques<kFriction, kRolling>) {  // else every torque is +0, which the sums leave out as BlockPass does
       V out_ti = -ri * f_t + m_roll, out_tj = -rj * f_t - m_roll;
       for (V* out : {&out_ti, &out_tj}) stdx::where(!touching, *out) = zero;
       out_ti.copy_to(w.ti + k, stdx::vector_aligned);
@@ -255,7 +259,6 @@ void fill_and_compute(const LaneArgs& a, Window& w, std::size_t first, std::size
 // for every other x, and x - 0 = x for all.
 template <bool kFriction, LaneRolling kRolling, bool kDamping, bool kUniform>
 void block_pass(const LaneArgs& a, std::size_t begin, std::size_t end) {
-  constexpr bool kTorques = kFriction || kRolling != LaneRolling::none;
   const std::uint32_t* __restrict off = a.offset;
   const std::uint32_t* __restrict split = a.split;
   const std::uint32_t* __restrict slot_base = a.slot_base;
@@ -286,7 +289,7 @@ void block_pass(const LaneArgs& a, std::size_t begin, std::size_t end) {
       fy[j] += w.fy[k];
       fxi -= w.fx[k];
       fyi -= w.fy[k];
-      if constexpr (kTorques) {
+      if constexpr (kTorques<kFriction, kRolling>) {
         torque[j] += w.tj[k];
         ti += w.ti[k];
       }
@@ -297,7 +300,7 @@ void block_pass(const LaneArgs& a, std::size_t begin, std::size_t end) {
       fjy[s] = w.fy[k];
       fxi -= w.fx[k];
       fyi -= w.fy[k];
-      if constexpr (kTorques) {  // (else tj keeps the zeros of the list's build, as in BlockPass)
+      if constexpr (kTorques<kFriction, kRolling>) {  // (else tj keeps the zeros of the list's build, as in BlockPass)
         tjs[s] = w.tj[k];
         ti += w.ti[k];
       }
@@ -314,7 +317,7 @@ void block_pass(const LaneArgs& a, std::size_t begin, std::size_t end) {
       }
       fx[i] += fxi;
       fy[i] += fyi;
-      if constexpr (kTorques) torque[i] += ti;
+      if constexpr (kTorques<kFriction, kRolling>) torque[i] += ti;
       ++i;
       continue;
     }
@@ -327,7 +330,7 @@ void block_pass(const LaneArgs& a, std::size_t begin, std::size_t end) {
       sum_pairs(i, off[i], off[i + 1], off[i] - c0, fxi, fyi, ti);
       fx[i] += fxi;
       fy[i] += fyi;
-      if constexpr (kTorques) torque[i] += ti;
+      if constexpr (kTorques<kFriction, kRolling>) torque[i] += ti;
     }
   }
 }
