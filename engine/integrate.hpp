@@ -63,7 +63,13 @@ inline void gather_remote_shares(Particles& p, const ContactList& list, const Bo
   if constexpr (kTurns) p.torque[i] = t;
 }
 
-// The largest block of the force pass (pair_block_bits), the unit of the update.
+// The most particles the update takes at once: the largest block of the force pass
+// (pair_block_bits). On several threads the update's unit is the force pass's block (the shares'
+// unit); on one, ranges of this many whatever the block. Each range runs its loops (the remote
+// shares, the translation, the rotation) one after the other, and each loop's start costs the
+// hardware prefetchers their streams again: at 10^5 disks (blocks of 1,024) the serial update of
+// full physics took 710 us a step in blocks and 575 in ranges of 4,096 (docs/performance.md,
+// "The serial update in longer ranges"); 16,384 gained nothing more.
 inline constexpr std::size_t kMaxLeapfrogRange = std::size_t{1} << 12;
 
 // Particles [begin, end), at most kMaxLeapfrogRange: their largest squared displacement since the
@@ -156,9 +162,10 @@ template <bool kBonds, bool kMotion, bool kUniformLoads, bool kTurns>
 double integrate_leapfrog(Particles& p, const ContactList& list, const BondList& bonds,
                           const StepLoads& loads, const StepMotion& motion, Gravity g, double dt, int threads) {
   const std::size_t n = p.size();
-  // the force pass's blocks, on the threads that ran them there (list.shares): a thread
-  // updates the particles whose pairs it computed
-  const std::size_t chunk = std::min(kMaxLeapfrogRange, std::size_t{1} << list.block_bits);
+  // on several threads the force pass's blocks, on the threads that ran them there
+  // (list.shares): a thread updates the particles whose pairs it computed
+  const bool parallel = run_parallel(n, threads);
+  const std::size_t chunk = parallel ? std::min(kMaxLeapfrogRange, std::size_t{1} << list.block_bits) : kMaxLeapfrogRange;
   const auto chunks = static_cast<std::int64_t>((n + chunk - 1) / chunk);
   auto range = [&](std::int64_t c) {
     const std::size_t begin = static_cast<std::size_t>(c) * chunk;
@@ -166,7 +173,7 @@ double integrate_leapfrog(Particles& p, const ContactList& list, const BondList&
                                                           std::min(n, begin + chunk));
   };
   double max_d2 = 0;
-  if (run_parallel(n, threads)) {
+  if (parallel) {
     // max is exact and order-free: the blocks' maxima meet in one atomic, as std::max(seen, m)
     // would take them (m only when seen < m, so a NaN is passed over as in the serial loop)
     std::atomic<double> shared_max{0.0};
