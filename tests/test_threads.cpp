@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <random>
 
+#include "engine/integrate.hpp"
 #include "scene_builder.hpp"
 #include "state_hash.hpp"
 
@@ -14,8 +15,8 @@ namespace {
 
 using test::state_hash;
 
-std::uint64_t run_with_threads(int threads, int steps, bool spatial_order = false) {
-  Scene s = test::settling_bed(60, 40);
+std::uint64_t run_with_threads(int threads, int steps, bool spatial_order = false, int columns = 60, int rows = 40) {
+  Scene s = test::settling_bed(columns, rows);
   s.spatial_order = spatial_order;
   World w(s, threads);
   REQUIRE(w.threads() == threads);
@@ -40,6 +41,12 @@ TEST_CASE("identical output for 1 and 2 threads on a settling bed with every fea
 TEST_CASE("identical output for 1 and 2 threads in the engine's spatial order") {
   const std::uint64_t one = run_with_threads(1, 1500, true);
   CHECK(one == run_with_threads(2, 1500, true));
+}
+
+TEST_CASE("identical output for 1 and 2 threads where one thread updates in several ranges") {
+  // one thread updates kMaxLeapfrogRange particles at a time, two the force pass's blocks
+  REQUIRE(test::settling_bed(100, 50).particles.size() > kMaxLeapfrogRange);
+  CHECK(run_with_threads(1, 400, false, 100, 50) == run_with_threads(2, 400, false, 100, 50));
 }
 
 TEST_CASE("switching between 1 and 2 threads mid-run (the runner's thread tuner) changes no bit") {
