@@ -45,7 +45,7 @@ class LaneTrial {
   [[nodiscard]] bool lanes_next() const { return trying_ && done_ >= 0 ? done_ % 2 == 1 : chosen_lanes_; }
   // After a step run as lanes_next() said: the contact kernel's time (s), the pairs listed and
   // the share of them touching (touching_share, at the list's build).
-  void timed(double seconds, std::size_t pairs, double share = 0) {
+  void timed(double seconds, std::size_t pairs, double share) {
     const double per_pair = pairs > 0 ? seconds / static_cast<double>(pairs) : seconds;
     if (!trying_) {
       if (++held_ >= kHold || share > decided_share_ + kShareDrift || share < decided_share_ - kShareDrift) restart();

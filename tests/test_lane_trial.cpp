@@ -14,12 +14,13 @@ namespace {
 // timed ones: each step's time from `scalar` or `lanes` (given the step's number after the
 // warm-up) by the kernel the trial asked for, per listed pair of `pairs`. Returns the timed
 // steps run in lanes.
-// `share`: the lists' touching share throughout.
-void warm_up(LaneTrial& t, double share = 0) {
+// `share`: the lists' touching share throughout (kSteady: one that never drifts).
+constexpr double kSteady = 0.5;
+void warm_up(LaneTrial& t, double share = kSteady) {
   for (int k = 0; k < LaneTrial::kWarmup; ++k) t.timed(1.0, 1000, share);
 }
 template <class Scalar, class Lanes>
-int run_trial(LaneTrial& t, Scalar scalar, Lanes lanes, std::size_t pairs = 1000, double share = 0) {
+int run_trial(LaneTrial& t, Scalar scalar, Lanes lanes, std::size_t pairs = 1000, double share = kSteady) {
   warm_up(t, share);
   int in_lanes = 0;
   for (int k = 0; k < 2 * LaneTrial::kWindow; ++k) {
@@ -45,9 +46,9 @@ TEST_CASE("the lane trial times both kernels by turns - and holds the faster") {
     CHECK(t.chose_lanes() == lanes_faster);
     for (std::uint64_t k = 0; k + 1 < LaneTrial::kHold; ++k) {
       REQUIRE(t.lanes_next() == lanes_faster);
-      t.timed(1.0, 1000);  // a slow step while holding decides nothing
+      t.timed(1.0, 1000, kSteady);  // a slow step while holding decides nothing
     }
-    t.timed(1.0, 1000);
+    t.timed(1.0, 1000, kSteady);
     // held kHold steps: a new trial, its warm-up on the held kernel, then the scalar kernel first
     CHECK(t.lanes_next() == lanes_faster);
     warm_up(t);
@@ -59,21 +60,21 @@ TEST_CASE("the lane trial warms up untimed on the kernel it holds - so a run's s
   LaneTrial t;
   for (int k = 0; k < LaneTrial::kWarmup; ++k) {
     REQUIRE_FALSE(t.lanes_next());  // nothing held yet: the scalar kernel
-    t.timed(k % 2 == 0 ? 1.0 : 1e-9, 1000);  // times that, counted, would make the lanes faster
+    t.timed(k % 2 == 0 ? 1.0 : 1e-9, 1000, kSteady);  // times that, counted, would make the lanes faster
   }
   CHECK(t.trials() == 0);
   // the lanes 20 % slower from here on: the trial must keep the scalar kernel
-  for (int k = 0; k < 2 * LaneTrial::kWindow; ++k) t.timed(t.lanes_next() ? 1.2e-4 : 1e-4, 1000);
+  for (int k = 0; k < 2 * LaneTrial::kWindow; ++k) t.timed(t.lanes_next() ? 1.2e-4 : 1e-4, 1000, kSteady);
   CHECK(t.trials() == 1);
   CHECK_FALSE(t.chose_lanes());
   // after a hold of the lanes the next warm-up runs the lanes
   LaneTrial u;
   run_trial(u, [](int) { return 2e-4; }, [](int) { return 1e-4; });
   REQUIRE(u.chose_lanes());
-  for (std::uint64_t k = 0; k < LaneTrial::kHold; ++k) u.timed(1e-4, 1000);
+  for (std::uint64_t k = 0; k < LaneTrial::kHold; ++k) u.timed(1e-4, 1000, kSteady);
   for (int k = 0; k < LaneTrial::kWarmup; ++k) {
     REQUIRE(u.lanes_next());
-    u.timed(1e-4, 1000);
+    u.timed(1e-4, 1000, kSteady);
   }
   CHECK_FALSE(u.lanes_next());  // then the timed steps, the scalar kernel's first
 }
@@ -87,7 +88,7 @@ TEST_CASE("the lane trial takes turns - so a host that slows halfway through doe
     const bool l = t.lanes_next();
     alternated = alternated && l == (k % 2 == 1);
     // the lanes 10 % faster, and every step of the trial's second half twice as slow
-    t.timed((l ? 1e-4 : 1.1e-4) * (k < LaneTrial::kWindow ? 1.0 : 2.0), 1000);
+    t.timed((l ? 1e-4 : 1.1e-4) * (k < LaneTrial::kWindow ? 1.0 : 2.0), 1000, kSteady);
   }
   CHECK(alternated);
   CHECK(t.trials() == 1);
@@ -109,7 +110,7 @@ TEST_CASE("the lane trial compares time per listed pair - so a list rebuilt mid-
   // the lanes 8, so the medians of the raw times would pick the scalar kernel
   for (int k = 0; k < 2 * LaneTrial::kWindow; ++k) {
     const std::size_t pairs = k < 17 ? 1000 : 3000;
-    t.timed((t.lanes_next() ? 1e-7 : 1.1e-7) * static_cast<double>(pairs), pairs);
+    t.timed((t.lanes_next() ? 1e-7 : 1.1e-7) * static_cast<double>(pairs), pairs, kSteady);
   }
   CHECK(t.trials() == 1);
   CHECK(t.chose_lanes());
