@@ -29,6 +29,7 @@
 // start a trial at every build: at most kWindow steps on the slower kernel a build.
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -48,7 +49,7 @@ class LaneTrial {
   void timed(double seconds, std::size_t pairs, double share) {
     const double per_pair = pairs > 0 ? seconds / static_cast<double>(pairs) : seconds;
     if (!trying_) {
-      if (++held_ >= kHold || share > decided_share_ + kShareDrift || share < decided_share_ - kShareDrift) restart();
+      if (++held_ >= kHold || std::abs(share - decided_share_) > kShareDrift) restart();
       return;
     }
     if (done_ < 0) {  // warming up

@@ -1,8 +1,8 @@
 #!/bin/bash
 # Two builds of dssi (or more) on one scene, alternating run by run so that all see the same
 # machine load; prints each run's stepping rate and per-step phase times, then the medians and
-# each build's ratio to the first (A). For measuring a
-# change to the kernel against the build before it:
+# each build's ratio to the first (A). For measuring a change to the kernel against the build
+# before it:
 #   git worktree add /tmp/before HEAD~1 && (cd /tmp/before && cmake --workflow --preset release)
 #   tools/bench.py --scenes-only /tmp/scenes            # the benchmark beds as dssi scenes
 #   tools/ab.sh /tmp/before/build/release/dssi build/release/dssi /tmp/scenes/10k_friction.yaml 1 5
