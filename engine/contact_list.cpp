@@ -41,7 +41,7 @@ void release(std::vector<T>& v) {
 
 std::uint32_t pair_block_bits(std::size_t n) {
   std::uint32_t bits = 8;
-  while (bits < 12 && (std::size_t{1} << (bits + 1)) * 64 <= n) ++bits;
+  while (bits < 12 && (std::size_t{1} << (bits + 1)) * 16 <= n) ++bits;
   return bits;
 }
 

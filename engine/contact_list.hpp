@@ -36,10 +36,12 @@ struct CellFrame {
   double strain_rate[2] = {0, 0};
 };
 
-// log2 of the particles per block of the force pass for n particles: at least 64 blocks, so
-// that a static split over a few threads is even to within a few per cent, of 256 to 4096
-// particles (larger blocks keep more pairs inside one). A function of n alone: the blocks fix
-// the order of every sum, so they must not depend on the thread count.
+// log2 of the particles per block of the force pass for n particles: blocks of 256 to 4096
+// particles, at least 16 of them once they grow past 256. Larger blocks keep more pairs inside
+// one (at 10^5 disks 4,096 a block left 5,559 of 260,564 pairs crossing blocks, 1,024 left
+// 12,712, and ran 1.08-1.12x slower on one thread); 16 are enough for the dynamic shares to
+// balance a few threads (docs/performance.md, "Larger force-pass blocks"). A function of n
+// alone: the blocks fix the order of every sum, so they must not depend on the thread count.
 std::uint32_t pair_block_bits(std::size_t n);
 
 struct ContactList {

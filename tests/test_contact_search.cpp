@@ -98,6 +98,18 @@ TEST_CASE("cell grid finds exactly the brute-force pair set on random polydisper
   }
 }
 
+TEST_CASE("the force pass's blocks hold 256 to 4096 particles and number at least 16 once past 256") {
+  for (std::size_t n : {std::size_t{1}, std::size_t{255}, std::size_t{5000}, std::size_t{8191}, std::size_t{8192},
+                        std::size_t{10000}, std::size_t{100000}, std::size_t{1000000}, std::size_t{10000000}}) {
+    CAPTURE(n);
+    const std::size_t block = std::size_t{1} << pair_block_bits(n);
+    CHECK(block >= 256);
+    CHECK(block <= 4096);
+    if (block > 256) CHECK(n / block >= 16);
+    if (block < 4096) CHECK(n / (2 * block) < 16);  // the largest block that keeps 16
+  }
+}
+
 TEST_CASE("a rebuilt list keeps the history of surviving pairs and only theirs") {
   const Particles p = random_disks(800, 2.0, 0.0, 7);
   CellGrid grid;

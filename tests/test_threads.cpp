@@ -49,6 +49,14 @@ TEST_CASE("identical output for 1 and 2 threads where one thread updates in seve
   CHECK(run_with_threads(1, 400, false, 100, 50) == run_with_threads(2, 400, false, 100, 50));
 }
 
+TEST_CASE("identical output for 1 and 2 threads where the force pass's blocks are larger than the smallest") {
+  // from 8,192 particles the blocks grow past 256 (16 or more of them): two threads update
+  // blocks of 512, one thread ranges of kMaxLeapfrogRange
+  const std::size_t n = test::settling_bed(130, 66).particles.size();
+  REQUIRE(pair_block_bits(n) > 8);
+  CHECK(run_with_threads(1, 300, false, 130, 66) == run_with_threads(2, 300, false, 130, 66));
+}
+
 TEST_CASE("switching between 1 and 2 threads mid-run (the runner's thread tuner) changes no bit") {
   // the tuner may change the count at any step: here every 7 steps, against a run on 1 thread
   const int steps = 1500;
