@@ -67,9 +67,9 @@ inline void gather_remote_shares(Particles& p, const ContactList& list, const Bo
 // (pair_block_bits). On several threads the update's unit is the force pass's block (the shares'
 // unit); on one, ranges of this many whatever the block. Each range runs its loops (the remote
 // shares, the translation, the rotation) one after the other, and each loop's start costs the
-// hardware prefetchers their streams again: at 10^5 disks (then blocks of 1,024) the serial update of
-// full physics took 710 us a step in blocks and 575 in ranges of 4,096 (docs/performance.md,
-// "The serial update in longer ranges"); 16,384 gained nothing more.
+// hardware prefetchers their streams again: at 10^5 disks (then blocks of 1,024) the serial
+// update of full physics took 710 us a step in blocks and 575 in ranges of 4,096
+// (docs/performance.md, "The serial update in longer ranges"); 16,384 gained nothing more.
 inline constexpr std::size_t kMaxLeapfrogRange = std::size_t{1} << 12;
 
 // Particles [begin, end), at most kMaxLeapfrogRange: their largest squared displacement since the

@@ -43,16 +43,11 @@ TEST_CASE("identical output for 1 and 2 threads in the engine's spatial order") 
   CHECK(one == run_with_threads(2, 1500, true));
 }
 
-TEST_CASE("identical output for 1 and 2 threads where one thread updates in several ranges") {
-  // one thread updates kMaxLeapfrogRange particles at a time, two the force pass's blocks
-  REQUIRE(test::settling_bed(100, 50).particles.size() > kMaxLeapfrogRange);
-  CHECK(run_with_threads(1, 400, false, 100, 50) == run_with_threads(2, 400, false, 100, 50));
-}
-
-TEST_CASE("identical output for 1 and 2 threads where the force pass's blocks are larger than the smallest") {
-  // from 8,192 particles the blocks grow past 256 (16 or more of them): two threads update
-  // blocks of 512, one thread ranges of kMaxLeapfrogRange
+TEST_CASE("identical output for 1 and 2 threads where one thread updates in several ranges of larger blocks") {
+  // one thread updates kMaxLeapfrogRange particles at a time, two the force pass's blocks, which
+  // from 8,192 particles grow past 256 (16 or more of them)
   const std::size_t n = test::settling_bed(130, 66).particles.size();
+  REQUIRE(n > kMaxLeapfrogRange);
   REQUIRE(pair_block_bits(n) > 8);
   CHECK(run_with_threads(1, 300, false, 130, 66) == run_with_threads(2, 300, false, 130, 66));
 }
