@@ -26,8 +26,8 @@ std::uint64_t hilbert_index(std::uint32_t side, std::uint32_t x, std::uint32_t y
 
 namespace {
 
-// Each particle's place along the order (its tile's curve index above its cell's row-major place
-// in the tile), the comparison that ties a cell's disks by position, and the two kept together
+// Each particle's place along the order (its tile's curve index above its cell's place in the
+// tile: the rim that borders earlier tiles, then the rest, each row by row), the comparison that ties a cell's disks by position, and the two kept together
 // so that the sort and the disorder count can never disagree.
 struct SpatialKeys {
   const Particles& p;
@@ -48,8 +48,9 @@ SpatialKeys spatial_keys(const Particles& p, double cell, std::uint32_t tile) {
   const auto [x_lo, x_hi] = std::minmax_element(p.x.begin(), p.x.end());
   const auto [y_lo, y_hi] = std::minmax_element(p.y.begin(), p.y.end());
   const double extent = std::max(*x_hi - *x_lo, *y_hi - *y_lo);
-  // the key holds the tile's curve index above the cell's place in its tile: 2^26 cells a side
-  // fit 64 bits with tiles of up to 64; a wider scene gets coarser cells
+  // the key holds the tile's curve index above the cell's place in its tile (a bit for the rim,
+  // then row by row): 2^26 cells a side fit 53 bits with tiles of up to 64; a wider scene gets
+  // coarser cells
   const double step = std::max(cell, extent / 67108864.0);
   std::uint32_t tile_bits = 0;
   while (tile_bits < 6 && (2u << tile_bits) <= tile) ++tile_bits;
@@ -59,8 +60,15 @@ SpatialKeys spatial_keys(const Particles& p, double cell, std::uint32_t tile) {
   for (std::size_t i = 0; i < n; ++i) {
     const auto cx = static_cast<std::uint32_t>(std::min<double>(tiles * t - 1, std::floor((p.x[i] - *x_lo) / step)));
     const auto cy = static_cast<std::uint32_t>(std::min<double>(tiles * t - 1, std::floor((p.y[i] - *y_lo) / step)));
-    const std::uint64_t inside = static_cast<std::uint64_t>(cy & (t - 1)) * t + (cx & (t - 1));
-    k.key[i] = (hilbert_index(tiles, cx >> tile_bits, cy >> tile_bits) << (2 * tile_bits)) | inside;
+    const std::uint32_t tx = cx >> tile_bits, ty = cy >> tile_bits, ix = cx & (t - 1), iy = cy & (t - 1);
+    const std::uint64_t tile_at = hilbert_index(tiles, tx, ty);
+    // the tile's cells that border a tile earlier on the curve go first: they hold the partners
+    // that the pairs from earlier blocks reach, and packed they share cache lines (see the header)
+    const auto earlier = [&](std::uint32_t x, std::uint32_t y) { return hilbert_index(tiles, x, y) < tile_at; };
+    const bool rim = (ix == 0 && tx > 0 && earlier(tx - 1, ty)) || (ix == t - 1 && tx + 1 < tiles && earlier(tx + 1, ty)) ||
+                     (iy == 0 && ty > 0 && earlier(tx, ty - 1)) || (iy == t - 1 && ty + 1 < tiles && earlier(tx, ty + 1));
+    const std::uint64_t inside = (rim ? 0 : std::uint64_t{t} * t) + static_cast<std::uint64_t>(iy) * t + ix;
+    k.key[i] = (tile_at << (2 * tile_bits + 1)) | inside;
   }
   return k;
 }

@@ -11,8 +11,13 @@
 // about one force-pass block; tiles follow a Hilbert curve, so that consecutive blocks are
 // neighbours, and cells inside a tile go row by row, so that a particle's neighbours sit at
 // regular offsets (a Hilbert curve down to single cells ran the benchmark bed 4 % slower than
-// its stored row order, tiles of 16 or 32 cells 2 %: docs/performance.md). Within a cell by
-// position. All of it is a function of where the particles are, not of the order they came in,
+// its stored row order, tiles of 16 or 32 cells 2 %: docs/performance.md). Except the tile's
+// rim, the cells that border a tile earlier on the curve: they go first (row by row too). Their
+// disks are the partners that pairs from earlier blocks reach, and on two threads those the
+// other thread's pairs reach: it reads their lines in the force pass, and the update's stores to
+// them then wait for its copies to be invalidated. Row by row a rim column put one such disk on
+// each cache line; packed, 8 share one (10^4 disks on two threads, cores far apart: 1.12x; one
+// thread: no change; docs/performance.md, "The tile's rim first"). Within a cell by position. All of it is a function of where the particles are, not of the order they came in,
 // so a scene and a shuffled copy of it run the same arithmetic and give the same bits.
 #include <cstdint>
 #include <vector>

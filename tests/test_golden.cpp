@@ -115,6 +115,27 @@ record:
   quantities: [kinetic_energy, contacts, wall.floor.fy, wall.lid.uy, wall.left.pressure]
 )";
 
+// A bed wider than one tile of the spatial order (engine/spatial_order.hpp), so that its order
+// (tiles on the curve, each tile's rim first) decides the sums' order: the template's box is a
+// single tile.
+const char* const kTiled = R"(name: golden-tiled
+dt: 2.0e-5
+steps: 4000
+gravity: [0, -9.81]
+search: {skin: 0.0005}
+save_state: true
+materials:
+  wall: {density: 2650, k_n: 1.0e6, k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4}
+  soil: {density: 2650, k_n: 1.0e6, k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4}
+particles:
+  - box: {material: wall, group: walls, lower: [0, 0], upper: [0.4, 0.3], radius: 0.002}
+  - lattice: {material: soil, group: soil, kind: hexagonal, origin: [0.008, 0.008],
+              columns: 52, rows: 24, radius: 0.0035, spacing: 0.0072, radius_jitter: 0.2, seed: 3, vx: 0.3}
+record:
+  every: 1.0e-3
+  quantities: [kinetic_energy, contacts, group.soil.uy, particle.300.fx]
+)";
+
 // Loads that differ between groups (a push on one soil, a weight and a torque on the other): the
 // update's per-group lookup, where the other scenes take its path for loads the same on every group.
 const char* const kGroupLoads = R"(loads:
@@ -156,6 +177,7 @@ const Variant kVariants[] = {
     // dense enough that `--lanes auto` runs the kernel in lanes (where the CPU has AVX2)
     {"friction_packed", "T D none", "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4", "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4",
      false, nullptr, false, nullptr, true},
+    {"tiled", "T D none", "", "", false, kTiled},
     // the input order, the default until spatial order became it: these three kept the hashes
     // they had then (plain, epsd_all, bonds)
     {"plain_input_order", "- - none", "k_t: 0", "k_t: 0", false, nullptr, true},

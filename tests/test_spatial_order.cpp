@@ -97,6 +97,43 @@ TEST_CASE("the Hilbert index visits every cell of the grid once - each step to a
   }
 }
 
+TEST_CASE("spatial order puts a tile's rim that borders earlier tiles first - then the rest row by row") {
+  // one disk at the centre of each unit cell of a 12 x 12 grid: tiles of 4 cells, 4 x 4 of them
+  // on the curve (the grid rounded up to a power of two), the last column and row empty
+  constexpr std::uint32_t kCells = 12, kTile = 4, kTiles = 4;
+  Particles p;
+  for (std::uint32_t cy = 0; cy < kCells; ++cy)
+    for (std::uint32_t cx = 0; cx < kCells; ++cx) {
+      ParticleSpec d;
+      d.x = cx + 0.5, d.y = cy + 0.5, d.radius = 0.4, d.mass = 1, d.inertia = 1;
+      p.add(d);
+    }
+  const std::vector<std::uint32_t> order = spatial_order(p, 1.0, kTile);
+  REQUIRE(order.size() == p.size());
+  // the expected place of each disk, from the cells alone: its tile's index on the curve, then
+  // whether one of its four neighbour cells lies in an earlier tile, then its row and column
+  const auto tile_index = [&](std::uint32_t cx, std::uint32_t cy) { return hilbert_index(kTiles, cx / kTile, cy / kTile); };
+  std::vector<std::tuple<std::uint64_t, int, std::uint32_t, std::uint32_t>> expected;
+  for (std::uint32_t cy = 0; cy < kCells; ++cy)
+    for (std::uint32_t cx = 0; cx < kCells; ++cx) {
+      const std::uint64_t own = tile_index(cx, cy);
+      bool rim = false;
+      if (cx > 0) rim |= tile_index(cx - 1, cy) < own;
+      if (cx + 1 < kTiles * kTile) rim |= tile_index(cx + 1, cy) < own;
+      if (cy > 0) rim |= tile_index(cx, cy - 1) < own;
+      if (cy + 1 < kTiles * kTile) rim |= tile_index(cx, cy + 1) < own;
+      expected.emplace_back(own, rim ? 0 : 1, cy, cx);
+    }
+  std::vector<std::uint32_t> want(p.size());
+  std::iota(want.begin(), want.end(), 0u);
+  std::sort(want.begin(), want.end(), [&](std::uint32_t a, std::uint32_t b) { return expected[a] < expected[b]; });
+  CHECK(order == want);
+  // and the rim is there: the tiles after the first start with the cells that face earlier ones
+  std::size_t rim_disks = 0;
+  for (const auto& e : expected) rim_disks += std::get<1>(e) == 0;
+  CHECK(rim_disks > 0);
+}
+
 TEST_CASE("spatial order keeps most pairs inside one force-pass block where placement order does not") {
   // the bed's soil is placed row by row (60 disks a row), so placement order already keeps pairs
   // near; shuffled, almost every pair crosses blocks, and spatial order must undo that
