@@ -2,10 +2,11 @@
 """How many cache lines hold the partners of the pairs between two threads' shares?
 
 On the 10^4-disk benchmark bed (tools/bench.py's scene: the settled bed, its floor and walls of
-fixed disks), in dssi's spatial order (engine/spatial_order.cpp: tiles of 16 x 16 cells along a
-Hilbert curve, cells row by row inside a tile) and with a Morton or Hilbert order inside the
-tiles instead. The list's pairs (i < j within r_i + r_j + skin, not both fixed) are counted for a
-split of the 41 blocks of 256 at each of blocks 16-25: the pairs from the first share into the
+fixed disks), in dssi's spatial order (engine/spatial_order.cpp: tiles of 32 x 32 cells along a
+Hilbert curve, inside a tile the rim that borders earlier tiles first, then row by row) and with
+other orders inside the tiles: row by row throughout (the engine's before 6fc1b7b), Morton,
+Hilbert. The list's pairs (i < j within r_i + r_j + skin, not both fixed) are counted for a
+split of the 21 blocks of 512 at each of blocks 7-14: the pairs from the first share into the
 second, and the distinct cache lines (8 doubles) of their partners in each particle array.
 Offline, replicating the engine's order; Debian's python3 (numpy, scipy).
 
@@ -47,7 +48,7 @@ def morton(X, Y, bits):
     return d
 
 def order(inner):
-    t = 16; tb = 4
+    t = 32; tb = 5
     ext = max(x.max() - x.min(), y.max() - y.min())
     tiles = 1
     while tiles * t <= ext / cell: tiles *= 2
@@ -55,9 +56,16 @@ def order(inner):
     cy = np.minimum(tiles * t - 1, np.floor((y - y.min()) / cell)).astype(np.int64)
     ix, iy = cx & (t - 1), cy & (t - 1)
     if inner == 'rows': ins = iy * t + ix
+    elif inner == 'rim':
+        tx, ty = cx >> tb, cy >> tb; own = hilbert(tiles, tx, ty)
+        def earlier(ok, X, Y):
+            return ok & (hilbert(tiles, np.clip(X, 0, tiles - 1), np.clip(Y, 0, tiles - 1)) < own)
+        rim = (earlier((ix == 0) & (tx > 0), tx - 1, ty) | earlier((ix == t - 1) & (tx + 1 < tiles), tx + 1, ty) |
+               earlier((iy == 0) & (ty > 0), tx, ty - 1) | earlier((iy == t - 1) & (ty + 1 < tiles), tx, ty + 1))
+        ins = np.where(rim, 0, t * t) + iy * t + ix
     elif inner == 'morton': ins = morton(ix, iy, tb)
     elif inner == 'hilbert': ins = hilbert(t, ix, iy)
-    key = (hilbert(tiles, cx >> tb, cy >> tb) << (2 * tb)) | ins
+    key = (hilbert(tiles, cx >> tb, cy >> tb) << (2 * tb + 1)) | ins
     return np.lexsort((np.arange(n), y, x, key))
 
 tree = cKDTree(np.c_[x, y])
@@ -66,14 +74,14 @@ d = np.hypot(x[cand[:, 0]] - x[cand[:, 1]], y[cand[:, 0]] - y[cand[:, 1]])
 keep = (d < r[cand[:, 0]] + r[cand[:, 1]] + skin) & ~(fixed[cand[:, 0]] & fixed[cand[:, 1]])
 pairs = cand[keep]
 print(f"{n} particles, {len(pairs)} listed pairs, cell {cell:.4f} m")
-for inner in ('rows', 'morton', 'hilbert'):
+for inner in ('rim', 'rows', 'morton', 'hilbert'):
     o = order(inner); pos = np.empty(n, np.int64); pos[o] = np.arange(n)
     a, b = pos[pairs[:, 0]], pos[pairs[:, 1]]; i, j = np.minimum(a, b), np.maximum(a, b)
     out = []
-    for split in range(16, 26):
-        first = split * 256
+    for split in range(7, 15):
+        first = split * 512
         cross = (i < first) & (j >= first)
         out.append((cross.sum(), len(np.unique(j[cross] // 8))))
     c = np.array(out)
-    print(f"inner order {inner:8s}: cross-share pairs {int(np.median(c[:,0]))} (median over splits 16-25 of 41), "
+    print(f"inner order {inner:8s}: cross-share pairs {int(np.median(c[:,0]))} (median over splits 7-14 of 21), "
           f"partner lines {int(np.median(c[:,1]))}, range {c[:,1].min()}-{c[:,1].max()}")
