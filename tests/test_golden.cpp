@@ -71,6 +71,10 @@ struct Variant {
   bool input_order = false;     // `search.order: input`: the particles kept as listed
   const char* extra = nullptr;  // scene lines added to the template
   bool packed = false;          // the soil packed until most listed pairs touch (lanes pay)
+  // the box and its soil 5 times as wide: several tiles of the spatial order
+  // (engine/spatial_order.hpp), whose order (tiles on the curve, each tile's rim first) then
+  // decides the sums' order; the template's box is a single tile
+  bool wide = false;
 };
 
 // A periodic cell squeezed by its servo (the periodic kernels, images, wraps, the cell's sums
@@ -115,27 +119,6 @@ record:
   quantities: [kinetic_energy, contacts, wall.floor.fy, wall.lid.uy, wall.left.pressure]
 )";
 
-// A bed wider than one tile of the spatial order (engine/spatial_order.hpp), so that its order
-// (tiles on the curve, each tile's rim first) decides the sums' order: the template's box is a
-// single tile.
-const char* const kTiled = R"(name: golden-tiled
-dt: 2.0e-5
-steps: 4000
-gravity: [0, -9.81]
-search: {skin: 0.0005}
-save_state: true
-materials:
-  wall: {density: 2650, k_n: 1.0e6, k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4}
-  soil: {density: 2650, k_n: 1.0e6, k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4}
-particles:
-  - box: {material: wall, group: walls, lower: [0, 0], upper: [0.4, 0.3], radius: 0.002}
-  - lattice: {material: soil, group: soil, kind: hexagonal, origin: [0.008, 0.008],
-              columns: 52, rows: 24, radius: 0.0035, spacing: 0.0072, radius_jitter: 0.2, seed: 3, vx: 0.3}
-record:
-  every: 1.0e-3
-  quantities: [kinetic_energy, contacts, group.soil.uy, particle.300.fx]
-)";
-
 // Loads that differ between groups (a push on one soil, a weight and a torque on the other): the
 // update's per-group lookup, where the other scenes take its path for loads the same on every group.
 const char* const kGroupLoads = R"(loads:
@@ -177,7 +160,8 @@ const Variant kVariants[] = {
     // dense enough that `--lanes auto` runs the kernel in lanes (where the CPU has AVX2)
     {"friction_packed", "T D none", "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4", "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4",
      false, nullptr, false, nullptr, true},
-    {"tiled", "T D none", "", "", false, kTiled},
+    {"tiled", "T D none", "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4", "k_t: 2.5e5, c_n: 30, c_t: 10, mu_t: 0.4",
+     false, nullptr, false, nullptr, false, true},
     // the input order, the default until spatial order became it: these three kept the hashes
     // they had then (plain, epsd_all, bonds)
     {"plain_input_order", "- - none", "k_t: 0", "k_t: 0", false, nullptr, true},
@@ -206,6 +190,11 @@ std::string scene_text(const Variant& v) {
   if (v.extra) extra += v.extra;
   put("@extra", extra);
   if (v.input_order) put("search: {skin: 0.0005}", "search: {skin: 0.0005, order: input}");
+  if (v.wide) {
+    put("upper: [0.12, 0.12]", "upper: [0.6, 0.12]");
+    put("columns: 12", "columns: 80");
+    put("columns: 12", "columns: 80");
+  }
   if (v.packed) {
     // a gravity that packs the soil onto the floor within the run's first half
     put("gravity: [0, -9.81]", "gravity: [0, -300]");
