@@ -27,8 +27,9 @@ std::uint64_t hilbert_index(std::uint32_t side, std::uint32_t x, std::uint32_t y
 namespace {
 
 // Each particle's place along the order (its tile's curve index above its cell's place in the
-// tile: the rim that borders earlier tiles, then the rest, each row by row), the comparison that ties a cell's disks by position, and the two kept together
-// so that the sort and the disorder count can never disagree.
+// tile: the rim that borders earlier tiles, then the rest, each row by row), the comparison that
+// ties a cell's disks by position, and the two kept together so that the sort and the disorder
+// count can never disagree.
 struct SpatialKeys {
   const Particles& p;
   std::vector<std::uint64_t> key;
@@ -65,8 +66,10 @@ SpatialKeys spatial_keys(const Particles& p, double cell, std::uint32_t tile) {
     // the tile's cells that border a tile earlier on the curve go first: they hold the partners
     // that the pairs from earlier blocks reach, and packed they share cache lines (see the header)
     const auto earlier = [&](std::uint32_t x, std::uint32_t y) { return hilbert_index(tiles, x, y) < tile_at; };
-    const bool rim = (ix == 0 && tx > 0 && earlier(tx - 1, ty)) || (ix == t - 1 && tx + 1 < tiles && earlier(tx + 1, ty)) ||
-                     (iy == 0 && ty > 0 && earlier(tx, ty - 1)) || (iy == t - 1 && ty + 1 < tiles && earlier(tx, ty + 1));
+    const bool rim = (ix == 0 && tx > 0 && earlier(tx - 1, ty)) ||
+                     (ix == t - 1 && tx + 1 < tiles && earlier(tx + 1, ty)) ||
+                     (iy == 0 && ty > 0 && earlier(tx, ty - 1)) ||
+                     (iy == t - 1 && ty + 1 < tiles && earlier(tx, ty + 1));
     const std::uint64_t inside = (rim ? 0 : std::uint64_t{t} * t) + static_cast<std::uint64_t>(iy) * t + ix;
     k.key[i] = (tile_at << (2 * tile_bits + 1)) | inside;
   }

@@ -17,8 +17,9 @@
 // other thread's pairs reach: it reads their lines in the force pass, and the update's stores to
 // them then wait for its copies to be invalidated. Row by row a rim column put one such disk on
 // each cache line; packed, 8 share one (10^4 disks on two threads, cores far apart: 1.12x; one
-// thread: no change; docs/performance.md, "The tile's rim first"). Within a cell by position. All of it is a function of where the particles are, not of the order they came in,
-// so a scene and a shuffled copy of it run the same arithmetic and give the same bits.
+// thread: no change; docs/performance.md, "The tile's rim first"). Within a cell by position.
+// All of it is a function of where the particles are, not of the order they came in, so a scene
+// and a shuffled copy of it run the same arithmetic and give the same bits.
 #include <cstdint>
 #include <vector>
 

@@ -99,7 +99,7 @@ TEST_CASE("the Hilbert index visits every cell of the grid once - each step to a
 
 TEST_CASE("spatial order puts a tile's rim that borders earlier tiles first - then the rest row by row") {
   // one disk at the centre of each unit cell of a 12 x 12 grid: tiles of 4 cells, 4 x 4 of them
-  // on the curve (the grid rounded up to a power of two), the last column and row empty
+  // on the curve (the grid rounded up to a power of two), the last column and row of tiles empty
   constexpr std::uint32_t kCells = 12, kTile = 4, kTiles = 4;
   Particles p;
   for (std::uint32_t cy = 0; cy < kCells; ++cy)
