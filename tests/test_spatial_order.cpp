@@ -128,10 +128,14 @@ TEST_CASE("spatial order puts a tile's rim that borders earlier tiles first - th
   std::iota(want.begin(), want.end(), 0u);
   std::sort(want.begin(), want.end(), [&](std::uint32_t a, std::uint32_t b) { return expected[a] < expected[b]; });
   CHECK(order == want);
-  // and the rim is there: the tiles after the first start with the cells that face earlier ones
-  std::size_t rim_disks = 0;
-  for (const auto& e : expected) rim_disks += std::get<1>(e) == 0;
-  CHECK(rim_disks > 0);
+  // the rim moves disks: the order the tiles had row by row throughout is another one, so the
+  // check above tells the two apart
+  std::vector<std::uint32_t> rows = want;
+  std::sort(rows.begin(), rows.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return std::tuple(std::get<0>(expected[a]), std::get<2>(expected[a]), std::get<3>(expected[a])) <
+           std::tuple(std::get<0>(expected[b]), std::get<2>(expected[b]), std::get<3>(expected[b]));
+  });
+  CHECK(rows != want);
 }
 
 TEST_CASE("spatial order keeps most pairs inside one force-pass block where placement order does not") {
