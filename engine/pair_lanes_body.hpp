@@ -33,7 +33,7 @@ constexpr std::size_t kWindow = 256;
 static_assert(kWindow % kLanes == 0);
 
 struct Window {
-  alignas(64) std::uint32_t owner[kWindow];
+  alignas(64) std::uint32_t owner[kWindow + 8];  // (fill_and_compute's stores run up to 8 past)
   alignas(64) std::uint32_t partner[kWindow];
   alignas(64) double fx[kWindow];
   alignas(64) double fy[kWindow];
@@ -42,7 +42,6 @@ struct Window {
   alignas(64) double touching[kWindow];  // 1 where the pair touches, else 0
   std::size_t touching_count;            // of the window's lanes, padding included
   std::size_t lanes_filled;              // the window's pairs and padding
-  alignas(64) std::uint32_t starts[kWindow + 1];  // particles whose pairs start at each pair
 };
 
 // v[l] = base[idx[l]], a load per lane: the CPU's own gather instruction (vgatherdpd, through
@@ -240,19 +239,26 @@ template <bool kFriction, LaneRolling kRolling, bool kDamping, bool kUniform>
 // updated where they are stored.
 template <bool kFriction, LaneRolling kRolling, bool kDamping, bool kUniform>
 void fill_and_compute(const LaneArgs& a, Window& w, std::size_t first, std::size_t last, std::size_t c0, std::size_t m) {
-  // owner[k] = first + (particles after `first` whose pairs start at or before k): a running
-  // sum, without a branch per pair
-  for (std::size_t k = 0; k <= m; ++k) w.starts[k] = 0;
-  for (std::size_t p = first + 1; p < last; ++p) ++w.starts[a.offset[p] - c0];
-  std::uint32_t owner = static_cast<std::uint32_t>(first);
-  for (std::size_t k = 0; k < m; ++k) {
-    owner += w.starts[k];
-    w.owner[k] = owner;
-    w.partner[k] = a.partner[c0 + k];
+  // Each particle's index from its first pair on, 8 at a time: a vector store a particle, the
+  // next particle's overwriting what runs past this one's pairs (a particle without pairs is
+  // overwritten whole). A window of one particle's pairs is that particle's throughout.
+  constexpr std::size_t kRun = 8;
+  const auto first_owner = static_cast<std::uint32_t>(first);
+  if (last == first + 1) {
+    for (std::size_t k = 0; k < m; ++k) w.owner[k] = first_owner;
+  } else {
+    for (std::size_t p = first; p < last; ++p) {
+      std::uint32_t* at = w.owner + (a.offset[p] - c0);
+      const std::size_t pairs = a.offset[p + 1] - a.offset[p];
+      for (std::size_t l = 0; l < kRun; ++l) at[l] = static_cast<std::uint32_t>(p);
+      for (std::size_t q = kRun; q < pairs; q += kRun)
+        for (std::size_t l = 0; l < kRun; ++l) at[q + l] = static_cast<std::uint32_t>(p);
+    }
   }
+  for (std::size_t k = 0; k < m; ++k) w.partner[k] = a.partner[c0 + k];
   const std::size_t padded = (m + kLanes - 1) / kLanes * kLanes;
   for (std::size_t k = m; k < padded; ++k) {  // copies of a real pair, never summed
-    w.owner[k] = w.owner[0];
+    w.owner[k] = first_owner;
     w.partner[k] = w.partner[0];
   }
   // the next window's histories and partners, about as many pairs on: streams the hardware's
