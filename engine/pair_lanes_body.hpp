@@ -27,7 +27,7 @@ using V = stdx::simd<double, stdx::simd_abi::deduce_t<double, DSSI_LANES_WIDTH>>
 using Mask = V::mask_type;
 constexpr std::size_t kLanes = V::size();
 static_assert(kLanes == DSSI_LANES_WIDTH);
-// Pairs per pass of the lanes: their results wait in L1-sized scratch (two windows of it, 27 KB)
+// Pairs per pass of the lanes: their results wait in L1-sized scratch (two windows of it, 25 KB)
 // for the scalar sums.
 constexpr std::size_t kWindow = 256;
 static_assert(kWindow % kLanes == 0);
@@ -328,10 +328,9 @@ void block_pass(const LaneArgs& a, std::size_t begin, std::size_t end) {
     }
   };
   // A window's sums run after the next window's loads, from the other of two windows: right after
-  // their own window's loads the frictionless bed's force pass ran 1.11x slower (a fence between
-  // the two gave most of that back: the loads' last stores were still in flight), and with torques
-  // it ran the same either way (docs/performance.md, "The owners in one load, and the sums one
-  // window behind"). Which window a sum reads from changes no sum's order.
+  // their own window's loads the frictionless bed's force pass ran 1.07-1.11x slower, and with
+  // torques the same either way; why is not known (docs/performance.md, "The owners in one load,
+  // and the sums one window behind"). Which window a sum reads from changes no sum's order.
   const Window* waiting = nullptr;
   std::size_t wait_first = 0, wait_last = 0;
   const auto sum_waiting = [&] {
