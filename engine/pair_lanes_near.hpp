@@ -46,7 +46,8 @@ template <class V>
 
 #else
 
-// Narrower vectors gather their owners: never near.
+// Narrower vectors gather their owners: never near, so the body's branch folds to the gather
+// and load_owners, there only for the body to compile, is never called.
 struct NearOwners {
   bool near = false;
 };
